@@ -1,0 +1,23 @@
+//! Geometry core of kinediff: rigid transforms, 6D rotations, joints and kinematic chains,
+//! analytic primitives, triangle meshes and their I/O, surface sampling, ray casting, mesh SDF,
+//! iso-surfacing and nearest-neighbour Chamfer distances.
+
+pub mod chamfer;
+pub mod error;
+pub mod isosurface;
+pub mod joint;
+pub mod mesh;
+pub mod mesh_io;
+pub mod mesh_sdf;
+pub mod primitive;
+pub mod raycast;
+pub mod rotation6d;
+pub mod sampling;
+pub mod transform;
+
+pub use error::GeomError;
+pub use glam::{Mat3, Vec2, Vec3};
+// pub use joint::{Joint, JointKind, KinematicTree};
+pub use mesh::TriMesh;
+// pub use primitive::{Primitive, Solid};
+pub use transform::Pose;

@@ -1,0 +1,111 @@
+//! Indexed triangle meshes.
+
+use crate::transform::Pose;
+use glam::Vec3;
+
+/// An indexed triangle mesh (counter-clockwise faces seen from outside).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TriMesh {
+    /// Vertex positions.
+    pub vertices: Vec<Vec3>,
+    /// Triangles as vertex indices.
+    pub faces: Vec<[u32; 3]>,
+}
+
+impl TriMesh {
+    /// A mesh from vertices and faces.
+    pub fn new(vertices: Vec<Vec3>, faces: Vec<[u32; 3]>) -> Self {
+        Self { vertices, faces }
+    }
+
+    /// True when the mesh has no triangle.
+    pub fn is_empty(&self) -> bool {
+        self.faces.is_empty()
+    }
+
+    /// The three corners of face `i`.
+    #[inline]
+    pub fn triangle(&self, i: usize) -> [Vec3; 3] {
+        let [a, b, c] = self.faces[i];
+        [self.vertices[a as usize], self.vertices[b as usize], self.vertices[c as usize]]
+    }
+
+    /// Area of face `i`.
+    pub fn face_area(&self, i: usize) -> f32 {
+        let [a, b, c] = self.triangle(i);
+        0.5 * (b - a).cross(c - a).length()
+    }
+
+    /// Unit normal of face `i` (zero for a degenerate face).
+    pub fn face_normal(&self, i: usize) -> Vec3 {
+        let [a, b, c] = self.triangle(i);
+        (b - a).cross(c - a).normalize_or_zero()
+    }
+
+    /// Total surface area.
+    pub fn area(&self) -> f32 {
+        (0..self.faces.len()).map(|i| self.face_area(i) as f64).sum::<f64>() as f32
+    }
+
+    /// Axis-aligned bounds `(min, max)`, or `None` for a mesh without vertices.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        let first = *self.vertices.first()?;
+        Some(self.vertices.iter().fold((first, first), |(lo, hi), v| (lo.min(*v), hi.max(*v))))
+    }
+
+    /// A copy with every vertex transformed.
+    pub fn transformed(&self, pose: &Pose) -> TriMesh {
+        TriMesh { vertices: self.vertices.iter().map(|v| pose.apply(*v)).collect(), faces: self.faces.clone() }
+    }
+
+    /// Appends `other` to `self` (a triangle soup; no vertex welding).
+    pub fn append(&mut self, other: &TriMesh) {
+        let off = self.vertices.len() as u32;
+        self.vertices.extend_from_slice(&other.vertices);
+        self.faces.extend(other.faces.iter().map(|f| [f[0] + off, f[1] + off, f[2] + off]));
+    }
+
+    /// Several meshes merged into one.
+    pub fn merged<'a>(meshes: impl IntoIterator<Item = &'a TriMesh>) -> TriMesh {
+        let mut out = TriMesh::default();
+        for m in meshes {
+            out.append(m);
+        }
+        out
+    }
+
+    /// Area-weighted vertex normals.
+    pub fn vertex_normals(&self) -> Vec<Vec3> {
+        let mut n = vec![Vec3::ZERO; self.vertices.len()];
+        for (i, f) in self.faces.iter().enumerate() {
+            let [a, b, c] = self.triangle(i);
+            let w = (b - a).cross(c - a); // length = 2 * area
+            for &v in f {
+                n[v as usize] += w;
+            }
+        }
+        n.into_iter().map(|v| v.normalize_or_zero()).collect()
+    }
+
+    /// Signed volume (positive for a closed outward-oriented mesh).
+    pub fn signed_volume(&self) -> f32 {
+        let mut v = 0.0f64;
+        for i in 0..self.faces.len() {
+            let [a, b, c] = self.triangle(i);
+            v += a.dot(b.cross(c)) as f64 / 6.0;
+        }
+        v as f32
+    }
+
+    /// Checks that every index is in range and every coordinate finite.
+    pub fn validate(&self) -> Result<(), crate::GeomError> {
+        let n = self.vertices.len() as u32;
+        if let Some(f) = self.faces.iter().find(|f| f.iter().any(|&i| i >= n)) {
+            return Err(crate::GeomError::Invalid(format!("face {f:?} indexes past {n} vertices")));
+        }
+        if self.vertices.iter().any(|v| !v.is_finite()) {
+            return Err(crate::GeomError::Invalid("mesh has a NaN or infinite vertex".into()));
+        }
+        Ok(())
+    }
+}
