@@ -17,7 +17,7 @@ pub mod transform;
 
 pub use error::GeomError;
 pub use glam::{Mat3, Vec2, Vec3};
-// pub use joint::{Joint, JointKind, KinematicTree};
+pub use joint::{Joint, JointKind, KinematicTree};
 pub use mesh::TriMesh;
-// pub use primitive::{Primitive, Solid};
+pub use primitive::{Primitive, Solid};
 pub use transform::Pose;
