@@ -1,1 +1,37 @@
-fn main(){}
+//! `kinediff`: category-level reconstruction, pose estimation and generation of articulated
+//! objects from a single depth view (KineDiff3D).
+
+mod data_cmd;
+mod demo;
+mod progress;
+
+use clap::{Parser, Subcommand};
+
+/// KineDiff3D for articulated objects: data generation, training, evaluation, reconstruction.
+#[derive(Parser)]
+#[command(name = "kinediff", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Synthetic single-view datasets: generate, inspect, preview.
+    #[command(subcommand)]
+    Data(data_cmd::DataCommand),
+    /// Runs the built-in demonstration (no download, no training).
+    Demo(demo::DemoArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Data(cmd) => data_cmd::run(cmd),
+        Command::Demo(args) => demo::run(args),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e:#}");
+        std::process::exit(1);
+    }
+}

@@ -147,6 +147,6 @@ mod tests {
         let r = render_depth(&[far, near], &k);
         assert_eq!(r.label[r.index(320, 240)], 1);
         assert!((r.depth[r.index(320, 240)] - 0.95).abs() < 1e-5);
-        assert_eq!(r.label[r.index(320, 130)], 0);
+        assert_eq!(r.label[r.index(320, 190)], 0);
     }
 }

@@ -81,7 +81,7 @@ impl UnitSphereNormalizer {
         let (lo, hi) = gt.iter().fold((gt[0], gt[0]), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
         let center = (lo + hi) * 0.5;
         let radius = gt.iter().map(|p| (*p - center).length()).fold(0.0f32, f32::max);
-        if !(radius > 0.0) {
+        if radius <= 0.0 {
             return Err(GeomError::Invalid("unit-sphere normalisation: all ground-truth points coincide".into()));
         }
         Ok(Self { center, scale: 1.0 / radius })
@@ -106,7 +106,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     fn random_points(n: usize, rng: &mut impl Rng) -> Vec<Vec3> {
-        (0..n).map(|_| Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-0.5..0.5))).collect()
+        (0..n)
+            .map(|_| Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-0.5..0.5)))
+            .collect()
     }
 
     fn brute_nearest(from: &[Vec3], to: &[Vec3]) -> Vec<f64> {
@@ -166,7 +168,12 @@ mod tests {
 
     #[test]
     fn unit_sphere_normalizer() {
-        let gt = vec![Vec3::new(1.0, 2.0, 3.0), Vec3::new(3.0, 2.0, 3.0), Vec3::new(2.0, 6.0, 3.0), Vec3::new(2.0, 2.0, 4.0)];
+        let gt = vec![
+            Vec3::new(1.0, 2.0, 3.0),
+            Vec3::new(3.0, 2.0, 3.0),
+            Vec3::new(2.0, 6.0, 3.0),
+            Vec3::new(2.0, 2.0, 4.0),
+        ];
         let n = UnitSphereNormalizer::from_points(&gt).unwrap();
         // Bounding-box centre (not the mean); the largest norm after centring is |(-1, -2, -0.5)|.
         assert!((n.center - Vec3::new(2.0, 4.0, 3.5)).length() < 1e-6);

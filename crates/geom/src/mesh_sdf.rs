@@ -14,12 +14,14 @@ use std::collections::HashMap;
 pub enum SignMode {
     /// Sign of the offset to the closest point against the angle-weighted pseudo-normal of the
     /// closest feature (Baerentzen & Aanaes 2005). Exact and O(log n), but only meaningful for a
-    /// closed, consistently oriented mesh.
+    /// closed, consistently oriented surface that does not intersect itself: inside one of two
+    /// overlapping closed parts, the closest surface may be the other part's, seen from outside.
+    /// Mesh such unions part by part (minimum of the parts' distances) or use winding numbers.
     PseudoNormal,
     /// Inside when the generalized winding number (Jacobson et al. 2013) exceeds 1/2 in absolute
-    /// value. Robust to holes and to a globally inverted mesh, but costs one solid angle per
-    /// triangle per query: about 1 ms for 20k triangles, so keep such meshes small or the queries
-    /// few.
+    /// value. Robust to holes, overlapping parts and a globally inverted mesh, but costs one solid
+    /// angle per triangle per query (about 20 ns each: 0.4 ms per query for 20k triangles on this
+    /// project's CPU), so keep such meshes small or the queries few.
     WindingNumber,
 }
 
@@ -255,7 +257,11 @@ mod tests {
             let p = if i % 2 == 0 {
                 c + Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
             } else {
-                let s = Vec3::new(rng.random_range(-1.05..1.05), rng.random_range(-1.05..1.05), rng.random_range(-1.05..1.05));
+                let s = Vec3::new(
+                    rng.random_range(-1.05..1.05),
+                    rng.random_range(-1.05..1.05),
+                    rng.random_range(-1.05..1.05),
+                );
                 c + s * h
             };
             let want = box_sdf(p, c, h);
@@ -278,7 +284,8 @@ mod tests {
         let wn = MeshSdf::with_sign_mode(&mesh, SignMode::WindingNumber).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(8);
         for _ in 0..400 {
-            let dir = Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)).normalize();
+            let dir = Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+                .normalize();
             for rad in [0.0f32, 0.2, 0.45, 0.49, 0.51, 0.55, 1.2] {
                 let p = c + dir * rad;
                 let want = rad - r;
@@ -344,14 +351,19 @@ mod tests {
                 assert!((d + (1.0 - p.length())).abs() < 0.02, "{p}: {d}");
             }
         }
-        for p in [Vec3::new(1.5, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.2), Vec3::new(0.0, 0.0, 1.5), Vec3::new(0.7, 0.7, 0.7)] {
+        for p in
+            [Vec3::new(1.5, 0.0, 0.0), Vec3::new(0.0, 0.0, -1.2), Vec3::new(0.0, 0.0, 1.5), Vec3::new(0.7, 0.7, 0.7)]
+        {
             assert!(sdf.signed_distance(p) > 0.0, "{p} should be outside");
         }
         assert!((sdf.winding_number(Vec3::ZERO) - 1.0).abs() < 0.1);
     }
 
+    fn assert_sync<T: Sync + Send>() {}
+
     #[test]
     fn bad_input() {
+        assert_sync::<MeshSdf>();
         assert!(MeshSdf::new(&TriMesh::default()).is_err());
         assert!(MeshSdf::new(&TriMesh::new(vec![Vec3::ZERO; 3], vec![[0, 1, 2]])).is_err());
         assert!(MeshSdf::new(&TriMesh::new(vec![Vec3::ZERO; 3], vec![[0, 1, 3]])).is_err());

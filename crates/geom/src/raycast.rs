@@ -66,7 +66,7 @@ impl MeshRaycaster {
     pub fn occluded(&self, from: Vec3, to: Vec3, eps: f32) -> bool {
         let d = to - from;
         let len = d.length();
-        if !(len > 2.0 * eps) {
+        if len.is_nan() || len <= 2.0 * eps {
             return false;
         }
         let dir = d / len;
@@ -101,7 +101,11 @@ mod tests {
                 n[axis] = sign;
                 for _ in 0..20 {
                     // Start 2 m out along the axis, offset within the face, shoot inward.
-                    let mut off = Vec3::new(rng.random_range(-0.9..0.9), rng.random_range(-0.9..0.9), rng.random_range(-0.9..0.9)) * h;
+                    let mut off = Vec3::new(
+                        rng.random_range(-0.9..0.9),
+                        rng.random_range(-0.9..0.9),
+                        rng.random_range(-0.9..0.9),
+                    ) * h;
                     off[axis] = 0.0;
                     let origin = c + n * 2.0 + off;
                     let hit = rc.cast(origin, -n, 10.0).expect("must hit");
@@ -128,7 +132,8 @@ mod tests {
         let mut hits = 0;
         for _ in 0..300 {
             let origin = c + Vec3::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0), 2.0);
-            let dir = (c + Vec3::new(rng.random_range(-0.8..0.8), rng.random_range(-0.8..0.8), 0.0) - origin).normalize();
+            let dir =
+                (c + Vec3::new(rng.random_range(-0.8..0.8), rng.random_range(-0.8..0.8), 0.0) - origin).normalize();
             // |o + t d - c|^2 = r^2.
             let oc = origin - c;
             let b = oc.dot(dir);

@@ -145,8 +145,7 @@ pub(crate) mod fixtures {
             })
             .collect();
         // Quads as corner bit patterns, in cyclic order.
-        let quads: [[u32; 4]; 6] =
-            [[0, 2, 6, 4], [1, 3, 7, 5], [0, 1, 5, 4], [2, 3, 7, 6], [0, 1, 3, 2], [4, 5, 7, 6]];
+        let quads: [[u32; 4]; 6] = [[0, 2, 6, 4], [1, 3, 7, 5], [0, 1, 5, 4], [2, 3, 7, 6], [0, 1, 3, 2], [4, 5, 7, 6]];
         let faces = quads.iter().flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]).collect();
         orient_outward(TriMesh::new(vertices, faces), center)
     }
