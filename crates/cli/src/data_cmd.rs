@@ -20,6 +20,26 @@ pub enum DataCommand {
     Inspect(InspectArgs),
     /// Draws a view's points over its depth image beside renderings of the complete object.
     Preview(PreviewArgs),
+    /// Measures generation speed per (instance, state): surface, SDF and view phases, and the
+    /// whole job with files, on one thread and on all cores.
+    Bench(BenchArgs),
+}
+
+/// Arguments of `data bench`.
+#[derive(Args)]
+pub struct BenchArgs {
+    /// Category to time.
+    #[arg(long, default_value = "laptop")]
+    category: String,
+    /// Number of (instance, state) jobs timed.
+    #[arg(long, default_value_t = 8)]
+    jobs: usize,
+    /// SDF samples per job.
+    #[arg(long, default_value_t = 100_000)]
+    sdf_samples: usize,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Arguments of `data generate`.
@@ -100,6 +120,7 @@ pub fn run(cmd: DataCommand) -> Result<()> {
         DataCommand::Generate(a) => run_generate(a),
         DataCommand::Inspect(a) => run_inspect(a),
         DataCommand::Preview(a) => run_preview(a),
+        DataCommand::Bench(a) => run_bench(a),
     }
 }
 
@@ -225,5 +246,69 @@ fn rebuild_object(dir: &Path, m: &Manifest, object: &str) -> Result<kinediff_dat
 /// Writes a PNG atomically.
 pub fn write_png(path: &Path, img: &image::RgbImage) -> Result<()> {
     kinediff_data::files::encode_png(path, &image::DynamicImage::ImageRgb8(img.clone()))?;
+    Ok(())
+}
+
+fn run_bench(a: BenchArgs) -> Result<()> {
+    use kinediff_data::sdf_samples::sample_sdf;
+    use kinediff_data::surface::sample_surface;
+    use kinediff_data::view::render_view;
+    use rand::SeedableRng;
+    let cat = Category::parse(&a.category)?;
+    if a.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    let mut cfg = GenerateConfig::new(cat.name(), a.jobs, 1, 1, 0);
+    cfg.sdf.count = a.sdf_samples;
+    cfg.heldout_fraction = 0.0;
+    cfg.test_fraction = 0.0;
+    let objects = kinediff_data::dataset::build_objects(&cfg)?;
+    // Phase timings, one thread, in memory.
+    let (mut t_surface, mut t_sdf, mut t_view) = (0.0, 0.0, 0.0);
+    for (seed, obj) in &objects {
+        let q: Vec<f32> = obj.tree().joints.iter().map(|j| 0.5 * (j.limits[0] + j.limits[1])).collect();
+        let st = obj.at_state(&q)?;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(*seed);
+        let t = Instant::now();
+        let surface = sample_surface(&st, cfg.surface_samples, &mut rng)?;
+        t_surface += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        std::hint::black_box(sample_sdf(&st, &surface, obj.info.scale, &cfg.sdf, &mut rng)?);
+        t_sdf += t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        std::hint::black_box(render_view(&st, &surface, cat.azimuth_range_deg(), &cfg.view, &mut rng)?);
+        t_view += t.elapsed().as_secs_f64();
+    }
+    let n = a.jobs as f64;
+    // Whole jobs with files written, one thread and all cores.
+    let mut whole = Vec::new();
+    for threads in [1, 0] {
+        let tmp = tempfile::tempdir()?;
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+        let t = Instant::now();
+        pool.install(|| generate(&cfg, &tmp.path().join("ds"), Existing::Refuse, &kinediff_data::dataset::Silent))?;
+        whole.push((pool.current_num_threads(), t.elapsed().as_secs_f64() / n));
+    }
+    let report = serde_json::json!({
+        "category": cat.name(),
+        "jobs": a.jobs,
+        "sdf_samples": a.sdf_samples,
+        "surface_samples": cfg.surface_samples,
+        "image": [cfg.view.intrinsics.width, cfg.view.intrinsics.height],
+        "seconds_per_job_single_thread": {
+            "surface_samples": t_surface / n, "sdf_samples": t_sdf / n, "view": t_view / n,
+            "total_in_memory": (t_surface + t_sdf + t_view) / n,
+            "with_files": whole[0].1,
+        },
+        "seconds_per_job_all_cores": whole[1].1,
+        "threads_all_cores": whole[1].0,
+    });
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!("{} jobs of {} ({} SDF samples, {} surface samples, one {}x{} view each):", a.jobs, cat, a.sdf_samples, cfg.surface_samples, cfg.view.intrinsics.width, cfg.view.intrinsics.height);
+        println!("  single thread: surface {:.3} s + SDF {:.3} s + view {:.3} s = {:.3} s per job in memory; {:.3} s with files", t_surface / n, t_sdf / n, t_view / n, (t_surface + t_sdf + t_view) / n, whole[0].1);
+        println!("  all cores ({} threads): {:.3} s per job with files", whole[1].0, whole[1].1);
+    }
     Ok(())
 }

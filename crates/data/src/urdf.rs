@@ -555,34 +555,38 @@ fn orient_outward(mesh: &mut TriMesh, stats: &mut CleanStats) {
     stats.pieces = pieces.len();
 
     // The whole part, for the ray vote of open pieces.
-    let caster = parry3d::shape::TriMesh::new(mesh.vertices.clone(), mesh.faces.clone()).ok();
+    let caster = kinediff_geom::raycast::MeshRaycaster::new(mesh).ok();
     let (lo, hi) = mesh.bounds().unwrap_or_default();
     let offset = 1e-5 * (hi - lo).length().max(1e-3);
-    for members in &pieces {
-        let closed = members.iter().all(|&f| {
-            let t = mesh.faces[f as usize];
-            (0..3).all(|k| edges[&key(t[k], t[(k + 1) % 3])].len() == 2)
-        });
-        let outward = if closed {
-            stats.closed_pieces += 1;
-            let vol: f64 = members
-                .iter()
-                .map(|&f| {
-                    let [a, b, c] = mesh.triangle(f as usize).map(|v| v.as_dvec3());
-                    a.dot(b.cross(c))
-                })
-                .sum();
-            vol >= 0.0
-        } else if let Some(caster) = &caster {
-            ray_vote(mesh, members, caster, offset) >= 0
-        } else {
-            true
-        };
+    // (closed, outward) per piece; the pieces are independent, so vote in parallel.
+    let verdicts: Vec<(bool, bool)> = pieces
+        .par_iter()
+        .map(|members| {
+            let closed = members.iter().all(|&f| {
+                let t = mesh.faces[f as usize];
+                (0..3).all(|k| edges[&key(t[k], t[(k + 1) % 3])].len() == 2)
+            });
+            let outward = if closed {
+                let vol: f64 = members
+                    .iter()
+                    .map(|&f| {
+                        let [a, b, c] = mesh.triangle(f as usize).map(|v| v.as_dvec3());
+                        a.dot(b.cross(c))
+                    })
+                    .sum();
+                vol >= 0.0
+            } else {
+                caster.as_ref().is_none_or(|c| ray_vote(mesh, members, c, offset) >= 0)
+            };
+            (closed, outward)
+        })
+        .collect();
+    for (members, &(closed, outward)) in pieces.iter().zip(&verdicts) {
+        stats.closed_pieces += closed as usize;
         if !outward {
             stats.flipped_pieces += 1;
             for &f in members {
-                let t = &mut mesh.faces[f as usize];
-                t.swap(1, 2);
+                mesh.faces[f as usize].swap(1, 2);
             }
         }
     }
@@ -593,8 +597,7 @@ fn oriented(f: [u32; 3], flip: bool) -> [u32; 3] {
 }
 
 /// Escaping rays from the front side minus those from the back side of a piece's largest faces.
-fn ray_vote(mesh: &TriMesh, members: &[u32], caster: &parry3d::shape::TriMesh, offset: f32) -> i64 {
-    use parry3d::query::{Ray, RayCast};
+fn ray_vote(mesh: &TriMesh, members: &[u32], caster: &kinediff_geom::raycast::MeshRaycaster, offset: f32) -> i64 {
     const FACES: usize = 16;
     let mut by_area: Vec<(f32, u32)> = members.iter().map(|&f| (mesh.face_area(f as usize), f)).collect();
     by_area.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -610,7 +613,7 @@ fn ray_vote(mesh: &TriMesh, members: &[u32], caster: &parry3d::shape::TriMesh, o
             let dir0 = n * side;
             let origin = centre + dir0 * offset;
             let escaped = hemisphere_dirs(dir0)
-                .filter(|d| caster.cast_local_ray(&Ray::new(origin, *d), f32::MAX, false).is_none())
+                .filter(|d| caster.cast(origin, *d, f32::MAX).is_none())
                 .count() as i64;
             vote += if side > 0.0 { escaped } else { -escaped };
         }
@@ -895,6 +898,9 @@ mod tests {
             assert!(on > 0.999, "q {q:?}: only {on} of the surface samples have |sdf| < 1e-4");
             assert!(label > 0.95, "q {q:?}: labels right for {label}");
             assert!(outward > 0.9, "q {q:?}: 1 cm outward positive for {outward}");
+            // The double-sided soup, left as loaded, has no inside at all (its winding numbers
+            // cancel); after the clean-up the thin boards are solid.
+            assert!(inward > 0.9, "q {q:?}: 2 mm inward negative for {inward}");
         }
     }
 
@@ -1052,87 +1058,15 @@ mod tests {
         let t = std::time::Instant::now();
         let inside = pts.iter().filter(|p| st.sdf(**p).0 < 0.0).count();
         eprintln!("10k uniform object SDF queries: {:.3} s ({inside} inside)", t.elapsed().as_secs_f64());
+        let surface: Vec<(Vec3, Vec3)> = st.part_meshes().iter().flat_map(|m| sample(m, 2500, &mut rng)).collect();
+        let near: Vec<Vec3> = surface.iter().map(|(p, n)| *p + *n * (rng.random::<f32>() * 0.04 - 0.02)).collect();
+        let t = std::time::Instant::now();
+        let inside = near.iter().filter(|p| st.sdf(**p).0 < 0.0).count();
+        eprintln!("10k near-surface object SDF queries: {:.3} s ({inside} inside)", t.elapsed().as_secs_f64());
         for q in [[0.0, 0.0, 0.0], [1.0, 0.5, 0.2]] {
             let st = obj.at_state(&q).unwrap();
             let [on, label, outward, inward] = surface_agreement(&st, 2000, &mut rng);
             eprintln!("q {q:?}: on-surface {on:.4} label {label:.4} outward+ {outward:.4} inward- {inward:.4}");
-        }
-    }
-}
-#[cfg(test)]
-mod scratch {
-    use super::*;
-    use kinediff_geom::mesh_sdf::MeshSdf;
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-    fn stats(name: &str, mesh: &TriMesh, normals_from: &TriMesh) {
-        let sdf = MeshSdf::new(mesh).unwrap();
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let m = normals_from;
-        let (mut inn, mut out, mut deep, n) = (0, 0, 0, 3000);
-        let mut cdf = vec![]; let mut acc = 0.0f64;
-        for i in 0..m.faces.len() { acc += m.face_area(i) as f64; cdf.push(acc); }
-        for _ in 0..n {
-            let r = rng.random::<f64>() * acc;
-            let i = cdf.partition_point(|&c| c < r).min(cdf.len() - 1);
-            let [a, b, c] = m.triangle(i);
-            let (mut u, mut v) = (rng.random::<f32>(), rng.random::<f32>());
-            if u + v > 1.0 { (u, v) = (1.0 - u, 1.0 - v); }
-            let p = a + (b - a) * u + (c - a) * v; let nn = m.face_normal(i);
-            inn += (sdf.signed_distance(p - nn * 0.002) < 0.0) as usize;
-            let so = sdf.signed_distance(p + nn * 0.01);
-            out += (so > 0.0) as usize;
-            deep += (so < -0.003) as usize;
-        }
-        eprintln!("{name}: mode {:?} watertight {} inward- {:.3} outward+ {:.3} outward deep(<-3mm) {:.3}", sdf.sign_mode(), sdf.is_watertight(), inn as f64 / n as f64, out as f64 / n as f64, deep as f64 / n as f64);
-    }
-    #[test]
-    fn scratch_signs() {
-        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/testdata/partnet-mobility/45940/mobility.urdf");
-        let text = std::fs::read_to_string(&p).unwrap();
-        let robot = urdf_rs::read_from_string(&add_missing_limit_velocity(&text)).unwrap();
-        let tree = LinkTree::resolve(&robot, &p).unwrap();
-        let mut soups = vec![TriMesh::default(); tree.groups.len()];
-        for &li in &tree.order {
-            for v in &robot.links[li].visual {
-                let local = visual_mesh(&v.geometry, p.parent().unwrap(), "x", &p).unwrap();
-                soups[tree.group[li]].append(&tree.canonical[li].mul(&DPose::from_urdf(&v.origin)).apply_mesh(&local));
-            }
-        }
-        for g in [0usize, 3] {
-            let (clean, _) = clean_soup(&soups[g]);
-            let sdf = MeshSdf::new(&clean).unwrap();
-            for &li in &tree.order {
-                if tree.group[li] != g { continue; }
-                for v in &robot.links[li].visual {
-                    let urdf_rs::Geometry::Mesh { filename, .. } = &v.geometry else { continue };
-                    let local = visual_mesh(&v.geometry, p.parent().unwrap(), "x", &p).unwrap();
-                    let piece = tree.canonical[li].mul(&DPose::from_urdf(&v.origin)).apply_mesh(&local);
-                    let (pc, _) = clean_soup(&piece);
-                    // orientation of piece faces as in the cleaned part: match by centroid
-                    let mut fails = 0; let mut n = 0; let mut area_fail = 0.0; let mut area = 0.0;
-                    let (mut wplus, mut wminus) = (0.0f32, 0.0f32);
-                    for i in 0..pc.faces.len() {
-                        let [a, b, c] = pc.triangle(i);
-                        let cen = (a + b + c) / 3.0;
-                        let q = sdf.query(cen).unwrap();
-                        let nn = clean.face_normal(q.face as usize);
-                        let bad = sdf.signed_distance(cen + nn * 0.01) < 0.0;
-                        n += 1; fails += bad as usize; area += pc.face_area(i); if bad { area_fail += pc.face_area(i); 
-                          wplus = sdf.winding_number(cen + nn * 0.0005); wminus = sdf.winding_number(cen - nn * 0.0005);
-                          eprintln!("   fail face area {:.5} n {nn:.2} w+ {wplus:.2} w- {wminus:.2} cen {cen:.3}", pc.face_area(i)); }
-                    }
-                    let _ = (wplus, wminus);
-                    eprintln!("part {g} {filename}: faces {n} fails {fails} area {area:.4} fail-area {area_fail:.4}");
-                }
-            }
-        }
-        if true { return; }
-        for (g, soup) in soups.iter().enumerate() {
-            let (clean, _) = clean_soup(soup);
-            stats(&format!("part {g} raw"), soup, soup);
-            stats(&format!("part {g} raw, sampled on clean"), soup, &clean);
-            stats(&format!("part {g} clean"), &clean, &clean);
         }
     }
 }

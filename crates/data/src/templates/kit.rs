@@ -16,31 +16,31 @@ use serde_json::{Map, Value};
 
 /// The drawn parameters of one instance, recorded as they are drawn (keys carry their unit).
 #[derive(Default)]
-pub(super) struct Params {
+pub(in crate::templates) struct Params {
     map: Map<String, Value>,
 }
 
 impl Params {
-    pub(super) fn new() -> Self {
+    pub(in crate::templates) fn new() -> Self {
         Self::default()
     }
 
     /// A uniform draw in `[lo, hi)` (just `lo` when the range is empty), recorded under `key`.
-    pub(super) fn uniform(&mut self, rng: &mut ChaCha8Rng, key: &str, lo: f32, hi: f32) -> f32 {
+    pub(in crate::templates) fn uniform(&mut self, rng: &mut ChaCha8Rng, key: &str, lo: f32, hi: f32) -> f32 {
         let v = if hi > lo { rng.random_range(lo..hi) } else { lo };
         self.set(key, v);
         v
     }
 
     /// True with probability `p`, recorded under `key`.
-    pub(super) fn chance(&mut self, rng: &mut ChaCha8Rng, key: &str, p: f64) -> bool {
+    pub(in crate::templates) fn chance(&mut self, rng: &mut ChaCha8Rng, key: &str, p: f64) -> bool {
         let v = rng.random_bool(p.clamp(0.0, 1.0));
         self.set(key, v);
         v
     }
 
     /// One of `options` (name, weight), recorded by name under `key`.
-    pub(super) fn choose(&mut self, rng: &mut ChaCha8Rng, key: &str, options: &[(&'static str, f64)]) -> &'static str {
+    pub(in crate::templates) fn choose(&mut self, rng: &mut ChaCha8Rng, key: &str, options: &[(&'static str, f64)]) -> &'static str {
         let total: f64 = options.iter().map(|o| o.1).sum();
         let mut u = rng.random_range(0.0..total);
         let mut pick = options[options.len() - 1].0;
@@ -56,14 +56,14 @@ impl Params {
     }
 
     /// An integer in `lo..=hi`, recorded under `key`.
-    pub(super) fn int(&mut self, rng: &mut ChaCha8Rng, key: &str, lo: u32, hi: u32) -> u32 {
+    pub(in crate::templates) fn int(&mut self, rng: &mut ChaCha8Rng, key: &str, lo: u32, hi: u32) -> u32 {
         let v = if hi > lo { rng.random_range(lo..=hi) } else { lo };
         self.set(key, v);
         v
     }
 
     /// Records a derived value.
-    pub(super) fn set(&mut self, key: &str, v: impl Into<Value>) {
+    pub(in crate::templates) fn set(&mut self, key: &str, v: impl Into<Value>) {
         self.map.insert(key.to_string(), v.into());
     }
 
@@ -73,12 +73,12 @@ impl Params {
 }
 
 /// Degrees to radians.
-pub(super) fn deg(d: f32) -> f32 {
+pub(in crate::templates) fn deg(d: f32) -> f32 {
     d.to_radians()
 }
 
 /// A rotation whose third column (local z) is `dir`.
-pub(super) fn basis_z(dir: Vec3) -> Mat3 {
+pub(in crate::templates) fn basis_z(dir: Vec3) -> Mat3 {
     let z = dir.normalize();
     let helper = if z.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
     let x = helper.cross(z).normalize();
@@ -90,24 +90,24 @@ fn clamp_round(half: Vec3, round: f32) -> f32 {
 }
 
 /// A rounded box centred at `centre`, axis-aligned (rounding clamped to the smallest half-extent).
-pub(super) fn cuboid(centre: Vec3, half: Vec3, round: f32) -> Solid {
+pub(in crate::templates) fn cuboid(centre: Vec3, half: Vec3, round: f32) -> Solid {
     Solid::new(Primitive::Cuboid { half, round: clamp_round(half, round) }, Pose::from_translation(centre))
 }
 
 /// An axis-aligned rounded box between two corners.
-pub(super) fn span(a: Vec3, b: Vec3, round: f32) -> Solid {
+pub(in crate::templates) fn span(a: Vec3, b: Vec3, round: f32) -> Solid {
     let (lo, hi) = (a.min(b), a.max(b));
     cuboid(0.5 * (lo + hi), 0.5 * (hi - lo), round)
 }
 
 /// A rounded box placed by `pose`.
-pub(super) fn posed_cuboid(pose: Pose, half: Vec3, round: f32) -> Solid {
+pub(in crate::templates) fn posed_cuboid(pose: Pose, half: Vec3, round: f32) -> Solid {
     Solid::new(Primitive::Cuboid { half, round: clamp_round(half, round) }, pose)
 }
 
 /// A rounded box whose long axis (local z) runs from `a` to `b`; `up` fixes the roll: local y is
 /// `up` made orthogonal to the long axis. `half_xy` are the cross-section half-extents.
-pub(super) fn beam(a: Vec3, b: Vec3, up: Vec3, half_xy: Vec2, round: f32) -> Solid {
+pub(in crate::templates) fn beam(a: Vec3, b: Vec3, up: Vec3, half_xy: Vec2, round: f32) -> Solid {
     let z = (b - a).normalize();
     let y = (up - z * up.dot(z)).normalize();
     let x = y.cross(z);
@@ -116,7 +116,7 @@ pub(super) fn beam(a: Vec3, b: Vec3, up: Vec3, half_xy: Vec2, round: f32) -> Sol
 }
 
 /// A cylinder with its axis from `a` to `b`.
-pub(super) fn cylinder(a: Vec3, b: Vec3, radius: f32) -> Solid {
+pub(in crate::templates) fn cylinder(a: Vec3, b: Vec3, radius: f32) -> Solid {
     let d = b - a;
     Solid::new(
         Primitive::Cylinder { radius, half_height: 0.5 * d.length() },
@@ -125,7 +125,7 @@ pub(super) fn cylinder(a: Vec3, b: Vec3, radius: f32) -> Solid {
 }
 
 /// A capsule around the segment from `a` to `b`.
-pub(super) fn capsule(a: Vec3, b: Vec3, radius: f32) -> Solid {
+pub(in crate::templates) fn capsule(a: Vec3, b: Vec3, radius: f32) -> Solid {
     let d = b - a;
     let hl = (0.5 * d.length()).max(1e-5);
     let rot = if d.length() > 1e-7 { basis_z(d) } else { Mat3::IDENTITY };
@@ -133,19 +133,19 @@ pub(super) fn capsule(a: Vec3, b: Vec3, radius: f32) -> Solid {
 }
 
 /// A torus around `centre` whose ring lies in the plane normal to `normal`.
-pub(super) fn torus(centre: Vec3, normal: Vec3, major: f32, minor: f32) -> Solid {
+pub(in crate::templates) fn torus(centre: Vec3, normal: Vec3, major: f32, minor: f32) -> Solid {
     Solid::new(Primitive::Torus { major, minor }, Pose::new(basis_z(normal), centre))
 }
 
 /// A prism: the convex hull of `pts`, given in the plane spanned by the orthonormal `u` and `v`
 /// through `centre`, extruded by `half_height` both ways along `u x v`.
-pub(super) fn prism(centre: Vec3, u: Vec3, v: Vec3, pts: &[Vec2], half_height: f32) -> Solid {
+pub(in crate::templates) fn prism(centre: Vec3, u: Vec3, v: Vec3, pts: &[Vec2], half_height: f32) -> Solid {
     let polygon = convex_hull(pts);
     Solid::new(Primitive::Prism { polygon, half_height }, Pose::new(Mat3::from_cols(u, v, u.cross(v)), centre))
 }
 
 /// Convex hull (counter-clockwise, collinear points dropped) by the monotone chain.
-pub(super) fn convex_hull(pts: &[Vec2]) -> Vec<Vec2> {
+pub(in crate::templates) fn convex_hull(pts: &[Vec2]) -> Vec<Vec2> {
     let mut p: Vec<Vec2> = pts.to_vec();
     p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     p.dedup_by(|a, b| (*a - *b).length() < 1e-7);
@@ -172,12 +172,12 @@ pub(super) fn convex_hull(pts: &[Vec2]) -> Vec<Vec2> {
 }
 
 /// A revolute joint opening from 0 to `hi` radians.
-pub(super) fn revolute(name: &str, parent: usize, child: usize, origin: Vec3, axis: Vec3, hi: f32) -> Joint {
+pub(in crate::templates) fn revolute(name: &str, parent: usize, child: usize, origin: Vec3, axis: Vec3, hi: f32) -> Joint {
     Joint { name: name.into(), kind: JointKind::Revolute, parent, child, axis, origin, limits: [0.0, hi] }
 }
 
 /// A prismatic joint opening from 0 to `hi` metres.
-pub(super) fn prismatic(name: &str, parent: usize, child: usize, axis: Vec3, hi: f32) -> Joint {
+pub(in crate::templates) fn prismatic(name: &str, parent: usize, child: usize, axis: Vec3, hi: f32) -> Joint {
     Joint { name: name.into(), kind: JointKind::Prismatic, parent, child, axis, origin: Vec3::ZERO, limits: [0.0, hi] }
 }
 
@@ -300,7 +300,7 @@ fn enclosing_centre(pts: &[Vec3], fix_x: bool) -> Vec3 {
 /// bounding sphere (x kept at the bounding box centre when `symmetric_x`), records that centre
 /// (design frame) and the sphere's radius in `params`, and refuses an instance that would not
 /// fit `scale`.
-pub(super) fn finish(
+pub(in crate::templates) fn finish(
     category: &str,
     mut params: Params,
     parts: Vec<(&str, Vec<Solid>)>,
@@ -333,7 +333,7 @@ pub(super) fn finish(
 }
 
 #[cfg(test)]
-pub(super) mod harness {
+pub(in crate::templates) mod harness {
     //! The checks every template must pass (see the module docs of each template).
     use super::*;
     use rand::SeedableRng;
