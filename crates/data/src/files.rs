@@ -15,7 +15,7 @@ pub fn write_atomic(path: &Path, write: impl FnOnce(&mut BufWriter<File>) -> std
     let res = (|| {
         let mut w = BufWriter::new(File::create(&tmp)?);
         write(&mut w)?;
-        w.into_inner().map_err(|e| e.into_error())?.sync_all()
+        w.flush()
     })();
     if let Err(e) = res.and_then(|_| std::fs::rename(&tmp, path)) {
         let _ = std::fs::remove_file(&tmp);
@@ -72,6 +72,7 @@ pub fn write_npz(path: &Path, arrays: Vec<(&str, NpzArray)>) -> Result<()> {
         let file = File::create(&tmp).map_err(|e| e.to_string())?;
         let options: zip::write::SimpleFileOptions = zip::write::FileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
+            .compression_level(Some(1))
             .last_modified_time(zip::DateTime::default());
         let mut npz = NpzWriter::new_with_options(BufWriter::new(file), options);
         for (name, arr) in &arrays {
@@ -82,7 +83,7 @@ pub fn write_npz(path: &Path, arrays: Vec<(&str, NpzArray)>) -> Result<()> {
             .map_err(|e| e.to_string())?;
         }
         let w = npz.finish().map_err(|e| e.to_string())?;
-        w.into_inner().map_err(|e| e.to_string())?.sync_all().map_err(|e| e.to_string())
+        w.into_inner().map(|_| ()).map_err(|e| e.to_string())
     })();
     match res.and_then(|_| std::fs::rename(&tmp, path).map_err(|e| e.to_string())) {
         Ok(()) => Ok(()),

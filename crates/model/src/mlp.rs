@@ -1,0 +1,47 @@
+//! Seeded linear layers and plain ReLU MLPs (deterministic initialisation from an explicit RNG,
+//! never from a backend's global generator).
+
+use burn::module::Param;
+use burn::nn::Linear;
+use burn::prelude::*;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// A linear layer `d_in -> d_out` with Burn's default bounds `U(-1/sqrt(d_in), 1/sqrt(d_in))`,
+/// drawn from `rng`; `bias = false` leaves the bias out.
+pub fn seeded_linear(d_in: usize, d_out: usize, bias: bool, rng: &mut ChaCha8Rng, device: &Device) -> Linear {
+    let k = (1.0 / d_in.max(1) as f32).sqrt();
+    let w: Vec<f32> = (0..d_in * d_out).map(|_| rng.random_range(-k..=k)).collect();
+    let weight = Param::from_tensor(Tensor::<2>::from_data(TensorData::new(w, [d_in, d_out]), device));
+    let bias = bias.then(|| {
+        let b: Vec<f32> = (0..d_out).map(|_| rng.random_range(-k..=k)).collect();
+        Param::from_tensor(Tensor::<1>::from_data(TensorData::new(b, [d_out]), device))
+    });
+    Linear { weight, bias }
+}
+
+/// Linear layers with ReLU between them (none after the last).
+#[derive(Module, Debug)]
+pub struct Mlp {
+    layers: Vec<Linear>,
+}
+
+impl Mlp {
+    /// An MLP through the given widths: `widths = [in, h1, ..., out]` (at least two entries).
+    pub fn new(widths: &[usize], rng: &mut ChaCha8Rng, device: &Device) -> Self {
+        let layers = widths.windows(2).map(|w| seeded_linear(w[0], w[1], true, rng, device)).collect();
+        Self { layers }
+    }
+
+    /// Applies the layers to the last axis of `x`.
+    pub fn forward<const D: usize>(&self, mut x: Tensor<D>) -> Tensor<D> {
+        let n = self.layers.len();
+        for (i, l) in self.layers.iter().enumerate() {
+            x = l.forward(x);
+            if i + 1 < n {
+                x = burn::tensor::activation::relu(x);
+            }
+        }
+        x
+    }
+}
