@@ -276,7 +276,7 @@ fn run_bench(a: BenchArgs) -> Result<()> {
         std::hint::black_box(sample_sdf(&st, &surface, obj.info.scale, &cfg.sdf, &mut rng)?);
         t_sdf += t.elapsed().as_secs_f64();
         let t = Instant::now();
-        std::hint::black_box(render_view(&st, &surface, cat.azimuth_range_deg(), &cfg.view, &mut rng)?);
+        std::hint::black_box(render_view(&st, &surface, cat.view_range(), &cfg.view, &mut rng)?);
         t_view += t.elapsed().as_secs_f64();
     }
     let n = a.jobs as f64;

@@ -63,7 +63,7 @@ pub fn category_preview(cat: Category, seed: u64, path: &Path) -> Result<()> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let surface = sample_surface(&st, 20_000, &mut rng)?;
     let cfg = ViewConfig::default();
-    let view = render_view(&st, &surface, cat.azimuth_range_deg(), &cfg, &mut rng)?;
+    let view = render_view(&st, &surface, cat.view_range(), &cfg, &mut rng)?;
     let left = depth_with_points(&view.depth, &view.intrinsics, &view.pixels, &view.labels);
     let cam: Vec<_> = st.part_meshes().iter().map(|m| m.transformed(&view.viewpoint.base_pose)).collect();
     let img = hstack(&[left, shaded(&cam, &view.intrinsics), three_quarter_view(&st, &view.intrinsics)]);

@@ -59,8 +59,8 @@ impl Intrinsics {
 /// How viewpoints are drawn around an object.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViewpointConfig {
-    /// Elevation above the object's horizontal plane, degrees.
-    pub elevation_deg: [f32; 2],
+    /// Elevation above the object's horizontal plane, degrees (`None`: the category's range).
+    pub elevation_deg: Option<[f32; 2]>,
     /// Camera distance limits, metres.
     pub distance_m: [f32; 2],
     /// Fraction of the smaller half field of view the object's bounding sphere spans.
@@ -73,7 +73,7 @@ pub struct ViewpointConfig {
 
 impl Default for ViewpointConfig {
     fn default() -> Self {
-        Self { elevation_deg: [10.0, 60.0], distance_m: [0.4, 2.5], fill: [0.45, 0.85], max_roll_deg: 3.0, target_jitter: 0.1 }
+        Self { elevation_deg: None, distance_m: [0.4, 2.5], fill: [0.45, 0.85], max_roll_deg: 3.0, target_jitter: 0.1 }
     }
 }
 
@@ -90,10 +90,21 @@ pub struct Viewpoint {
     pub distance_m: f32,
 }
 
+/// The half-space an object is usually seen from: azimuth about canonical +y (0 = front) and
+/// elevation above the horizontal, degrees.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ViewRange {
+    /// Azimuth range.
+    pub azimuth_deg: [f32; 2],
+    /// Elevation range.
+    pub elevation_deg: [f32; 2],
+}
+
 /// Draws a tabletop viewpoint looking at a sphere (`centre`, `radius`) in canonical coordinates.
-pub fn sample_viewpoint(cfg: &ViewpointConfig, azimuth_deg: [f32; 2], centre: Vec3, radius: f32, intr: &Intrinsics, rng: &mut impl Rng) -> Viewpoint {
-    let az = rng.random_range(azimuth_deg[0]..=azimuth_deg[1]);
-    let el = rng.random_range(cfg.elevation_deg[0]..=cfg.elevation_deg[1]);
+pub fn sample_viewpoint(cfg: &ViewpointConfig, range: ViewRange, centre: Vec3, radius: f32, intr: &Intrinsics, rng: &mut impl Rng) -> Viewpoint {
+    let az = rng.random_range(range.azimuth_deg[0]..=range.azimuth_deg[1]);
+    let [e0, e1] = cfg.elevation_deg.unwrap_or(range.elevation_deg);
+    let el = rng.random_range(e0..=e1);
     let fill = rng.random_range(cfg.fill[0]..=cfg.fill[1]);
     let dist = (radius / (fill * intr.half_fov_min()).tan()).clamp(cfg.distance_m[0], cfg.distance_m[1]);
     let jitter = Vec3::new(rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0)) * (cfg.target_jitter * radius);

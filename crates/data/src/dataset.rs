@@ -488,11 +488,11 @@ fn generate_state(obj: &ArticulatedObject, cfg: &GenerateConfig, out: &Path, i: 
             ("labels", Array1::from_iter(surface.labels.iter().map(|&l| l as u8)).into()),
         ],
     )?;
-    let azimuth = Category::parse(&cfg.category).map(|c| c.azimuth_range_deg()).unwrap_or([-70.0, 70.0]);
+    let range = Category::parse(&cfg.category).map(|c| c.view_range()).unwrap_or(crate::camera::ViewRange { azimuth_deg: [-70.0, 70.0], elevation_deg: [10.0, 60.0] });
     let mut views = Vec::with_capacity(cfg.views);
     for v in 0..cfg.views {
         let mut vrng = ChaCha8Rng::seed_from_u64(derive_seed(cfg.seed, &[4, i as u64, s as u64, v as u64]));
-        let view = render_view(&state, &surface, azimuth, &cfg.view, &mut vrng)?;
+        let view = render_view(&state, &surface, range, &cfg.view, &mut vrng)?;
         let id = format!("{stem}_v{v:02}");
         let entry = ViewEntry {
             npz: format!("views/{id}.npz"),

@@ -2,7 +2,7 @@
 //! to camera-frame points with part labels, the visible ratio, and the ground-truth base pose and
 //! joint parameters in the camera frame.
 
-use crate::camera::{Intrinsics, Viewpoint, ViewpointConfig, sample_viewpoint};
+use crate::camera::{Intrinsics, ViewRange, Viewpoint, ViewpointConfig, sample_viewpoint};
 use crate::error::Result;
 use crate::object::ObjectState;
 use crate::render::{NO_PART, render_depth};
@@ -80,13 +80,13 @@ pub struct SingleView {
 pub fn render_view(
     state: &ObjectState<'_>,
     surface: &SurfaceSamples,
-    azimuth_deg: [f32; 2],
+    range: ViewRange,
     cfg: &ViewConfig,
     rng: &mut impl Rng,
 ) -> Result<SingleView> {
     cfg.intrinsics.validate()?;
     let (centre, radius) = bounding_sphere(&surface.points);
-    let viewpoint = sample_viewpoint(&cfg.viewpoint, azimuth_deg, centre, radius, &cfg.intrinsics, rng);
+    let viewpoint = sample_viewpoint(&cfg.viewpoint, range, centre, radius, &cfg.intrinsics, rng);
     render_from(state, surface, viewpoint, cfg, rng)
 }
 

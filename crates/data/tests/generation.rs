@@ -23,7 +23,7 @@ fn rendered_points_lie_on_the_surface_with_the_right_part() {
         let st = obj.at_state(&q).unwrap();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let surface = sample_surface(&st, 4000, &mut rng).unwrap();
-        let view = render_view(&st, &surface, cat.azimuth_range_deg(), &ViewConfig::default(), &mut rng).unwrap();
+        let view = render_view(&st, &surface, cat.view_range(), &ViewConfig::default(), &mut rng).unwrap();
         assert!(view.points.len() > 500, "{cat}: only {} points", view.points.len());
         assert!(view.visible_ratio > 0.05 && view.visible_ratio < 0.9, "{cat}: visible ratio {}", view.visible_ratio);
         let to_canonical = view.viewpoint.base_pose.inverse();

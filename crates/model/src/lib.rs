@@ -1,1 +1,28 @@
-pub fn x(){}
+//! Burn models of kinediff: the KA-VAE shape prior of KineDiff3D (PointNet Phi, Theta_enc /
+//! Theta_dec, Psi and the kinematics-constrained articulation decoder Omega), its loss, data
+//! loader, training loop and checkpoints.
+//!
+//! Backend-agnostic: tensors are Burn's `Tensor<D>` on a runtime [`burn::prelude::Device`]
+//! (`flex` on the CPU; Vulkan with the `gpu` feature), chosen by the run config.
+
+pub mod articulation_decoder;
+pub mod checkpoint;
+pub mod config;
+pub mod device;
+pub mod error;
+pub mod ka_vae;
+pub mod kinematics;
+pub mod loss;
+pub mod loss_curve;
+pub mod mlp;
+pub mod part_frames;
+pub mod pointnet;
+pub mod train_vae;
+pub mod vae_data;
+
+pub use burn;
+pub use config::{DeviceChoice, ModelConfig, RunConfig, TrainConfig};
+pub use error::{ModelError, Result};
+pub use ka_vae::{KaVae, VaeOutput};
+pub use kinematics::Kinematics;
+pub use train_vae::{TrainOptions, TrainSummary, train_vae};

@@ -103,6 +103,22 @@ impl Category {
         }
     }
 
+    /// Camera elevation range in degrees: flat objects on a table are seen from above, tall
+    /// appliances and furniture from nearer the horizontal.
+    pub fn elevation_range_deg(&self) -> [f32; 2] {
+        match self {
+            Category::Laptop | Category::Eyeglasses => [15.0, 60.0],
+            Category::Dishwasher | Category::Drawer => [5.0, 45.0],
+            Category::Scissors | Category::Cutter => [35.0, 85.0],
+            Category::Box | Category::Stapler => [20.0, 70.0],
+        }
+    }
+
+    /// The viewing half-space of this category.
+    pub fn view_range(&self) -> crate::camera::ViewRange {
+        crate::camera::ViewRange { azimuth_deg: self.azimuth_range_deg(), elevation_deg: self.elevation_range_deg() }
+    }
+
     /// Draws instance `seed` of this category (the same seed always gives the same object).
     pub fn instance(&self, seed: u64) -> Result<ArticulatedObject> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (*self as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
