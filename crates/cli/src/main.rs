@@ -4,6 +4,7 @@
 mod data_cmd;
 mod demo;
 mod progress;
+mod train_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -22,6 +23,9 @@ enum Command {
     Data(data_cmd::DataCommand),
     /// Runs the built-in demonstration (no download, no training).
     Demo(demo::DemoArgs),
+    /// Trains the learned models: `train vae` (KA-VAE shape prior).
+    #[command(subcommand)]
+    Train(train_cmd::TrainCommand),
 }
 
 fn main() {
@@ -29,6 +33,7 @@ fn main() {
     let result = match cli.command {
         Command::Data(cmd) => data_cmd::run(cmd),
         Command::Demo(args) => demo::run(args),
+        Command::Train(cmd) => train_cmd::run(cmd),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

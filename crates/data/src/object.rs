@@ -41,6 +41,8 @@ pub struct Part {
     bounds: Vec<(Vec3, f32)>,
     /// Cached rest-state tessellation.
     mesh: Arc<TriMesh>,
+    /// For solid parts, the solid each face of `mesh` belongs to.
+    face_solid: Arc<Vec<u32>>,
 }
 
 impl Part {
@@ -58,8 +60,9 @@ impl Part {
             bounds.push(bounding_sphere(&m));
             meshes.push(m);
         }
+        let face_solid = meshes.iter().enumerate().flat_map(|(i, m)| std::iter::repeat_n(i as u32, m.faces.len())).collect();
         let mesh = Arc::new(TriMesh::merged(meshes.iter()));
-        Ok(Self { name, shape: PartShape::Solids(solids), bounds, mesh })
+        Ok(Self { name, shape: PartShape::Solids(solids), bounds, mesh, face_solid: Arc::new(face_solid) })
     }
 
     /// A part made of a closed triangle mesh.
@@ -72,7 +75,7 @@ impl Part {
         let sdf = MeshSdf::new(&mesh)?;
         let bounds = vec![bounding_sphere(&mesh)];
         let shared = Arc::new(mesh.clone());
-        Ok(Self { name, shape: PartShape::Mesh(Arc::new(MeshPart { mesh, sdf })), bounds, mesh: shared })
+        Ok(Self { name, shape: PartShape::Mesh(Arc::new(MeshPart { mesh, sdf })), bounds, mesh: shared, face_solid: Arc::new(Vec::new()) })
     }
 
     /// Signed distance at a rest-frame point.
@@ -92,6 +95,24 @@ impl Part {
             }
             PartShape::Mesh(m) => m.sdf.signed_distance(p),
         }
+    }
+
+    /// Signed distance of the part without solid `skip` (mesh parts: the whole part).
+    pub fn sdf_rest_without(&self, p: Vec3, skip: usize) -> f32 {
+        match &self.shape {
+            PartShape::Solids(solids) => solids
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != skip)
+                .map(|(_, s)| s.sdf(p))
+                .fold(f32::INFINITY, f32::min),
+            PartShape::Mesh(m) => m.sdf.signed_distance(p),
+        }
+    }
+
+    /// The solid that face `f` of [`Part::rest_mesh`] belongs to (`None` for mesh parts).
+    pub fn face_solid(&self, f: usize) -> Option<usize> {
+        self.face_solid.get(f).map(|s| *s as usize)
     }
 
     /// The rest-state surface as one triangle soup.
@@ -198,6 +219,18 @@ impl ObjectState<'_> {
             if *o < best.0 {
                 best = (*o, k as u32);
             }
+        }
+        best
+    }
+
+    /// The object's SDF at `p` leaving out one solid of one part: how deep a point of that
+    /// solid's surface lies inside the rest of the object.
+    pub fn sdf_without(&self, p: Vec3, part: usize, solid: usize) -> f32 {
+        let mut best = f32::INFINITY;
+        for k in 0..self.object.n_parts() {
+            let local = self.inverse[k].apply(p);
+            let d = if k == part { self.object.parts[k].sdf_rest_without(local, solid) } else { self.object.parts[k].sdf_rest(local) };
+            best = best.min(d);
         }
         best
     }

@@ -19,17 +19,22 @@ pub struct SurfaceSamples {
     pub labels: Vec<u32>,
 }
 
-/// How far inside the union a tessellated point may sit and still count as surface.
+/// Mesh parts: how far inside the union a point may sit and still count as surface.
 const INSIDE_TOLERANCE: f32 = 2.0 * CHORD_TOLERANCE + 2e-5;
+/// Solid parts: a point of one solid this close to (or inside) another solid is on a contact
+/// or internal face, not on the outer surface.
+const CONTACT_TOLERANCE: f32 = 5e-5;
 
 /// Draws `n` area-weighted points on the visible-from-outside surface of `state`.
 pub fn sample_surface(state: &ObjectState<'_>, n: usize, rng: &mut impl Rng) -> Result<SurfaceSamples> {
     let meshes = state.part_meshes();
     let mut soup = TriMesh::default();
     let mut face_part = Vec::new();
+    let mut face_local = Vec::new();
     for (k, m) in meshes.iter().enumerate() {
         soup.append(m);
         face_part.extend(std::iter::repeat_n(k as u32, m.faces.len()));
+        face_local.extend(0..m.faces.len() as u32);
     }
     let mut out = SurfaceSamples::default();
     let mut buf = vec![0.0; state.object.n_parts()];
@@ -46,8 +51,12 @@ pub fn sample_surface(state: &ObjectState<'_>, n: usize, rng: &mut impl Rng) -> 
         }
         for sample in sampler.sample_with_normals(batch, rng) {
             let p = sample.point;
-            let (d, _) = state.sdf_all(p, &mut buf);
-            if d < -INSIDE_TOLERANCE {
+            let k = face_part[sample.face as usize] as usize;
+            let keep = match state.object.parts[k].face_solid(face_local[sample.face as usize] as usize) {
+                Some(solid) => state.sdf_without(p, k, solid) > CONTACT_TOLERANCE,
+                None => state.sdf_all(p, &mut buf).0 >= -INSIDE_TOLERANCE,
+            };
+            if !keep {
                 continue;
             }
             out.points.push(p);

@@ -97,6 +97,8 @@ pub struct KinematicTree {
 impl KinematicTree {
     /// Builds a tree, checking that every non-base part has exactly one joint, that parents
     /// precede children and that axes are usable; joints are reordered parent-first.
+    // The negated limit comparison is deliberate: it also rejects NaN.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     pub fn new(n_parts: usize, mut joints: Vec<Joint>) -> Result<Self, GeomError> {
         if n_parts == 0 {
             return Err(GeomError::Invalid("a kinematic tree needs at least one part".into()));

@@ -60,6 +60,8 @@ impl Solid {
 
 impl Primitive {
     /// Checks the dimensions: finite, positive, rounding and polygons consistent.
+    // Negated comparisons are deliberate: they also reject NaN.
+    #[allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
     pub fn validate(&self) -> Result<(), crate::GeomError> {
         let bad = |m: String| Err(crate::GeomError::Invalid(m));
         match self {

@@ -105,7 +105,10 @@ pub fn run_identity(data: &VaeDataset, config: &RunConfig) -> RunIdentity {
 /// The learning rate at step `step` (0-based): `lr * lr_decay^(step / lr_decay_every)`.
 pub fn lr_at(config: &RunConfig, step: usize) -> f64 {
     let t = &config.train;
-    if t.lr_decay_every == 0 { t.lr } else { t.lr * t.lr_decay.powi((step / t.lr_decay_every) as i32) }
+    match step.checked_div(t.lr_decay_every) {
+        Some(k) => t.lr * t.lr_decay.powi(k.min(i32::MAX as usize) as i32),
+        None => t.lr,
+    }
 }
 
 /// Reparameterisation noise of step `step`, `[batch, latent]`, from the run seed.

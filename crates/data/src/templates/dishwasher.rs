@@ -17,7 +17,7 @@ use kinediff_geom::Solid;
 use rand_chacha::ChaCha8Rng;
 
 /// Normalisation scale s_cat (metres).
-pub const SCALE: f32 = 0.95;
+pub const SCALE: f32 = 0.92;
 /// Viewing azimuth range (degrees, 0 = front).
 pub const AZIMUTH_DEG: [f32; 2] = [-70.0, 70.0];
 /// Upper limit of the door hinge (radians).

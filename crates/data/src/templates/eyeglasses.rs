@@ -19,7 +19,7 @@ use kinediff_geom::{Pose, Solid};
 use rand_chacha::ChaCha8Rng;
 
 /// Normalisation scale s_cat (metres).
-pub const SCALE: f32 = 0.125;
+pub const SCALE: f32 = 0.13;
 /// Viewing azimuth range (degrees, 0 = front).
 pub const AZIMUTH_DEG: [f32; 2] = [-90.0, 90.0];
 /// Upper limit of both temple hinges (radians).

@@ -206,23 +206,23 @@ fn probe_points(p: &Primitive) -> Vec<Vec3> {
             }
         }
         Primitive::Cylinder { radius, half_height } => {
-            ring(*radius, -half_height, 24, &mut out);
-            ring(*radius, *half_height, 24, &mut out);
+            ring(*radius, -half_height, 16, &mut out);
+            ring(*radius, *half_height, 16, &mut out);
         }
         Primitive::Capsule { half_length, radius } => {
             let s = std::f32::consts::FRAC_1_SQRT_2;
             for z in [-1.0f32, 1.0] {
-                ring(*radius, z * half_length, 16, &mut out);
-                ring(s * radius, z * (half_length + s * radius), 8, &mut out);
+                ring(*radius, z * half_length, 12, &mut out);
+                ring(s * radius, z * (half_length + s * radius), 6, &mut out);
                 out.push(Vec3::new(0.0, 0.0, z * (half_length + radius)));
             }
         }
         Primitive::Torus { major, minor } => {
             let s = std::f32::consts::FRAC_1_SQRT_2;
-            ring(major + minor, 0.0, 32, &mut out);
+            ring(major + minor, 0.0, 24, &mut out);
             for z in [-1.0f32, 1.0] {
-                ring(*major, z * minor, 16, &mut out);
-                ring(major + s * minor, z * s * minor, 16, &mut out);
+                ring(*major, z * minor, 12, &mut out);
+                ring(major + s * minor, z * s * minor, 12, &mut out);
             }
         }
         Primitive::Prism { polygon, half_height } => {
@@ -257,14 +257,31 @@ fn swept_points(parts: &[(&str, Vec<Solid>)], tree: &KinematicTree, steps: usize
     out
 }
 
-/// Centre of (approximately) the smallest sphere holding `pts`: a pattern search from the
-/// bounding box centre; with `fix_x` the centre keeps the box centre's x (mirror-symmetric
-/// objects stay symmetric about x = 0).
+/// Centre of (approximately) the smallest sphere holding `pts`; with `fix_x` the centre keeps the
+/// bounding box centre's x (mirror-symmetric objects stay symmetric about x = 0).
+///
+/// Active-set scheme: a pattern search over a small working set (the support points of 64
+/// directions), then every point outside that sphere joins the set and the search repeats, until
+/// no point lies outside.
 fn enclosing_centre(pts: &[Vec3], fix_x: bool) -> Vec3 {
     let lo = pts.iter().fold(Vec3::splat(f32::INFINITY), |a, p| a.min(*p));
     let hi = pts.iter().fold(Vec3::splat(f32::NEG_INFINITY), |a, p| a.max(*p));
+    let extent = (hi - lo).max_element().max(1e-6);
     let mut c = 0.5 * (lo + hi);
-    let worst = |c: Vec3| pts.iter().fold(0.0f32, |m, p| m.max((*p - c).length_squared()));
+    // Working set: the extreme point in each of 64 directions (a Fibonacci sphere).
+    let mut set: Vec<Vec3> = Vec::new();
+    let n_dir = 64;
+    for i in 0..n_dir {
+        let y = 1.0 - 2.0 * (i as f32 + 0.5) / n_dir as f32;
+        let r = (1.0 - y * y).sqrt();
+        let phi = i as f32 * 2.399_963_1;
+        let dir = Vec3::new(r * phi.cos(), y, r * phi.sin());
+        let best = pts.iter().fold((f32::NEG_INFINITY, Vec3::ZERO), |b, p| {
+            let v = (*p - c).dot(dir);
+            if v > b.0 { (v, *p) } else { b }
+        });
+        set.push(best.1);
+    }
     let mut dirs = Vec::new();
     for dx in -1i32..=1 {
         for dy in -1i32..=1 {
@@ -275,23 +292,31 @@ fn enclosing_centre(pts: &[Vec3], fix_x: bool) -> Vec3 {
             }
         }
     }
-    let mut best = worst(c);
-    let mut step = 0.25 * (hi - lo).max_element();
-    let stop = 1e-5 * (hi - lo).max_element();
-    while step > stop {
-        let mut moved = false;
-        for d in &dirs {
-            let c2 = c + *d * step;
-            let v = worst(c2);
-            if v < best {
-                best = v;
-                c = c2;
-                moved = true;
+    for _round in 0..20 {
+        let worst = |c: Vec3| set.iter().fold(0.0f32, |m, p| m.max((*p - c).length_squared()));
+        let mut best = worst(c);
+        let mut step = 0.25 * extent;
+        while step > 1e-5 * extent {
+            let mut moved = false;
+            for d in &dirs {
+                let c2 = c + *d * step;
+                let v = worst(c2);
+                if v < best {
+                    best = v;
+                    c = c2;
+                    moved = true;
+                }
+            }
+            if !moved {
+                step *= 0.5;
             }
         }
-        if !moved {
-            step *= 0.5;
+        let limit = best * (1.0 + 1e-5);
+        let outside: Vec<Vec3> = pts.iter().filter(|p| (**p - c).length_squared() > limit).copied().collect();
+        if outside.is_empty() {
+            break;
         }
+        set.extend(outside.into_iter().take(256));
     }
     c
 }
@@ -309,7 +334,7 @@ pub(in crate::templates) fn finish(
     symmetric_x: bool,
 ) -> Result<ArticulatedObject> {
     let design_tree = KinematicTree::new(parts.len(), joints)?;
-    let pts = swept_points(&parts, &design_tree, 24);
+    let pts = swept_points(&parts, &design_tree, 16);
     let centre = enclosing_centre(&pts, symmetric_x);
     let radius = pts.iter().fold(0.0f32, |m, p| m.max((*p - centre).length()));
     if !(radius.is_finite() && radius < scale) {
@@ -348,9 +373,11 @@ pub(in crate::templates) mod harness {
 
     /// Runs the common checks over `seeds` seeds: build succeeds, `n_parts` parts, joint limits as
     /// `limits` says, every state (lower, middle, upper) inside 0.98 `scale` and reaching past
-    /// 0.4 `scale`, no part deeper than 2 mm inside another at the closed state, deterministic
-    /// and varied parameters.
+    /// 0.4 `scale`, no part's tessellation vertex deeper than 2 mm inside another part at the
+    /// closed state (and none between the base and a moving part at the other two states),
+    /// deterministic and varied parameters.
     pub(in crate::templates) fn check(build: Build, scale: f32, n_parts: usize, seeds: u64, limits: impl Fn(&ArticulatedObject) -> Vec<[f32; 2]>) {
+        let mut previous: Option<Value> = None;
         for seed in 0..seeds {
             let obj = instance(build, seed);
             assert_eq!(obj.n_parts(), n_parts, "seed {seed}");
@@ -375,33 +402,92 @@ pub(in crate::templates) mod harness {
                 }
                 assert!(max_norm < 0.98 * scale, "seed {seed} t {t}: max vertex norm {max_norm} >= 0.98 x {scale}");
                 assert!(max_norm > 0.4 * scale, "seed {seed} t {t}: max vertex norm {max_norm} <= 0.4 x {scale}");
-                if t == 0.0 {
-                    for (a, m) in meshes.iter().enumerate() {
-                        for b in 0..n_parts {
-                            if a == b {
-                                continue;
-                            }
-                            for v in &m.vertices {
-                                let d = state.part_sdf(b, *v);
-                                assert!(d > -0.002, "seed {seed}: a vertex of part {a} at {v} lies {d} inside part {b}");
-                            }
+                // Closed: no part inside another; open: no moving part inside the base (or the
+                // base inside it). Children may cross each other at open states (temples do).
+                for (a, m) in meshes.iter().enumerate() {
+                    for b in 0..n_parts {
+                        if a == b || (t > 0.0 && a != 0 && b != 0) {
+                            continue;
+                        }
+                        for v in &m.vertices {
+                            let d = state.part_sdf(b, *v);
+                            assert!(d > -0.002, "seed {seed} t {t}: a vertex of part {a} at {v} lies {d} inside part {b}");
                         }
                     }
                 }
             }
             let again = instance(build, seed);
             assert_eq!(again.info.params, obj.info.params, "seed {seed}: not deterministic");
-            let other = instance(build, seed + 1000);
-            assert_ne!(other.info.params, obj.info.params, "seeds {seed} and {} agree", seed + 1000);
+            if let Some(prev) = &previous {
+                assert_ne!(prev, &obj.info.params, "seeds {} and {seed} agree", seed - 1);
+            }
+            previous = Some(obj.info.params.clone());
         }
     }
 
-    /// Prints the spread of swept radii over many seeds (used to choose SCALE).
+    /// Checks that the outer surface of every part has no crevices and no coincident internal
+    /// faces: points sampled on a part's tessellation that lie on its outer surface must leave the
+    /// part when stepped 0.5 mm along their face normal (what surface sampling relies on).
+    /// Returns the worst failure fraction over the seeds and prints where failures are.
+    pub(in crate::templates) fn crevices(build: Build, seeds: u64, samples: usize, verbose: bool) -> f32 {
+        use kinediff_geom::sampling::SurfaceSampler;
+        let tol = 2.0 * kinediff_geom::primitive::CHORD_TOLERANCE + 2e-5;
+        let mut worst = 0.0f32;
+        for seed in 0..seeds {
+            let obj = instance(build, seed);
+            let state = obj.at_state(&obj.tree().rest_state()).unwrap();
+            for (k, part) in obj.parts.iter().enumerate() {
+                let mesh = part.rest_mesh();
+                let sampler = SurfaceSampler::new(mesh).unwrap();
+                let mut rng = ChaCha8Rng::seed_from_u64(seed * 31 + k as u64);
+                let (mut on, mut bad) = (0usize, 0usize);
+                for smp in sampler.sample_with_normals(samples, &mut rng) {
+                    if state.part_sdf(k, smp.point) < -tol {
+                        continue;
+                    }
+                    on += 1;
+                    let out = state.part_sdf(k, smp.point + smp.normal * 5e-4);
+                    if out <= 0.0 {
+                        bad += 1;
+                        if verbose && bad <= 3 {
+                            if let crate::object::PartShape::Solids(solids) = &part.shape {
+                                let near: Vec<String> = solids
+                                    .iter()
+                                    .enumerate()
+                                    .filter(|(_, so)| so.sdf(smp.point).abs() < 1e-3 || so.sdf(smp.point + smp.normal * 5e-4) < 0.0)
+                                    .map(|(i, so)| format!("#{i} {:?}", std::mem::discriminant(&so.primitive)))
+                                    .collect();
+                                println!("seed {seed} part {k} ({}): point {} normal {} -> {out}; solids {near:?}", part.name, smp.point, smp.normal);
+                            }
+                        }
+                    }
+                }
+                worst = worst.max(bad as f32 / on.max(1) as f32);
+            }
+        }
+        worst
+    }
+
+    /// Prints the spread of swept radii and of the per-state largest vertex norms over many seeds
+    /// (used to choose SCALE and the parameter ranges).
     pub(in crate::templates) fn radius_stats(name: &str, build: Build, scale: f32, seeds: u64) {
-        let r: Vec<f32> = (0..seeds).map(|s| instance(build, s).info.params["swept_radius_m"].as_f64().unwrap() as f32).collect();
-        let lo = r.iter().cloned().fold(f32::INFINITY, f32::min);
-        let hi = r.iter().cloned().fold(0.0, f32::max);
-        println!("{name}: swept radius {lo:.4} .. {hi:.4} m, SCALE {scale}: {:.3} .. {:.3}", lo / scale, hi / scale);
+        let (mut rlo, mut rhi, mut nlo, mut nhi) = (f32::INFINITY, 0.0f32, f32::INFINITY, 0.0f32);
+        for seed in 0..seeds {
+            let obj = instance(build, seed);
+            let r = obj.info.params["swept_radius_m"].as_f64().unwrap() as f32;
+            (rlo, rhi) = (rlo.min(r), rhi.max(r));
+            for t in [0.0f32, 0.5, 1.0] {
+                let q: Vec<f32> = obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
+                let state = obj.at_state(&q).unwrap();
+                let n = state.part_meshes().iter().flat_map(|m| m.vertices.iter().map(|v| v.length())).fold(0.0f32, f32::max);
+                (nlo, nhi) = (nlo.min(n), nhi.max(n));
+            }
+        }
+        println!(
+            "{name}: swept radius {rlo:.4} .. {rhi:.4} m; per-state max vertex norm / SCALE {:.3} .. {:.3} (SCALE {scale})",
+            nlo / scale,
+            nhi / scale
+        );
     }
 
     /// Renders a few shaded views of an instance at its lower, middle and upper states into one PNG
@@ -479,5 +565,61 @@ pub(in crate::templates) mod harness {
             }
         }
         img.save(path).unwrap();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::templates::Category;
+
+    #[test]
+    fn templates_convex_hull_drops_inner_and_collinear_points() {
+        let pts = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(0.5, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0), Vec2::new(0.5, 0.5)];
+        let h = convex_hull(&pts);
+        assert_eq!(h.len(), 4);
+        assert!(Primitive::Prism { polygon: h, half_height: 0.1 }.validate().is_ok());
+    }
+
+    #[test]
+    fn templates_enclosing_centre_of_symmetric_points() {
+        let pts: Vec<Vec3> = [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, Vec3::splat(0.1)].iter().map(|p| *p + Vec3::new(0.3, -0.2, 0.5)).collect();
+        let c = enclosing_centre(&pts, false);
+        assert!((c - Vec3::new(0.3, -0.2, 0.5)).length() < 1e-3, "{c}");
+    }
+
+    #[test]
+    #[ignore = "slow: swept radius over 3000 instances per category"]
+    fn templates_radius_tails() {
+        for cat in Category::ALL {
+            let r: Vec<f32> = (0..3000).map(|s| cat.instance(s).unwrap().info.params["swept_radius_m"].as_f64().unwrap() as f32).collect();
+            let lo = r.iter().cloned().fold(f32::INFINITY, f32::min);
+            let hi = r.iter().cloned().fold(0.0, f32::max);
+            println!("{cat}: {lo:.4} .. {hi:.4} m = {:.3} .. {:.3} x SCALE {}", lo / cat.scale(), hi / cat.scale(), cat.scale());
+        }
+    }
+}
+
+#[cfg(test)]
+mod crevice_probe {
+    use super::harness;
+    use crate::templates::Category;
+    #[test]
+    #[ignore = "diagnostic"]
+    fn templates_crevice_probe() {
+        for cat in Category::ALL {
+            let b: harness::Build = match cat {
+                Category::Laptop => crate::templates::laptop::build,
+                Category::Eyeglasses => crate::templates::eyeglasses::build,
+                Category::Dishwasher => crate::templates::dishwasher::build,
+                Category::Scissors => crate::templates::scissors::build,
+                Category::Drawer => crate::templates::drawer::build,
+                Category::Box => crate::templates::box_lid::build,
+                Category::Stapler => crate::templates::stapler::build,
+                Category::Cutter => crate::templates::cutter::build,
+            };
+            let w = harness::crevices(b, 6, 20000, true);
+            println!("== {cat}: worst failure fraction {w}");
+        }
     }
 }

@@ -20,7 +20,7 @@ use kinediff_geom::Solid;
 use rand_chacha::ChaCha8Rng;
 
 /// Normalisation scale s_cat (metres).
-pub const SCALE: f32 = 0.35;
+pub const SCALE: f32 = 0.355;
 /// Viewing azimuth range (degrees, 0 = front).
 pub const AZIMUTH_DEG: [f32; 2] = [-90.0, 90.0];
 /// Upper limit of the lid hinge (radians).

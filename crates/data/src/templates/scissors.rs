@@ -17,7 +17,7 @@ use kinediff_geom::Solid;
 use rand_chacha::ChaCha8Rng;
 
 /// Normalisation scale s_cat (metres).
-pub const SCALE: f32 = 0.14;
+pub const SCALE: f32 = 0.145;
 /// Viewing azimuth range (degrees, 0 = front).
 pub const AZIMUTH_DEG: [f32; 2] = [-180.0, 180.0];
 /// Upper limit of the pivot (radians).
@@ -45,7 +45,7 @@ fn loop_solids(c: Vec3, l: &Loop) -> Vec<Solid> {
 /// Draws one instance.
 pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let mut p = Params::new();
-    let total = p.uniform(rng, "length_m", 0.12, 0.25);
+    let total = p.uniform(rng, "length_m", 0.13, 0.25);
     let lb = total * p.uniform(rng, "blade_fraction", 0.42, 0.58);
     p.set("blade_length_m", lb);
     let w0 = total * p.uniform(rng, "blade_width_ratio", 0.07, 0.1);

@@ -1,0 +1,69 @@
+//! `kinediff train ...`: training of the learned models (the KA-VAE shape prior for now).
+
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use kinediff_model::{RunConfig, TrainOptions, train_vae};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// Training commands.
+#[derive(Subcommand)]
+pub enum TrainCommand {
+    /// Trains the KA-VAE shape prior of one category on a dataset folder.
+    Vae(VaeArgs),
+}
+
+/// Arguments of `train vae`.
+#[derive(Args)]
+pub struct VaeArgs {
+    /// Dataset folder (written by `kinediff data generate`).
+    #[arg(long)]
+    data: PathBuf,
+    /// Run config (TOML), e.g. configs/cpu.toml.
+    #[arg(long, default_value = "configs/cpu.toml")]
+    config: PathBuf,
+    /// Run folder: config, loss log and curve, checkpoints.
+    #[arg(long)]
+    out: PathBuf,
+    /// Continue the run in --out from its last checkpoint.
+    #[arg(long)]
+    resume: bool,
+}
+
+/// Runs a training command.
+pub fn run(cmd: TrainCommand) -> Result<()> {
+    match cmd {
+        TrainCommand::Vae(a) => {
+            let config = RunConfig::load(&a.config)?;
+            let opts = TrainOptions {
+                data: a.data.clone(),
+                out: a.out.clone(),
+                config,
+                resume: a.resume,
+                progress: std::io::stderr().is_terminal(),
+                stop_after: None,
+            };
+            let s = train_vae(&opts).with_context(|| format!("training the KA-VAE on {}", a.data.display()))?;
+            println!(
+                "trained KA-VAE steps {}..{} on {} instances / {} states: loss {:.5} (sdf {:.5}, seg {:.4}, joint state {:.4}, joint params {:.4}, kl {:.3}, mu std {:.3}); median step {:.1} ms",
+                s.start_step,
+                s.end_step,
+                s.n_instances,
+                s.n_states,
+                s.last.total,
+                s.last.sdf,
+                s.last.seg,
+                s.last.joint_state,
+                s.last.joint_params,
+                s.last.kl,
+                s.last.mu_std,
+                s.median_step_s * 1e3
+            );
+            if let Some(c) = s.checkpoint {
+                println!("checkpoint: {}", c.display());
+            }
+            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            Ok(())
+        }
+    }
+}

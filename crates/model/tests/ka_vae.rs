@@ -1,0 +1,365 @@
+//! KA-VAE: training, checkpoints, resumption, refusals and the part-frame mapping, on a tiny
+//! generated laptop dataset and `configs/tiny.toml`.
+
+use glam::Vec3;
+use kinediff_data::dataset::{Existing, GenerateConfig, Manifest, Silent, generate};
+use kinediff_data::ObjectInfo;
+use kinediff_data::files::read_json;
+use kinediff_geom::{Joint, JointKind, KinematicTree};
+use kinediff_model::burn::prelude::*;
+use kinediff_model::checkpoint::{RunIdentity, latest_checkpoint, load_model, write_checkpoint, CheckpointHeader, read_checkpoint_info};
+use kinediff_model::kinematics::Kinematics;
+use kinediff_model::part_frames::{JointParams, part_frames};
+use kinediff_model::train_vae::{LogLine, run_identity};
+use kinediff_model::vae_data::{Selection, VaeDataset};
+use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
+use rand::{Rng, SeedableRng};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+fn tiny_config() -> RunConfig {
+    RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).expect("tiny config")
+}
+
+/// A 3-instance, 3-state laptop dataset shared by the tests (generated once).
+fn dataset() -> &'static Path {
+    static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let mut cfg = GenerateConfig::new("laptop", 3, 3, 1, 11);
+        cfg.sdf.count = 3000;
+        cfg.surface_samples = 2000;
+        cfg.view.intrinsics.width = 160;
+        cfg.view.intrinsics.height = 120;
+        cfg.view.intrinsics.fx = 150.0;
+        cfg.view.intrinsics.fy = 150.0;
+        cfg.view.intrinsics.cx = 80.0;
+        cfg.view.intrinsics.cy = 60.0;
+        generate(&cfg, dir.path(), Existing::Refuse, &Silent).expect("tiny dataset");
+        dir
+    })
+    .path()
+}
+
+fn options(out: &Path, config: RunConfig) -> TrainOptions {
+    TrainOptions { data: dataset().to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
+}
+
+fn read_log(run: &Path) -> Vec<LogLine> {
+    std::fs::read_to_string(run.join("loss.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
+}
+
+/// Outputs of a model (posterior means, part SDFs, logits, heads) on a fixed batch, flattened.
+fn outputs(model: &KaVae, device: &Device) -> Vec<f32> {
+    let data = VaeDataset::load(dataset(), Selection::All).unwrap();
+    let b = data.batch(99, 0, 3, 200, 100).to_tensors(device);
+    let out = model.forward(b.cloud, b.state_norm, b.query, &b.params, None);
+    let mut v: Vec<f32> = out.mu.try_into_vec_as().unwrap();
+    v.extend(out.logvar.try_into_vec_as::<f32>().unwrap());
+    v.extend(out.decoded.part_sdf.try_into_vec_as::<f32>().unwrap());
+    v.extend(out.decoded.seg_logits.try_into_vec_as::<f32>().unwrap());
+    v.extend(out.state.try_into_vec_as::<f32>().unwrap());
+    v.extend(out.joint_origin.try_into_vec_as::<f32>().unwrap());
+    v.extend(out.joint_axis.try_into_vec_as::<f32>().unwrap());
+    v
+}
+
+fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
+    assert_eq!(a.len(), b.len());
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
+}
+
+#[test]
+fn configs_parse_and_typos_are_refused() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
+    for name in ["tiny", "cpu", "gpu"] {
+        RunConfig::load(&root.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
+    let err = RunConfig::from_toml(&text.replace("latent_dim", "latnt_dim"), Path::new("x.toml")).unwrap_err().to_string();
+    assert!(err.contains("x.toml") && err.contains("latnt_dim"), "{err}");
+    let err = RunConfig::from_toml(&text.replace("batch_size = 4", "batch_size = 0"), Path::new("x.toml")).unwrap_err().to_string();
+    assert!(err.contains("train.batch_size"), "{err}");
+    let err = RunConfig::from_toml(&text.replace("lr = 0.002", "lr = -1.0"), Path::new("x.toml")).unwrap_err().to_string();
+    assert!(err.contains("train.lr"), "{err}");
+    // The hash ignores run length and device, but not the model or the loss.
+    let a = tiny_config();
+    let mut b = a.clone();
+    b.train.steps = 1000;
+    assert_eq!(a.identity_hash(), b.identity_hash());
+    b.train.beta = 0.01;
+    assert_ne!(a.identity_hash(), b.identity_hash());
+}
+
+#[cfg(not(feature = "gpu"))]
+#[test]
+fn gpu_device_without_the_feature_is_a_clear_error() {
+    let err = kinediff_model::device::training_device(kinediff_model::DeviceChoice::Gpu).unwrap_err().to_string();
+    assert!(err.contains("--features gpu"), "{err}");
+}
+
+#[test]
+fn loader_keeps_training_pairs_and_batches_are_deterministic() {
+    let m = Manifest::load(dataset()).unwrap();
+    let data = VaeDataset::load(dataset(), Selection::Training).unwrap();
+    let train: Vec<usize> = m.instances.iter().filter(|i| i.split == kinediff_data::dataset::Split::Train).map(|i| i.id).collect();
+    assert_eq!(data.n_instances(), train.len());
+    let kept: usize = m.instances.iter().filter(|i| train.contains(&i.id)).map(|i| i.states.iter().filter(|s| !s.heldout).count()).sum();
+    assert_eq!(data.n_states(), kept);
+    assert_eq!(data.kinematics.n_parts, 2);
+    let b1 = data.batch(5, 3, 4, 64, 50);
+    assert_eq!(b1, data.batch(5, 3, 4, 64, 50));
+    assert_ne!(b1.query, data.batch(5, 4, 4, 64, 50).query);
+    assert_eq!(b1.cloud.len(), 4 * 64 * 3);
+    for &(inst, s1, s2) in &b1.pairs {
+        assert!(train.contains(&inst));
+        let st = &m.instances[inst].states;
+        assert!(!st[s1].heldout && !st[s2].heldout);
+    }
+    // Half the queries outside (every part's SDF > 0), half inside (some part's SDF <= 0).
+    let (k, q) = (b1.n_parts, b1.queries);
+    for b in 0..b1.batch {
+        for qi in 0..q {
+            let min = (0..k).map(|p| b1.part_sdf[(b * k + p) * q + qi]).fold(f32::INFINITY, f32::min);
+            assert_eq!(min > 0.0, qi < q / 2, "query {qi} of pair {b}: min part SDF {min}");
+            let label = (0..k).position(|p| b1.labels[(b * q + qi) * k + p] == 1.0).unwrap();
+            assert_eq!(b1.part_sdf[(b * k + label) * q + qi], min);
+        }
+    }
+    // Clouds are in the unit sphere (normalised by the scale).
+    assert!(b1.cloud.chunks(3).all(|p| Vec3::from_slice(p).length() <= 1.0 + 1e-4));
+    let test = VaeDataset::load(dataset(), Selection::Test).unwrap();
+    assert_eq!(test.n_instances(), m.instances.len() - train.len());
+}
+
+#[test]
+fn bad_datasets_are_refused_with_the_file_named() {
+    let tmp = tempfile::tempdir().unwrap();
+    let err = VaeDataset::load(tmp.path(), Selection::Training).unwrap_err().to_string();
+    assert!(err.contains("manifest.json"), "{err}");
+    // A truncated SDF file.
+    let copy = tmp.path().join("ds");
+    copy_dir(dataset(), &copy);
+    std::fs::write(copy.join("samples/i0000_s00.sdf.npz"), b"truncated").unwrap();
+    let err = VaeDataset::load(&copy, Selection::Training).unwrap_err().to_string();
+    assert!(err.contains("i0000_s00.sdf.npz"), "{err}");
+    // A training run on it writes nothing.
+    let out = tmp.path().join("run");
+    let mut o = options(&out, tiny_config());
+    o.data = copy;
+    assert!(train_vae(&o).is_err());
+    assert!(!out.exists());
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let p = e.path();
+        if p.is_dir() { copy_dir(&p, &to.join(e.file_name())) } else { std::fs::copy(&p, to.join(e.file_name())).map(|_| ()).unwrap() }
+    }
+}
+
+#[test]
+fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    let s = train_vae(&options(&run, tiny_config())).unwrap();
+    assert_eq!((s.start_step, s.end_step), (0, 40));
+    let log = read_log(&run);
+    assert_eq!(log.len(), 40);
+    for l in &log {
+        eprintln!("{} {:.4} sdf {:.4} seg {:.4} a {:.4} jp {:.4} kl {:.3} mu_std {:.4}", l.step, l.terms.total, l.terms.sdf, l.terms.seg, l.terms.joint_state, l.terms.joint_params, l.terms.kl, l.terms.mu_std);
+    }
+    let first: f32 = log[..5].iter().map(|l| l.terms.total).sum::<f32>() / 5.0;
+    let last: f32 = log[35..].iter().map(|l| l.terms.total).sum::<f32>() / 5.0;
+    assert!(last < 0.7 * first, "loss fell only from {first} to {last}");
+    let sdf_first = log[..5].iter().map(|l| l.terms.sdf).sum::<f32>();
+    let sdf_last = log[35..].iter().map(|l| l.terms.sdf).sum::<f32>();
+    assert!(sdf_last < sdf_first, "SDF term {sdf_first} -> {sdf_last}");
+    for l in &log {
+        let t = l.terms;
+        for v in [t.total, t.sdf, t.seg, t.joint_state, t.joint_params, t.kl, t.kl_objective, t.mu_std] {
+            assert!(v.is_finite() && v >= 0.0, "{l:?}");
+        }
+    }
+    // Checkpoints at 20 and 40, with the resolved config, metrics and the curve.
+    for step in [20, 40] {
+        let dir = run.join(format!("checkpoints/step_{step:08}"));
+        for f in ["header.json", "config.toml", "model.bpk", "optim.bpk", "metrics.json"] {
+            assert!(dir.join(f).exists(), "{} missing", dir.join(f).display());
+        }
+    }
+    assert_eq!(latest_checkpoint(&run).unwrap().unwrap(), run.join("checkpoints/step_00000040"));
+    let info = read_checkpoint_info(&run.join("checkpoints/step_00000040")).unwrap();
+    assert_eq!((info.header.category.as_str(), info.header.n_parts, info.header.n_joints, info.header.step), ("laptop", 2, 1, 40));
+    assert_eq!(info.config, tiny_config());
+    let img = image::open(run.join("loss.png")).unwrap();
+    assert_eq!((img.width(), img.height()), (960, 540));
+    // No temporary files are left behind.
+    let leftovers: Vec<PathBuf> = std::fs::read_dir(run.join("checkpoints")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp")).collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    // A second run into the same folder is refused without --resume.
+    let err = train_vae(&options(&run, tiny_config())).unwrap_err().to_string();
+    assert!(err.contains("--resume"), "{err}");
+}
+
+#[test]
+fn save_and_load_give_identical_outputs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    let mut o = options(&run, tiny_config());
+    o.stop_after = Some(5);
+    train_vae(&o).unwrap();
+    let device = Device::flex();
+    let ckpt = latest_checkpoint(&run).unwrap().unwrap();
+    let (m1, info) = load_model(&ckpt, None, &device).unwrap();
+    let out1 = outputs(&m1, &device);
+    // Written again and re-loaded: the same numbers, bit for bit.
+    let again = tmp.path().join("again");
+    let header = CheckpointHeader { step: 99, ..info.header.clone() };
+    let dir = write_checkpoint(&again, &header, &info.config, &serde_json::json!({}), &m1, None).unwrap();
+    let (m2, _) = load_model(&dir, None, &device).unwrap();
+    assert_eq!(out1, outputs(&m2, &device));
+    // Loading really replaced the initial parameters.
+    let fresh = KaVae::new(&info.config.model, &info.header.kinematics, info.config.train.seed, &device);
+    assert!(max_abs_diff(&out1, &outputs(&fresh, &device)) > 1e-4);
+}
+
+#[test]
+fn resume_continues_exactly_like_an_uninterrupted_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
+    let mut cfg = tiny_config();
+    cfg.train.steps = 12;
+    cfg.train.checkpoint_every = 4;
+    train_vae(&options(&a, cfg.clone())).unwrap();
+    let mut o = options(&b, cfg.clone());
+    o.stop_after = Some(6); // killed after step 6: the last checkpoint is step 4
+    train_vae(&o).unwrap();
+    // Simulate the kill: drop the end-of-session checkpoint at 6, keep the one at 4.
+    std::fs::remove_dir_all(b.join("checkpoints/step_00000006")).unwrap();
+    let mut o = options(&b, cfg.clone());
+    o.resume = true;
+    let s = train_vae(&o).unwrap();
+    assert_eq!((s.start_step, s.end_step), (4, 12));
+    let device = Device::flex();
+    let (ma, _) = load_model(&a.join("checkpoints/step_00000012"), None, &device).unwrap();
+    let (mb, _) = load_model(&b.join("checkpoints/step_00000012"), None, &device).unwrap();
+    let (oa, ob) = (outputs(&ma, &device), outputs(&mb, &device));
+    assert!(max_abs_diff(&oa, &ob) <= 1e-6, "resumed outputs differ by {}", max_abs_diff(&oa, &ob));
+    let (la, lb) = (read_log(&a), read_log(&b));
+    assert_eq!(la.len(), lb.len());
+    for (x, y) in la.iter().zip(&lb) {
+        assert_eq!(x.step, y.step);
+        assert!((x.terms.total - y.terms.total).abs() <= 1e-6 * x.terms.total.abs().max(1.0), "{x:?} vs {y:?}");
+    }
+}
+
+#[test]
+fn checkpoints_for_another_category_or_config_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    let mut o = options(&run, tiny_config());
+    o.stop_after = Some(2);
+    train_vae(&o).unwrap();
+    let ckpt = latest_checkpoint(&run).unwrap().unwrap();
+    let data = VaeDataset::load(dataset(), Selection::Training).unwrap();
+    let device = Device::flex();
+    let ok = run_identity(&data, &tiny_config());
+    load_model(&ckpt, Some(&ok), &device).unwrap();
+    let other = RunIdentity { category: "box".into(), ..ok.clone() };
+    let err = load_model(&ckpt, Some(&other), &device).unwrap_err();
+    assert!(matches!(err, ModelError::Mismatch { .. }));
+    let msg = err.to_string();
+    assert!(msg.contains("category = laptop") && msg.contains("category = box"), "{msg}");
+    let more_parts = RunIdentity { n_parts: 4, n_joints: 3, ..ok.clone() };
+    assert!(load_model(&ckpt, Some(&more_parts), &device).unwrap_err().to_string().contains("parts"));
+    let mut cfg = tiny_config();
+    cfg.model.latent_dim = 8;
+    let err = load_model(&ckpt, Some(&run_identity(&data, &cfg)), &device).unwrap_err().to_string();
+    assert!(err.contains("config hash"), "{err}");
+    // Resuming under another config is refused and changes nothing on disk.
+    let before = snapshot(&run);
+    let mut o = options(&run, cfg);
+    o.resume = true;
+    let err = train_vae(&o).unwrap_err().to_string();
+    assert!(err.contains("config hash"), "{err}");
+    assert_eq!(before, snapshot(&run));
+}
+
+fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() { stack.push(p) } else { out.push((p.clone(), std::fs::read(&p).unwrap())) }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Maps `p_rest` (rest frame of every part) through the tree's motions with kinediff_geom and
+/// back through `part_frames`; returns the largest round-trip error (normalised units).
+fn round_trip_error(tree: &KinematicTree, q: &[f32], scale: f32, rng: &mut impl Rng) -> f32 {
+    let motions = tree.part_motions_unchecked(q);
+    let kin = Kinematics::from_tree(tree);
+    let device = Device::flex();
+    let n = 64;
+    let mut worst = 0.0f32;
+    for (k, m) in motions.iter().enumerate() {
+        let rest: Vec<Vec3> = (0..n).map(|_| Vec3::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3))).collect();
+        let posed: Vec<f32> = rest.iter().flat_map(|p| (m.apply(*p) / scale).to_array()).collect();
+        let x = Tensor::<3>::from_data(TensorData::new(posed, [1, n, 3]), &device);
+        let params = JointParams::from_trees(&[tree], &[q.to_vec()], scale, &device).unwrap();
+        let frames = part_frames(x, &params, &kin);
+        let got: Vec<f32> = frames[k].clone().try_into_vec_as().unwrap();
+        for (p, g) in rest.iter().zip(got.chunks(3)) {
+            worst = worst.max((*p / scale - Vec3::from_slice(g)).length());
+        }
+    }
+    worst
+}
+
+#[test]
+fn part_frames_invert_the_joint_transforms() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    // The dataset's laptops (revolute lid), at each state.
+    let m = Manifest::load(dataset()).unwrap();
+    for inst in &m.instances {
+        let info: ObjectInfo = read_json(&dataset().join(&inst.object)).unwrap();
+        for st in &inst.states {
+            let e = round_trip_error(&info.tree, &st.q, m.scale, &mut rng);
+            assert!(e < 2e-6, "instance {} state {}: {e}", inst.id, st.index);
+        }
+    }
+    // A chain: revolute 0 -> 1, prismatic 1 -> 2, revolute 2 -> 3 (off-axis origins, tilted axes),
+    // given child-first to exercise the parent-first ordering.
+    let j = |kind, parent, child, axis: Vec3, origin| Joint { name: format!("j{child}"), kind, parent, child, axis: axis.normalize(), origin, limits: [-3.0, 3.0] };
+    let tree = KinematicTree::new(
+        4,
+        vec![
+            j(JointKind::Revolute, 2, 3, Vec3::new(0.2, 1.0, -0.3), Vec3::new(0.1, -0.05, 0.2)),
+            j(JointKind::Prismatic, 1, 2, Vec3::new(1.0, 0.3, 0.1), Vec3::ZERO),
+            j(JointKind::Revolute, 0, 1, Vec3::new(0.0, 0.4, 1.0), Vec3::new(-0.1, 0.15, 0.05)),
+        ],
+    )
+    .unwrap();
+    for _ in 0..5 {
+        let q: Vec<f32> = (0..3).map(|_| rng.random_range(-2.0..2.0)).collect();
+        let e = round_trip_error(&tree, &q, 0.37, &mut rng);
+        assert!(e < 5e-6, "chain at {q:?}: {e}");
+    }
+    // Gradients flow to the joint parameters (needed by refinement and generation).
+    let device = Device::flex().autodiff();
+    let kin = Kinematics::from_tree(&tree);
+    let params = JointParams::from_trees(&[&tree], &[vec![0.3, 0.1, -0.4]], 1.0, &device).unwrap();
+    let params = JointParams { origin: params.origin.require_grad(), axis: params.axis.require_grad(), state: params.state.require_grad() };
+    let x = Tensor::<3>::ones([1, 4, 3], &device);
+    let loss = part_frames(x, &params, &kin).into_iter().map(|t| t.sum()).reduce(|a, b| a + b).unwrap();
+    let grads = loss.backward();
+    let g: Vec<f32> = params.state.grad(&grads).unwrap().try_into_vec_as().unwrap();
+    assert!(g.iter().all(|v| v.is_finite()) && g.iter().any(|v| v.abs() > 1e-4), "{g:?}");
+}
