@@ -130,7 +130,8 @@ pub struct JointSpec {
     pub name: String,
     /// Revolute or prismatic.
     pub kind: JointKind,
-    /// State limits (of instance 0; procedural templates share them across instances).
+    /// State limits of instance 0; limits can differ per instance (a drawer slides by a share
+    /// of its own depth): each instance's own are in its object JSON.
     pub limits: [f32; 2],
 }
 

@@ -2,7 +2,9 @@
 //! `gpu` feature.
 
 use crate::config::DeviceChoice;
-use crate::error::{ModelError, Result};
+#[cfg(not(feature = "gpu"))]
+use crate::error::ModelError;
+use crate::error::Result;
 use burn::prelude::Device;
 
 /// The plain (inference) device for a choice; refused when this build cannot provide it.

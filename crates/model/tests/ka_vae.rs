@@ -15,34 +15,29 @@ use kinediff_model::vae_data::{Selection, VaeDataset};
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
 
 fn tiny_config() -> RunConfig {
     RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).expect("tiny config")
 }
 
-/// A 3-instance, 3-state laptop dataset shared by the tests (generated once).
-fn dataset() -> &'static Path {
-    static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let dir = tempfile::tempdir().unwrap();
-        let mut cfg = GenerateConfig::new("laptop", 3, 3, 1, 11);
-        cfg.sdf.count = 3000;
-        cfg.surface_samples = 2000;
-        cfg.view.intrinsics.width = 160;
-        cfg.view.intrinsics.height = 120;
-        cfg.view.intrinsics.fx = 150.0;
-        cfg.view.intrinsics.fy = 150.0;
-        cfg.view.intrinsics.cx = 80.0;
-        cfg.view.intrinsics.cy = 60.0;
-        generate(&cfg, dir.path(), Existing::Refuse, &Silent).expect("tiny dataset");
-        dir
-    })
-    .path()
+/// A 3-instance, 3-state laptop dataset in a fresh temporary folder (about 0.1 s).
+fn dataset() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cfg = GenerateConfig::new("laptop", 3, 3, 1, 11);
+    cfg.sdf.count = 3000;
+    cfg.surface_samples = 2000;
+    cfg.view.intrinsics.width = 160;
+    cfg.view.intrinsics.height = 120;
+    cfg.view.intrinsics.fx = 150.0;
+    cfg.view.intrinsics.fy = 150.0;
+    cfg.view.intrinsics.cx = 80.0;
+    cfg.view.intrinsics.cy = 60.0;
+    generate(&cfg, dir.path(), Existing::Refuse, &Silent).expect("tiny dataset");
+    dir
 }
 
-fn options(out: &Path, config: RunConfig) -> TrainOptions {
-    TrainOptions { data: dataset().to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
+fn options(data: &Path, out: &Path, config: RunConfig) -> TrainOptions {
+    TrainOptions { data: data.to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
 }
 
 fn read_log(run: &Path) -> Vec<LogLine> {
@@ -50,8 +45,8 @@ fn read_log(run: &Path) -> Vec<LogLine> {
 }
 
 /// Outputs of a model (posterior means, part SDFs, logits, heads) on a fixed batch, flattened.
-fn outputs(model: &KaVae, device: &Device) -> Vec<f32> {
-    let data = VaeDataset::load(dataset(), Selection::All).unwrap();
+fn outputs(data: &Path, model: &KaVae, device: &Device) -> Vec<f32> {
+    let data = VaeDataset::load(data, Selection::All).unwrap();
     let b = data.batch(99, 0, 3, 200, 100).to_tensors(device);
     let out = model.forward(b.cloud, b.state_norm, b.query, &b.params, None);
     let mut v: Vec<f32> = out.mu.try_into_vec_as().unwrap();
@@ -100,8 +95,10 @@ fn gpu_device_without_the_feature_is_a_clear_error() {
 
 #[test]
 fn loader_keeps_training_pairs_and_batches_are_deterministic() {
-    let m = Manifest::load(dataset()).unwrap();
-    let data = VaeDataset::load(dataset(), Selection::Training).unwrap();
+    let ds = dataset();
+    let d = ds.path();
+    let m = Manifest::load(d).unwrap();
+    let data = VaeDataset::load(d, Selection::Training).unwrap();
     let train: Vec<usize> = m.instances.iter().filter(|i| i.split == kinediff_data::dataset::Split::Train).map(|i| i.id).collect();
     assert_eq!(data.n_instances(), train.len());
     let kept: usize = m.instances.iter().filter(|i| train.contains(&i.id)).map(|i| i.states.iter().filter(|s| !s.heldout).count()).sum();
@@ -128,24 +125,26 @@ fn loader_keeps_training_pairs_and_batches_are_deterministic() {
     }
     // Clouds are in the unit sphere (normalised by the scale).
     assert!(b1.cloud.chunks(3).all(|p| Vec3::from_slice(p).length() <= 1.0 + 1e-4));
-    let test = VaeDataset::load(dataset(), Selection::Test).unwrap();
+    let test = VaeDataset::load(d, Selection::Test).unwrap();
     assert_eq!(test.n_instances(), m.instances.len() - train.len());
 }
 
 #[test]
 fn bad_datasets_are_refused_with_the_file_named() {
+    let ds = dataset();
+    let d = ds.path();
     let tmp = tempfile::tempdir().unwrap();
     let err = VaeDataset::load(tmp.path(), Selection::Training).unwrap_err().to_string();
     assert!(err.contains("manifest.json"), "{err}");
     // A truncated SDF file.
     let copy = tmp.path().join("ds");
-    copy_dir(dataset(), &copy);
+    copy_dir(d, &copy);
     std::fs::write(copy.join("samples/i0000_s00.sdf.npz"), b"truncated").unwrap();
     let err = VaeDataset::load(&copy, Selection::Training).unwrap_err().to_string();
     assert!(err.contains("i0000_s00.sdf.npz"), "{err}");
     // A training run on it writes nothing.
     let out = tmp.path().join("run");
-    let mut o = options(&out, tiny_config());
+    let mut o = options(d, &out, tiny_config());
     o.data = copy;
     assert!(train_vae(&o).is_err());
     assert!(!out.exists());
@@ -162,9 +161,11 @@ fn copy_dir(from: &Path, to: &Path) {
 
 #[test]
 fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
+    let ds = dataset();
+    let d = ds.path();
     let tmp = tempfile::tempdir().unwrap();
     let run = tmp.path().join("run");
-    let s = train_vae(&options(&run, tiny_config())).unwrap();
+    let s = train_vae(&options(d, &run, tiny_config())).unwrap();
     assert_eq!((s.start_step, s.end_step), (0, 40));
     let log = read_log(&run);
     assert_eq!(log.len(), 40);
@@ -200,53 +201,57 @@ fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
     let leftovers: Vec<PathBuf> = std::fs::read_dir(run.join("checkpoints")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp")).collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
     // A second run into the same folder is refused without --resume.
-    let err = train_vae(&options(&run, tiny_config())).unwrap_err().to_string();
+    let err = train_vae(&options(d, &run, tiny_config())).unwrap_err().to_string();
     assert!(err.contains("--resume"), "{err}");
 }
 
 #[test]
 fn save_and_load_give_identical_outputs() {
+    let ds = dataset();
+    let d = ds.path();
     let tmp = tempfile::tempdir().unwrap();
     let run = tmp.path().join("run");
-    let mut o = options(&run, tiny_config());
+    let mut o = options(d, &run, tiny_config());
     o.stop_after = Some(5);
     train_vae(&o).unwrap();
     let device = Device::flex();
     let ckpt = latest_checkpoint(&run).unwrap().unwrap();
     let (m1, info) = load_model(&ckpt, None, &device).unwrap();
-    let out1 = outputs(&m1, &device);
+    let out1 = outputs(d, &m1, &device);
     // Written again and re-loaded: the same numbers, bit for bit.
     let again = tmp.path().join("again");
     let header = CheckpointHeader { step: 99, ..info.header.clone() };
     let dir = write_checkpoint(&again, &header, &info.config, &serde_json::json!({}), &m1, None).unwrap();
     let (m2, _) = load_model(&dir, None, &device).unwrap();
-    assert_eq!(out1, outputs(&m2, &device));
+    assert_eq!(out1, outputs(d, &m2, &device));
     // Loading really replaced the initial parameters.
     let fresh = KaVae::new(&info.config.model, &info.header.kinematics, info.config.train.seed, &device);
-    assert!(max_abs_diff(&out1, &outputs(&fresh, &device)) > 1e-4);
+    assert!(max_abs_diff(&out1, &outputs(d, &fresh, &device)) > 1e-4);
 }
 
 #[test]
 fn resume_continues_exactly_like_an_uninterrupted_run() {
+    let ds = dataset();
+    let d = ds.path();
     let tmp = tempfile::tempdir().unwrap();
     let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
     let mut cfg = tiny_config();
     cfg.train.steps = 12;
     cfg.train.checkpoint_every = 4;
-    train_vae(&options(&a, cfg.clone())).unwrap();
-    let mut o = options(&b, cfg.clone());
+    train_vae(&options(d, &a, cfg.clone())).unwrap();
+    let mut o = options(d, &b, cfg.clone());
     o.stop_after = Some(6); // killed after step 6: the last checkpoint is step 4
     train_vae(&o).unwrap();
     // Simulate the kill: drop the end-of-session checkpoint at 6, keep the one at 4.
     std::fs::remove_dir_all(b.join("checkpoints/step_00000006")).unwrap();
-    let mut o = options(&b, cfg.clone());
+    let mut o = options(d, &b, cfg.clone());
     o.resume = true;
     let s = train_vae(&o).unwrap();
     assert_eq!((s.start_step, s.end_step), (4, 12));
     let device = Device::flex();
     let (ma, _) = load_model(&a.join("checkpoints/step_00000012"), None, &device).unwrap();
     let (mb, _) = load_model(&b.join("checkpoints/step_00000012"), None, &device).unwrap();
-    let (oa, ob) = (outputs(&ma, &device), outputs(&mb, &device));
+    let (oa, ob) = (outputs(d, &ma, &device), outputs(d, &mb, &device));
     assert!(max_abs_diff(&oa, &ob) <= 1e-6, "resumed outputs differ by {}", max_abs_diff(&oa, &ob));
     let (la, lb) = (read_log(&a), read_log(&b));
     assert_eq!(la.len(), lb.len());
@@ -258,13 +263,15 @@ fn resume_continues_exactly_like_an_uninterrupted_run() {
 
 #[test]
 fn checkpoints_for_another_category_or_config_are_refused() {
+    let ds = dataset();
+    let d = ds.path();
     let tmp = tempfile::tempdir().unwrap();
     let run = tmp.path().join("run");
-    let mut o = options(&run, tiny_config());
+    let mut o = options(d, &run, tiny_config());
     o.stop_after = Some(2);
     train_vae(&o).unwrap();
     let ckpt = latest_checkpoint(&run).unwrap().unwrap();
-    let data = VaeDataset::load(dataset(), Selection::Training).unwrap();
+    let data = VaeDataset::load(d, Selection::Training).unwrap();
     let device = Device::flex();
     let ok = run_identity(&data, &tiny_config());
     load_model(&ckpt, Some(&ok), &device).unwrap();
@@ -281,7 +288,7 @@ fn checkpoints_for_another_category_or_config_are_refused() {
     assert!(err.contains("config hash"), "{err}");
     // Resuming under another config is refused and changes nothing on disk.
     let before = snapshot(&run);
-    let mut o = options(&run, cfg);
+    let mut o = options(d, &run, cfg);
     o.resume = true;
     let err = train_vae(&o).unwrap_err().to_string();
     assert!(err.contains("config hash"), "{err}");
@@ -325,11 +332,13 @@ fn round_trip_error(tree: &KinematicTree, q: &[f32], scale: f32, rng: &mut impl 
 
 #[test]
 fn part_frames_invert_the_joint_transforms() {
+    let ds = dataset();
+    let d = ds.path();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
     // The dataset's laptops (revolute lid), at each state.
-    let m = Manifest::load(dataset()).unwrap();
+    let m = Manifest::load(d).unwrap();
     for inst in &m.instances {
-        let info: ObjectInfo = read_json(&dataset().join(&inst.object)).unwrap();
+        let info: ObjectInfo = read_json(&d.join(&inst.object)).unwrap();
         for st in &inst.states {
             let e = round_trip_error(&info.tree, &st.q, m.scale, &mut rng);
             assert!(e < 2e-6, "instance {} state {}: {e}", inst.id, st.index);

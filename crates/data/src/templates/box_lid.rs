@@ -9,7 +9,7 @@
 //! about -x (up and back) through its lowest rear edge, 0 = closed to 135 degrees.
 //! Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, capsule, cylinder, finish, revolute, span};
+use super::kit::{Params, capsule, cylinder, finish, revolute, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::Vec3;
@@ -49,7 +49,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         for sx in [-1.0f32, 1.0] {
             for sz in [-1.0f32, 1.0] {
                 let c = Vec3::new(sx * (hx - fs), 0.0, sz * (hz - fs));
-                body.push(span(c - Vec3::new(0.5 * fs, fh, 0.5 * fs), c + Vec3::new(0.5 * fs, 0.0005, 0.5 * fs), 0.001));
+                body.push(span(c - Vec3::new(0.5 * fs, fh, 0.5 * fs), c + Vec3::new(0.5 * fs, 0.0015, 0.5 * fs), 0.001));
             }
         }
     }
@@ -105,10 +105,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         for s in [-1.0f32, 1.0] {
             let x = s * (hx - inset);
             body.push(cylinder(Vec3::new(x - half, axis.y, axis.z), Vec3::new(x + half, axis.y, axis.z), r_h));
-            // Leaf from the barrel down to the rear wall.
+            // Leaf from the barrel (its top through the barrel's axis, so it meets the barrel
+            // square) down to the rear wall.
             body.push(span(
                 Vec3::new(x - half, axis.y - 4.0 * r_h, axis.z + 0.3 * r_h),
-                Vec3::new(x + half, axis.y - 0.2 * r_h, -hz + 0.0005),
+                Vec3::new(x + half, axis.y, -hz + 0.001),
                 0.0003,
             ));
         }
@@ -154,12 +155,19 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
     fn templates_box_instances_are_valid() {
         harness::check(build, SCALE, 2, 20, |_| vec![[0.0, LID_MAX]]);
+    }
+
+    #[test]
+    fn templates_box_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

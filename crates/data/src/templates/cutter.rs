@@ -9,7 +9,7 @@
 //! slot and the slider button on top (with optional thumb ridges). The blade slides along +z from
 //! 0 (retracted, the tip just inside the handle) to 0.06 m. Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, capsule, finish, prism, prismatic, span, torus};
+use super::kit::{Params, capsule, finish, prism, prismatic, span, torus};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::{Vec2, Vec3};
@@ -35,7 +35,10 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let bt = p.uniform(rng, "blade_thickness_m", 0.0004, 0.0007);
     let c = bt + 2.0 * p.uniform(rng, "channel_clearance_m", 0.0003, 0.001);
     let cw = bw + 2.0 * p.uniform(rng, "channel_side_clearance_m", 0.0005, 0.0015);
-    let r_sh = p.uniform(rng, "shell_edge_round_m", 0.0008, 0.45 * (0.5 * hh - 0.5 * c));
+    // The side walls carry the outer rounding; plates above and below the channel reach into
+    // them by more than that rounding, so every seam is flush.
+    let side = 0.5 * (wh - cw);
+    let r_sh = p.uniform(rng, "handle_edge_round_m", 0.0006, (0.45 * 0.5 * hh).min(0.4 * (side - 0.0004)));
     let rear_len = p.uniform(rng, "rear_block_length_m", 0.008, 0.02);
     let (zr, zf) = (-0.5 * lh, 0.5 * lh);
     let (hx, hy, cy) = (0.5 * wh, 0.5 * hh, 0.5 * c);
@@ -64,33 +67,34 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let shell_front = zf - nose_len;
     let sw = p.uniform(rng, "slot_width_m", 0.003, (0.007f32).min(bw));
     let (zs0, zs1) = (zc0 - margin, zc1 + TRAVEL + margin);
-    // Lower shell, upper shell split around the slot, side rails, rear block.
-    handle.push(span(Vec3::new(-hx, -hy, zr), Vec3::new(hx, -cy, shell_front), r_sh));
-    let o = 2.0 * r_sh;
-    handle.push(span(Vec3::new(-hx, cy, zr), Vec3::new(hx, hy, zs0), r_sh));
-    handle.push(span(Vec3::new(-hx, cy, zs1), Vec3::new(hx, hy, shell_front), r_sh));
-    handle.push(span(Vec3::new(-hx, cy, zs0 - o), Vec3::new(-0.5 * sw, hy, zs1 + o), r_sh));
-    handle.push(span(Vec3::new(0.5 * sw, cy, zs0 - o), Vec3::new(hx, hy, zs1 + o), r_sh));
-    let rail_r = 0.3 * (hx - 0.5 * cw).min(cy + 0.0005);
-    handle.push(span(Vec3::new(-hx, -cy - 0.0005, zr), Vec3::new(-0.5 * cw, cy + 0.0005, shell_front), rail_r));
-    handle.push(span(Vec3::new(0.5 * cw, -cy - 0.0005, zr), Vec3::new(hx, cy + 0.0005, shell_front), rail_r));
-    handle.push(span(Vec3::new(-0.5 * cw - 0.0005, -cy - 0.0005, zr), Vec3::new(0.5 * cw + 0.0005, cy + 0.0005, zr + rear_len), rail_r));
+    // Side walls, lower plate, upper plates around the slot, rear block closing the channel.
+    let ov = r_sh + 0.0002;
+    let (px, r_p) = (0.5 * cw + ov, 0.0003);
+    for sx in [-1.0f32, 1.0] {
+        handle.push(span(Vec3::new(sx * 0.5 * cw, -hy, zr), Vec3::new(sx * hx, hy, shell_front), r_sh));
+    }
+    handle.push(span(Vec3::new(-px, -hy, zr), Vec3::new(px, -cy, shell_front), r_p));
+    handle.push(span(Vec3::new(-px, cy, zr), Vec3::new(px, hy, zs0), r_p));
+    handle.push(span(Vec3::new(-px, cy, zs1), Vec3::new(px, hy, shell_front), r_p));
+    for sx in [-1.0f32, 1.0] {
+        handle.push(span(Vec3::new(sx * 0.5 * sw, cy, zs0 - 2.0 * r_p), Vec3::new(sx * px, hy, zs1 + 2.0 * r_p), r_p));
+    }
+    handle.push(span(Vec3::new(-px, -cy - 0.0005, zr), Vec3::new(px, cy + 0.0005, zr + rear_len), r_p));
     if nose {
-        // Wedges above and below the channel taper the front to a thin metal guide.
+        // Wedges above and below the channel taper the front to a thin metal guide; side pieces
+        // close the channel's sides there.
         let tf = p.uniform(rng, "nose_tip_thickness_m", 0.0008, 0.002);
+        let nx = hx - r_sh;
         for s in [-1.0f32, 1.0] {
             let prof = [
                 Vec2::new(shell_front - 0.002, s * cy),
                 Vec2::new(zf, s * cy),
                 Vec2::new(zf, s * (cy + tf)),
-                Vec2::new(shell_front - 0.002, s * (hy - 0.3 * r_sh)),
+                Vec2::new(shell_front - 0.002, s * (hy - 0.5 * r_sh)),
             ];
-            handle.push(prism(Vec3::ZERO, Vec3::Z, Vec3::Y, &prof, hx - 0.3 * r_sh));
-        }
-        for s in [-1.0f32, 1.0] {
-            let x0 = s * 0.5 * cw;
-            let x1 = s * (hx - 0.3 * r_sh);
-            handle.push(span(Vec3::new(x0, -cy - 0.0003, shell_front - 0.002), Vec3::new(x1, cy + 0.0003, zf), 0.0002));
+            handle.push(prism(Vec3::ZERO, Vec3::Z, Vec3::Y, &prof, nx));
+            let (x0, x1) = (s * 0.5 * cw, s * nx);
+            handle.push(span(Vec3::new(x0, -cy - 0.0004, shell_front - 0.002), Vec3::new(x1, cy + 0.0004, zf), 0.0002));
         }
     }
     match p.choose(rng, "grip_style", &[("side_ridges", 0.4), ("side_pads", 0.3), ("bottom_ridges", 0.3)]) {
@@ -101,9 +105,10 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let z0 = zr + p.uniform(rng, "ridge_start_m", 0.01, 0.03);
             for i in 0..n {
                 let z = z0 + i as f32 * pitch;
+                let hl = (hy - r_sh - rr - 0.0003).max(0.0005);
                 for s in [-1.0f32, 1.0] {
-                    let x = s * (hx - 0.3 * rr);
-                    handle.push(capsule(Vec3::new(x, -0.3 * hh, z), Vec3::new(x, 0.3 * hh, z), rr));
+                    let x = s * (hx - 0.5 * rr);
+                    handle.push(capsule(Vec3::new(x, -hl, z), Vec3::new(x, hl, z), rr));
                 }
             }
         }
@@ -111,9 +116,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let pt = p.uniform(rng, "pad_thickness_m", 0.0008, 0.002);
             let pl = lh * p.uniform(rng, "pad_length_ratio", 0.35, 0.6);
             let z0 = zr + p.uniform(rng, "pad_start_m", 0.008, 0.025);
+            let ph = (hy - r_sh - 0.0003).max(0.001);
+            let r_pad = 0.5 * pt;
             for s in [-1.0f32, 1.0] {
-                let (x0, x1) = (s * (hx - 0.0005), s * (hx + pt));
-                handle.push(span(Vec3::new(x0, -0.35 * hh, z0), Vec3::new(x1, 0.35 * hh, z0 + pl), 0.5 * pt));
+                let (x0, x1) = (s * (hx - r_pad - 0.0003), s * (hx + pt));
+                handle.push(span(Vec3::new(x0, -ph, z0), Vec3::new(x1, ph, z0 + pl), r_pad));
             }
         }
         _ => {
@@ -123,15 +130,17 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let z0 = zr + p.uniform(rng, "ridge_start_m", 0.01, 0.03);
             for i in 0..n {
                 let z = z0 + i as f32 * pitch;
-                let y = -hy + 0.3 * rr;
-                handle.push(capsule(Vec3::new(-0.7 * hx, y, z), Vec3::new(0.7 * hx, y, z), rr));
+                let y = -hy + 0.5 * rr;
+                let hl = (hx - r_sh - rr - 0.0003).max(0.001);
+                handle.push(capsule(Vec3::new(-hl, y, z), Vec3::new(hl, y, z), rr));
             }
         }
     }
     if p.chance(rng, "lanyard_ring", 0.3) {
         let major = p.uniform(rng, "ring_radius_m", 0.003, 0.006);
         let minor = p.uniform(rng, "ring_wire_radius_m", 0.0008, 0.0012);
-        handle.push(torus(Vec3::new(0.0, 0.0, zr - 0.6 * major), Vec3::X, major, minor));
+        // Centred on the rear face, so the ring meets it square.
+        handle.push(torus(Vec3::new(0.0, 0.0, zr), Vec3::X, major, minor));
     }
 
     // ---- blade part: blade, carrier, stem, slider ----
@@ -143,19 +152,22 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         Vec2::new(-0.5 * bw, z_tip),
     ];
     blade.push(prism(Vec3::ZERO, Vec3::X, Vec3::Z, &outline, 0.5 * bt));
-    blade.push(span(Vec3::new(-0.5 * cw + 0.0003, -cy + 0.0002, zc0), Vec3::new(0.5 * cw - 0.0003, cy - 0.0002, zc1), 0.0002));
-    blade.push(span(Vec3::new(-0.5 * sw + 0.0003, cy - 0.0004, zc0 + 0.001), Vec3::new(0.5 * sw - 0.0003, hy + 0.0005, zc1 - 0.001), 0.0002));
     let sb_h = p.uniform(rng, "slider_height_m", 0.002, 0.005);
     let sb_w = wh * p.uniform(rng, "slider_width_ratio", 0.6, 1.0);
     let r_sb = 0.45 * sb_h.min(0.5 * sb_w);
+    blade.push(span(Vec3::new(-0.5 * cw + 0.0003, -cy + 0.0002, zc0), Vec3::new(0.5 * cw - 0.0003, cy - 0.0002, zc1), 0.0002));
+    let (sz0, sz1) = (zc0 + r_sb + 0.0005, zc1 - r_sb - 0.0005);
+    blade.push(span(Vec3::new(-0.5 * sw + 0.0003, 0.0, sz0), Vec3::new(0.5 * sw - 0.0003, hy + 0.5 * sb_h, sz1), 0.0002));
     blade.push(span(Vec3::new(-0.5 * sb_w, hy, zc0), Vec3::new(0.5 * sb_w, hy + sb_h, zc1), r_sb));
     if p.chance(rng, "slider_ridges", 0.6) {
         let n = p.int(rng, "slider_ridge_count", 2, 4);
-        let pitch = (zc1 - zc0) / (n + 1) as f32;
-        for i in 1..=n {
-            let z = zc0 + i as f32 * pitch;
-            let y = hy + sb_h;
-            blade.push(capsule(Vec3::new(-0.35 * sb_w, y, z), Vec3::new(0.35 * sb_w, y, z), 0.0006));
+        let rr = 0.0006;
+        let (rz0, rz1) = (zc0 + r_sb + rr + 0.0003, zc1 - r_sb - rr - 0.0003);
+        let hl = (0.5 * sb_w - r_sb - rr - 0.0003).max(0.0005);
+        for i in 0..n {
+            let z = rz0 + (rz1 - rz0) * i as f32 / (n - 1) as f32;
+            let y = hy + sb_h - 0.5 * rr;
+            blade.push(capsule(Vec3::new(-hl, y, z), Vec3::new(hl, y, z), rr));
         }
     }
 
@@ -165,7 +177,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
@@ -184,6 +196,13 @@ mod tests {
             assert!(closed_tip < handle_front, "seed {seed}: blade sticks out when retracted");
             assert!(tip > handle_front + 0.045, "seed {seed}: blade extends only {}", tip - handle_front);
         }
+    }
+
+    #[test]
+    fn templates_cutter_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! inner edge, 0 = closed to 90 degrees = open (lying flat, to the front).
 //! Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, beam, capsule, cylinder, finish, revolute, span};
+use super::kit::{Params, beam, capsule, cylinder, finish, revolute, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::{Vec2, Vec3};
@@ -50,7 +50,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let h = p.uniform(rng, "height_m", 0.80, 0.90);
     let tw = p.uniform(rng, "wall_thickness_m", 0.015, 0.03);
     let kick_h = p.uniform(rng, "kick_height_m", 0.08, 0.14);
-    let kick_recess = p.uniform(rng, "kick_recess_m", 0.0, 0.06);
+    let kick_recess = p.uniform(rng, "kick_recess_m", 0.004, 0.06);
     let kick_t = p.uniform(rng, "kick_plate_thickness_m", 0.004, 0.01);
     let ctrl_h = p.uniform(rng, "control_strip_height_m", 0.05, 0.11);
     let td = p.uniform(rng, "door_thickness_m", 0.03, 0.06);
@@ -67,8 +67,8 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         span(Vec3::new(hx - tw, 0.0, -d), Vec3::new(hx, h, 0.0), r_panel),
         span(Vec3::new(-hx, h - tw, -d), Vec3::new(hx, h, 0.0), r_panel),
         span(Vec3::new(-hx, 0.0, -d), Vec3::new(hx, h, -d + tw), r_panel),
-        span(Vec3::new(-hx + tw, kick_h - tw, -d), Vec3::new(hx - tw, kick_h, 0.0), r_panel),
-        span(Vec3::new(-hx + tw, 0.004, -kick_recess - kick_t), Vec3::new(hx - tw, kick_h - tw + 0.001, -kick_recess), 0.001),
+        span(Vec3::new(-hx + tw - 0.003, kick_h - tw, -d + 0.003), Vec3::new(hx - tw + 0.003, kick_h, 0.0), r_panel),
+        span(Vec3::new(-hx + tw - 0.003, 0.004, -kick_recess - kick_t), Vec3::new(hx - tw + 0.003, kick_h - tw + 0.002, -kick_recess), 0.001),
     ];
     let ctrl_front = p.uniform(rng, "control_strip_front_m", (td - 0.01).max(0.005), td + 0.01);
     let (cy0, cy1) = (h - ctrl_h, h);
@@ -82,7 +82,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let kx = p.uniform(rng, "knob_x_m", -0.3 * w, 0.3 * w);
             for i in 0..n {
                 let x = (kx + i as f32 * 3.0 * kr).min(hx - 2.0 * kr);
-                body.push(cylinder(Vec3::new(x, cy, ctrl_front - 0.001), Vec3::new(x, cy, ctrl_front + kd), kr));
+                body.push(cylinder(Vec3::new(x, cy, ctrl_front - 0.002), Vec3::new(x, cy, ctrl_front + kd), kr));
             }
         }
         "buttons" => {
@@ -93,17 +93,17 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let x0 = p.uniform(rng, "button_row_x_m", -0.35 * w, 0.35 * w - n as f32 * pitch).max(-hx + 0.02);
             for i in 0..n {
                 let x = x0 + i as f32 * pitch;
-                body.push(span(Vec3::new(x, cy - 0.5 * bs, ctrl_front - 0.001), Vec3::new(x + bs, cy + 0.5 * bs, ctrl_front + bd), 0.001));
+                body.push(span(Vec3::new(x, cy - 0.5 * bs, ctrl_front - 0.002), Vec3::new(x + bs, cy + 0.5 * bs, ctrl_front + bd), 0.001));
             }
         }
         _ => {
             let dw = p.uniform(rng, "display_width_m", 0.06, 0.14);
             let dx = p.uniform(rng, "display_x_m", -0.3 * w + 0.5 * dw, 0.3 * w - 0.5 * dw);
             let dh = 0.5 * ctrl_h;
-            body.push(span(Vec3::new(dx - 0.5 * dw, cy - 0.5 * dh, ctrl_front - 0.001), Vec3::new(dx + 0.5 * dw, cy + 0.5 * dh, ctrl_front + 0.002), 0.0008));
+            body.push(span(Vec3::new(dx - 0.5 * dw, cy - 0.5 * dh, ctrl_front - 0.002), Vec3::new(dx + 0.5 * dw, cy + 0.5 * dh, ctrl_front + 0.002), 0.0008));
             for s in [-1.0f32, 1.0] {
                 let x = dx + s * (0.5 * dw + 0.02);
-                body.push(cylinder(Vec3::new(x, cy, ctrl_front - 0.001), Vec3::new(x, cy, ctrl_front + 0.004), 0.006));
+                body.push(cylinder(Vec3::new(x, cy, ctrl_front - 0.002), Vec3::new(x, cy, ctrl_front + 0.004), 0.006));
             }
         }
     }
@@ -115,11 +115,14 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let mut door = vec![span(Vec3::new(-dx, y_h, 0.0), Vec3::new(dx, y_top, td), r_door)];
     let clr = p.uniform(rng, "door_liner_clearance_m", 0.003, 0.01);
     let inner_d = p.uniform(rng, "door_liner_depth_m", 0.005, 0.02);
-    door.push(span(Vec3::new(-hx + tw + clr, y_h + clr, -inner_d), Vec3::new(hx - tw - clr, cy0 - clr, 0.002), 0.003));
+    // The liner sits on the flat part of the panel's back (clear of its rounded edges).
+    let lx = (hx - tw - clr).min(dx - r_door - 0.001);
+    let (ly0, ly1) = (y_h + clr.max(r_door + 0.001), (cy0 - clr).min(y_top - r_door - 0.001));
+    door.push(span(Vec3::new(-lx, ly0, -inner_d), Vec3::new(lx, ly1, 0.004), 0.003));
     if p.chance(rng, "door_front_panel", 0.4) {
-        let ix = p.uniform(rng, "door_panel_inset_m", 0.01, 0.03);
+        let ix = p.uniform(rng, "door_panel_inset_m", r_door + 0.002, r_door + 0.025);
         let pt = p.uniform(rng, "door_panel_thickness_m", 0.002, 0.005);
-        door.push(span(Vec3::new(-dx + ix, y_h + ix, td - 0.001), Vec3::new(dx - ix, y_top - 3.0 * ix, td + pt), 0.001));
+        door.push(span(Vec3::new(-dx + ix, y_h + ix, td - 0.002), Vec3::new(dx - ix, y_top - 3.0 * ix, td + pt), 0.001));
     }
     let max_reach = y_h - 0.005 - td; // a handle must clear the floor when the door lies open
     match p.choose(rng, "handle_style", &[("bar", 0.6), ("lip", 0.4)]) {
@@ -133,14 +136,16 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             door.push(capsule(Vec3::new(-0.5 * hl + hr, y, z), Vec3::new(0.5 * hl - hr, y, z), hr));
             for s in [-1.0f32, 1.0] {
                 let x = s * (0.5 * hl - 2.0 * hr);
-                door.push(span(Vec3::new(x - 0.6 * hr, y - 0.6 * hr, td - 0.001), Vec3::new(x + 0.6 * hr, y + 0.6 * hr, z), 0.001));
+                door.push(span(Vec3::new(x - 0.6 * hr, y - 0.6 * hr, td - 0.002), Vec3::new(x + 0.6 * hr, y + 0.6 * hr, z), 0.001));
             }
         }
         _ => {
-            let lip_w = p.uniform(rng, "handle_length_m", 0.3 * w, 0.95 * w);
+            let lip_w = p.uniform(rng, "handle_length_m", 0.3 * w, 0.95 * w).min(2.0 * (dx - r_door - 0.002));
             let lip_h = p.uniform(rng, "handle_lip_height_m", 0.015, 0.035);
             let lip_d = p.uniform(rng, "handle_lip_depth_m", 0.01, 0.025).min(max_reach);
-            door.push(span(Vec3::new(-0.5 * lip_w, y_top - lip_h, td - 0.005), Vec3::new(0.5 * lip_w, y_top, td + lip_d), 0.003));
+            // Along the top of the door front, on its flat part.
+            let ly1 = y_top - r_door - 0.001;
+            door.push(span(Vec3::new(-0.5 * lip_w, ly1 - lip_h, td - 0.005), Vec3::new(0.5 * lip_w, ly1, td + lip_d), 0.003));
         }
     }
 
@@ -173,7 +178,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
@@ -191,6 +196,13 @@ mod tests {
         let ymax0 = closed.part_meshes()[1].vertices.iter().map(|v| v.y).fold(f32::NEG_INFINITY, f32::max);
         let zmax0 = closed.part_meshes()[1].vertices.iter().map(|v| v.z).fold(f32::NEG_INFINITY, f32::max);
         assert!(zmax > zmax0 + 0.5 && ymax < ymax0 - 0.4, "door did not swing down to the front");
+    }
+
+    #[test]
+    fn templates_dishwasher_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

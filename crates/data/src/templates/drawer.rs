@@ -10,7 +10,7 @@
 //! an instance share the front and handle styles. Drawer k (bottom = 1) slides from 0 (closed) to
 //! 0.8 x its box depth. Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, capsule, cylinder, finish, prismatic, span};
+use super::kit::{Params, capsule, cylinder, finish, prismatic, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::Vec3;
@@ -43,8 +43,10 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         "plinth" => {
             let ph = p.uniform(rng, "plinth_height_m", 0.04, 0.1);
             let recess = p.uniform(rng, "plinth_recess_m", 0.01, 0.04);
-            cab.push(span(Vec3::new(-hx + tp, 0.0, -recess - tp), Vec3::new(hx - tp, ph + 0.001, -recess), r_p));
-            cab.push(span(Vec3::new(-hx + tp, 0.0, -d + tbk), Vec3::new(hx - tp, ph + 0.001, -d + tbk + tp), r_p));
+            // Boards reach into the sides and the bottom panel (no coincident faces).
+            let (bx, by) = (hx - 0.5 * tp, ph + r_p + 0.0005);
+            cab.push(span(Vec3::new(-bx, 0.0, -recess - tp), Vec3::new(bx, by, -recess), r_p));
+            cab.push(span(Vec3::new(-bx, 0.0, -d + 0.5 * tbk), Vec3::new(bx, by, -d + tbk + tp), r_p));
             (0.0, ph)
         }
         "legs" => {
@@ -58,7 +60,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
                     cab.push(if round_legs {
                         cylinder(Vec3::new(x, 0.0, z), Vec3::new(x, lh + 0.001, z), lr)
                     } else {
-                        span(Vec3::new(x - lr, 0.0, z - lr), Vec3::new(x + lr, lh + 0.001, z + lr), 0.002)
+                        span(Vec3::new(x - lr, 0.0, z - lr), Vec3::new(x + lr, lh + 0.003, z + lr), 0.002)
                     });
                 }
             }
@@ -71,12 +73,15 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     };
     let y_top = h - tt;
     // Sides, bottom, back, top.
-    cab.push(span(Vec3::new(-hx, y_side, -d), Vec3::new(-hx + tp, y_top, 0.0), r_p));
-    cab.push(span(Vec3::new(hx - tp, y_side, -d), Vec3::new(hx, y_top, 0.0), r_p));
-    cab.push(span(Vec3::new(-hx + tp, y_bottom, -d + tbk), Vec3::new(hx - tp, y_bottom + tp, 0.0), r_p));
-    cab.push(span(Vec3::new(-hx, y_side, -d), Vec3::new(hx, y_top, -d + tbk), 0.001));
+    // Panels overlap their neighbours (half a panel thickness) instead of abutting them.
+    let y_side_top = y_top + 0.5 * tt;
+    let xin = hx - 0.5 * tp;
+    cab.push(span(Vec3::new(-hx, y_side, -d), Vec3::new(-hx + tp, y_side_top, 0.0), r_p));
+    cab.push(span(Vec3::new(hx - tp, y_side, -d), Vec3::new(hx, y_side_top, 0.0), r_p));
+    cab.push(span(Vec3::new(-xin, y_bottom, -d + 0.3 * tbk), Vec3::new(xin, y_bottom + tp, 0.0), r_p));
+    cab.push(span(Vec3::new(-hx, y_side, -d), Vec3::new(hx, y_side_top, -d + tbk), 0.001));
     let overhang = if p.chance(rng, "top_overhang", 0.5) { p.uniform(rng, "top_overhang_m", 0.005, 0.025) } else { 0.0 };
-    let r_top = p.uniform(rng, "top_edge_round_m", 0.001, 0.5 * tt);
+    let r_top = p.uniform(rng, "top_edge_round_m", 0.001, (0.5 * tt).min(0.8 * tbk));
     cab.push(span(Vec3::new(-hx - overhang, y_top, -d), Vec3::new(hx + overhang, h, overhang), r_top));
 
     // Openings and dividers.
@@ -94,7 +99,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         openings.push((y, y + oh));
         y += oh;
         if i < 2 && tdv > 0.0 {
-            cab.push(span(Vec3::new(-hx + tp, y, -rail_depth), Vec3::new(hx - tp, y + tdv, 0.0), r_p));
+            cab.push(span(Vec3::new(-xin, y, -rail_depth), Vec3::new(xin, y + tdv, 0.0), r_p));
             y += tdv;
         }
     }
@@ -143,10 +148,13 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         let bx = hx - tp - slide;
         let (by0, by1) = (oy0 + 0.003, oy1 - top_clr);
         let (bz0, bz1) = (box_z0 - box_depth, box_z0);
-        v.push(span(Vec3::new(-bx, by0, bz0), Vec3::new(-bx + ts, by1, bz1 + 0.001), 0.001));
-        v.push(span(Vec3::new(bx - ts, by0, bz0), Vec3::new(bx, by1, bz1 + 0.001), 0.001));
-        v.push(span(Vec3::new(-bx + ts, by0, bz0), Vec3::new(bx - ts, by1, bz0 + ts), 0.001));
-        v.push(span(Vec3::new(-bx + ts, by0, bz0 + ts), Vec3::new(bx - ts, by0 + tb, bz1 + 0.001), 0.001));
+        // The box's panels overlap each other and reach into the front past its rounding.
+        let zin = bz1 + r_front + 0.001;
+        let bxi = bx - 0.5 * ts;
+        v.push(span(Vec3::new(-bx, by0, bz0), Vec3::new(-bx + ts, by1, zin), 0.001));
+        v.push(span(Vec3::new(bx - ts, by0, bz0), Vec3::new(bx, by1, zin), 0.001));
+        v.push(span(Vec3::new(-bxi, by0, bz0), Vec3::new(bxi, by1, bz0 + ts), 0.001));
+        v.push(span(Vec3::new(-bxi, by0, bz0 + 0.5 * ts), Vec3::new(bxi, by0 + tb, zin), 0.001));
         // Handle.
         let hy = fy0 + handle_level * (fy1 - fy0);
         match handle {
@@ -171,9 +179,10 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
                 }
             }
             _ => {
-                // A lip runs along the top edge of the front.
-                let ly1 = fy1 - 0.002;
-                v.push(span(Vec3::new(-0.5 * lip_len, ly1 - lip_h, fz1 - 0.002), Vec3::new(0.5 * lip_len, ly1, fz1 + lip_d), 0.003));
+                // A lip runs along the top edge of the front (on its flat part).
+                let ly1 = fy1 - r_front - 0.001;
+                let lip_half = (0.5 * lip_len).min(fx - r_front - 0.002);
+                v.push(span(Vec3::new(-lip_half, ly1 - lip_h, fz1 - 0.004), Vec3::new(lip_half, ly1, fz1 + lip_d), 0.003));
             }
         }
         drawers.push(v);
@@ -188,7 +197,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
@@ -197,6 +206,13 @@ mod tests {
             let depth = o.info.params["drawer_box_depth_m"].as_f64().unwrap() as f32;
             vec![[0.0, TRAVEL_FRACTION * depth]; 3]
         });
+    }
+
+    #[test]
+    fn templates_drawer_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

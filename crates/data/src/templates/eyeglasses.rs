@@ -11,7 +11,7 @@
 //! State 0 = folded behind the frame (the left temple folds behind the right one), 100 degrees
 //! = open (10 degrees past square, swinging back to -z). Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, beam, capsule, cylinder, finish, prism, revolute, span, torus};
+use super::kit::{Params, beam, capsule, cylinder, finish, prism, revolute, span, torus};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::{Vec2, Vec3};
@@ -166,9 +166,15 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         let q = rim_point(s, th);
         let axis = Vec3::new(s * x_a, y_h, z_a);
         let to_rim = Vec3::new(q.x - axis.x, 0.0, q.z - axis.z).normalize();
-        frame.push(beam(q, axis + r_b * to_rim, Vec3::Y, Vec2::new(0.85 * r_b, k1 + kh), 0.0004));
-        frame.push(cylinder(axis + Vec3::Y * k1, axis + Vec3::Y * (k1 + kh), r_b));
-        frame.push(cylinder(axis - Vec3::Y * (k1 + kh), axis - Vec3::Y * k1, r_b));
+        // The end piece stops 0.6 mm short of the knuckles; two leaves at the frame knuckles'
+        // heights reach into them (the temple's knuckle turns between the leaves).
+        let stop = axis + (r_b + 0.0006) * to_rim;
+        frame.push(beam(q, stop, Vec3::Y, Vec2::new(0.85 * r_b, k1 + kh), 0.0004));
+        for sy in [-1.0f32, 1.0] {
+            let yc = sy * (k1 + 0.5 * kh);
+            frame.push(beam(stop + to_rim * 0.001 + Vec3::Y * yc, axis + to_rim * 0.3 * r_b + Vec3::Y * yc, Vec3::Y, Vec2::new(0.6 * r_b, 0.5 * kh - 0.0002), 0.0));
+            frame.push(cylinder(axis + Vec3::Y * sy * k1, axis + Vec3::Y * sy * (k1 + kh), r_b));
+        }
     }
 
     // Temples.
@@ -225,7 +231,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::{deg, harness};
+    use super::super::kit::{deg, harness};
     use super::*;
 
     #[test]
@@ -242,6 +248,13 @@ mod tests {
             let zmin = |s: &crate::object::ObjectState| s.part_meshes()[k].vertices.iter().map(|v| v.z).fold(f32::INFINITY, f32::min);
             assert!(zmin(&open) < zmin(&closed) - 0.08, "temple {k} does not swing back");
         }
+    }
+
+    #[test]
+    fn templates_eyeglasses_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

@@ -9,10 +9,8 @@
 //! The lid turns about -x (so it rises up and back) from 0 (closed) to 150 degrees.
 //! Ranges: `docs/categories.md`.
 
-#[path = "kit.rs"]
-pub(super) mod kit;
 
-use self::kit::{Params, cylinder, finish, revolute, span};
+use super::kit::{Params, cylinder, finish, revolute, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::Vec3;
@@ -38,9 +36,12 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
     // ---- base ----
     let k = p.uniform(rng, "keyboard_recess_depth_m", 0.001, 0.0025);
-    let deck_overlap = (0.3 * (hb - k)).min(0.002);
-    let r_base = p.uniform(rng, "base_edge_round_m", 0.0015, (0.4 * (hb - k)).min(0.005));
-    let r_deck = p.uniform(rng, "deck_edge_round_m", 0.0002, 0.0008);
+    // The top deck (boxes around the recesses) shares the floor slab's edge rounding and reaches
+    // 2 rounding radii + 0.3 mm into it, so that the outer faces of both meet flush where both
+    // are flat (no groove or overhang at the seam).
+    let r_base = p.uniform(rng, "base_edge_round_m", 0.0012, (0.3 * (hb - k)).min(0.003));
+    let r_deck = r_base;
+    let deck_overlap = 2.0 * r_base + 0.0003;
     let mut base: Vec<Solid> = Vec::new();
     base.push(span(Vec3::new(-0.5 * w, -hb, 0.0), Vec3::new(0.5 * w, -k, d), r_base));
 
@@ -77,7 +78,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         0.0
     };
     let gap = p.uniform(rng, "trackpad_gap_to_keyboard_m", 0.006, palm - td - 0.007);
-    let pad_recess = p.uniform(rng, "trackpad_recess_m", 0.0002, (k + deck_overlap - 0.0004).min(0.0012));
+    let pad_recess = p.uniform(rng, "trackpad_recess_m", 0.0002, 0.0012);
 
     // Deck boxes around the keyboard and trackpad openings; neighbours overlap by 2 rounding radii
     // so that their rounded ends hide inside each other (no grooves at the seams).
@@ -94,14 +95,16 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     base.push(deck(-0.5 * w, 0.5 * w, tz1, d));
     base.push(deck(-0.5 * w, tx0, tz0 - o, tz1 + o));
     base.push(deck(tx1, 0.5 * w, tz0 - o, tz1 + o));
-    // The trackpad plate, a little below the deck.
-    base.push(span(Vec3::new(tx0, y0, tz0), Vec3::new(tx1, -pad_recess, tz1), 0.0003));
+    // The trackpad plate, a little below the deck (its edges hidden under the deck).
+    let e = r_base + 0.0005;
+    base.push(span(Vec3::new(tx0 - e, y0, tz0 - e), Vec3::new(tx1 + e, -pad_recess, tz1 + e), 0.0003));
 
     // Keyboard inside the recess: individual keys, key rows, or one plate.
     let key_style = p.choose(rng, "key_style", &[("keys", 0.45), ("rows", 0.3), ("plate", 0.25)]);
     let key_h = p.uniform(rng, "key_height_m", 0.35 * k, 0.8 * k);
     let margin = p.uniform(rng, "key_margin_m", 0.0015, 0.004);
-    let (ky0, ky1) = (-k - 0.0005, -k + key_h);
+    let r_key = 0.0005;
+    let (ky0, ky1) = (-k - r_key - 0.0003, -k + key_h);
     let (ix0, ix1, iz0, iz1) = (-0.5 * kw + margin, 0.5 * kw - margin, kz0 + margin, kz1 - margin);
     match key_style {
         "keys" | "rows" => {
@@ -111,7 +114,6 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let pitch_x = p.uniform(rng, "key_pitch_m", 0.0175, 0.0195);
             let cols = (((ix1 - ix0 + key_gap) / pitch_x).floor() as usize).max(10);
             let pitch_x = (ix1 - ix0 + key_gap) / cols as f32;
-            let r_key = 0.0006;
             for r in 0..rows {
                 let z0 = iz0 + r as f32 * pitch_z;
                 let z1 = z0 + pitch_z - key_gap;
@@ -130,7 +132,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
                 }
             }
         }
-        _ => base.push(span(Vec3::new(ix0, ky0, iz0), Vec3::new(ix1, ky1, iz1), 0.0005)),
+        _ => base.push(span(Vec3::new(ix0, ky0, iz0), Vec3::new(ix1, ky1, iz1), r_key)),
     }
 
     // Feet under the floor slab.
@@ -150,8 +152,8 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let fr = p.uniform(rng, "foot_radius_m", 0.0015, 0.003);
             let inset = p.uniform(rng, "foot_inset_m", r_base + fr + 0.006, 0.04);
             for z in [inset, d - inset] {
-                let y = -hb + 0.3 * fr;
-                base.push(kit::capsule(Vec3::new(-0.5 * w + inset, y, z), Vec3::new(0.5 * w - inset, y, z), fr));
+                let y = -hb + 0.5 * fr;
+                base.push(super::kit::capsule(Vec3::new(-0.5 * w + inset, y, z), Vec3::new(0.5 * w - inset, y, z), fr));
             }
         }
         _ => {}
@@ -171,7 +173,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let screen_recess = step * p.uniform(rng, "screen_recess_fraction", 0.2, 0.8);
     let mut lid = vec![span(Vec3::new(-lx, step, lz0), Vec3::new(lx, hl, lz1), r_lid)];
     let ob = (0.4 * (hl - step)).min(0.0008);
-    let bi = 0.3 * r_lid; // bezel inset from the shell outline
+    let bi = r_lid + 0.0002; // bezel inset from the shell outline, under its flat bottom
     let (bx, bz0, bz1) = (lx - bi, lz0 + bi, lz1 - bi);
     let rb = 0.0003;
     let bezel = |x0: f32, x1: f32, z0: f32, z1: f32| span(Vec3::new(x0, 0.0, z0), Vec3::new(x1, step + ob, z1), rb);
@@ -179,7 +181,9 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     lid.push(bezel(-bx, bx, bz1 - bt, bz1));
     lid.push(bezel(-bx, -bx + bs, bz0 + bc - 2.0 * rb, bz1 - bt + 2.0 * rb));
     lid.push(bezel(bx - bs, bx, bz0 + bc - 2.0 * rb, bz1 - bt + 2.0 * rb));
-    lid.push(span(Vec3::new(-bx + bs, screen_recess, bz0 + bc), Vec3::new(bx - bs, step + ob, bz1 - bt), 0.0001));
+    // The screen reaches under the bezel (no coincident faces).
+    let se = 2.0 * rb + 0.0002;
+    lid.push(span(Vec3::new(-bx + bs - se, screen_recess, bz0 + bc - se), Vec3::new(bx - bs + se, step + ob, bz1 - bt + se), 0.0001));
 
     let joint = revolute("lid_hinge", 0, 1, Vec3::ZERO, -Vec3::X, LID_MAX);
     finish("laptop", p, vec![("base", base), ("lid", lid)], vec![joint], SCALE, true)
@@ -193,6 +197,13 @@ mod tests {
     #[test]
     fn templates_laptop_instances_are_valid() {
         harness::check(build, SCALE, 2, 20, |_| vec![[0.0, super::kit::deg(150.0)]]);
+    }
+
+    #[test]
+    fn templates_laptop_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

@@ -12,6 +12,7 @@ mod cutter;
 mod dishwasher;
 mod drawer;
 mod eyeglasses;
+mod kit;
 mod laptop;
 mod scissors;
 mod stapler;

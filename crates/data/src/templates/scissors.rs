@@ -9,7 +9,7 @@
 //! optionally a finger rest. B turns about +y (its blade swings to +x, its handle outwards to -x),
 //! 0 = closed to 60 degrees. Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, beam, capsule, cylinder, finish, prism, revolute, torus};
+use super::kit::{Params, beam, capsule, cylinder, finish, prism, revolute, torus};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::{Vec2, Vec3};
@@ -59,13 +59,16 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let rp = 0.5 * w0 * p.uniform(rng, "pivot_boss_ratio", 0.9, 1.2);
     let rh = p.uniform(rng, "screw_head_radius_m", 0.003, 0.006).min(0.9 * rp);
     let hs = p.uniform(rng, "screw_head_height_m", 0.0005, 0.0015);
-    let th = p.uniform(rng, "handle_thickness_m", 0.003, 0.007);
+    let th_drawn = p.uniform(rng, "handle_thickness_m", 0.003, 0.007);
     let wsh = p.uniform(rng, "handle_width_m", 0.006, 0.012);
     let ws = w0 * p.uniform(rng, "tang_width_ratio", 0.6, 0.9);
     let zs = rp + p.uniform(rng, "tang_length_m", 0.005, 0.015);
     let xs = 0.25 * (ws + wsh) + 0.0015;
     let gap = p.uniform(rng, "loop_gap_m", 0.002, 0.008);
     let tube = p.uniform(rng, "loop_tube_radius_m", 0.002, 0.0045);
+    // The shank is no thicker than the loop's tube, so it ends inside it.
+    let th = th_drawn.min(1.8 * tube);
+    p.set("handle_thickness_used_m", th);
     let small = Loop { rx: p.uniform(rng, "thumb_loop_radius_m", 0.007, 0.012), rz: 0.0, tube };
     let small = Loop { rz: small.rx * p.uniform(rng, "thumb_loop_elongation", 1.0, 1.3), ..small };
     let big_r = p.uniform(rng, "finger_loop_radius_m", small.rx, 0.02);
@@ -95,11 +98,15 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         }
         // Pivot boss and the screw head on the outer face.
         v.push(cylinder(Vec3::new(0.0, yc - 0.5 * t, 0.0), Vec3::new(0.0, yc + 0.5 * t, 0.0), rp));
-        let (y_out, y_head) = (-s * t, -s * (t + hs));
-        v.push(cylinder(Vec3::new(0.0, y_out, 0.0), Vec3::new(0.0, y_head, 0.0), rh));
+        // The head starts inside the boss (no coincident faces).
+        let (y_in, y_head) = (yc, -s * (t + hs));
+        v.push(cylinder(Vec3::new(0.0, y_in, 0.0), Vec3::new(0.0, y_head, 0.0), rh));
         // Tang (in the layer), plastic shank, loop.
         let s1 = Vec3::new(s * xs, yc, -zs);
         v.push(beam(Vec3::new(0.0, yc, 0.0), s1, Vec3::Y, Vec2::new(0.5 * ws, 0.5 * t), 0.0003));
+        // Round joints where the tang meets the shank (no mitre gaps).
+        v.push(cylinder(s1 - Vec3::Y * 0.5 * t, s1 + Vec3::Y * 0.5 * t, 0.5 * ws));
+        v.push(cylinder(s1 - Vec3::Y * 0.5 * th, s1 + Vec3::Y * 0.5 * th, 0.5 * wsh));
         let c = Vec3::new(s * (lp.rx + lp.tube + gap), yc, -(handle_len - lp.rz - lp.tube));
         let front = c + Vec3::new(0.0, 0.0, lp.rz);
         v.push(beam(s1, front, Vec3::Y, Vec2::new(0.5 * wsh, 0.5 * th), 0.001));
@@ -119,7 +126,7 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
@@ -139,6 +146,13 @@ mod tests {
         };
         let (c, o) = (tips(0.0), tips(PIVOT_MAX));
         assert!(o.0 > c.0 + 0.03 && o.1 < c.1 - 0.01, "closed {c:?} open {o:?}");
+    }
+
+    #[test]
+    fn templates_scissors_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]

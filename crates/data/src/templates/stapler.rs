@@ -9,7 +9,7 @@
 //! optionally a rear cap. The arm turns about -x (the nose rises) through the rear hinge,
 //! 0 = closed (resting) to 45 degrees. Ranges: `docs/categories.md`.
 
-use super::laptop::kit::{Params, beam, cylinder, finish, prism, revolute, span};
+use super::kit::{Params, beam, cylinder, finish, prism, revolute, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
 use glam::{Vec2, Vec3};
@@ -34,8 +34,9 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
     // ---- base ----
     let mut base: Vec<Solid> = Vec::new();
-    if p.chance(rng, "round_nose", 0.5) {
-        let zc = z_front - 0.5 * wb;
+    let round_nose = p.chance(rng, "round_nose", 0.5);
+    let zc = z_front - 0.5 * wb;
+    if round_nose {
         base.push(span(Vec3::new(-0.5 * wb, 0.0, z_rear), Vec3::new(0.5 * wb, hb, zc), r_base));
         base.push(cylinder(Vec3::new(0.0, 0.0, zc), Vec3::new(0.0, hb, zc), 0.5 * wb));
     } else {
@@ -46,13 +47,13 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         let inset = p.uniform(rng, "foot_pad_inset_m", r_base + 0.001, r_base + 0.005);
         base.push(span(
             Vec3::new(-0.5 * wb + inset, -fp, z_rear + inset),
-            Vec3::new(0.5 * wb - inset, 0.0005, z_front - inset - 0.5 * wb),
+            Vec3::new(0.5 * wb - inset, 0.0011, z_front - inset - 0.5 * wb),
             0.0008,
         ));
     }
     let at = p.uniform(rng, "anvil_thickness_m", 0.0008, 0.0015);
     let al = p.uniform(rng, "anvil_length_m", 0.018, 0.03);
-    let aw = p.uniform(rng, "anvil_width_m", 0.01, (wb - 0.008).min(0.018));
+    let aw = p.uniform(rng, "anvil_width_m", 0.01, (wb - 0.008).min(0.018)).min(wb - 2.0 * r_base - 0.001);
     let a_off = p.uniform(rng, "anvil_from_front_m", 0.012, 0.03).max(0.5 * wb * 0.3);
 
     // ---- hinge ----
@@ -63,15 +64,23 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let r_a = p.uniform(rng, "arm_knuckle_radius_m", 0.004, 0.35 * ha);
     let y_bot = hb + throat;
     let axis = Vec3::new(0.0, y_bot + r_a, z_rear + hinge_from_rear);
-    match p.choose(rng, "hinge_support", &[("post", 0.5), ("cheeks", 0.5)]) {
+    // Supports stand on the flat part of the base's top.
+    let flat_x = 0.5 * wb - r_base - 0.0003;
+    let flat_z0 = z_rear + r_base + 0.0005;
+    let support = p.choose(rng, "hinge_support", &[("post", 0.5), ("cheeks", 0.5)]);
+    let ct = p.uniform(rng, "cheek_thickness_m", 0.0015, 0.003);
+    let cheeks_fit = 0.5 * wa + 0.0005 + ct <= flat_x;
+    let support = if support == "cheeks" && !cheeks_fit { "post" } else { support };
+    p.set("hinge_support_used", support);
+    match support {
         "post" => {
             let pl = p.uniform(rng, "post_length_m", 0.01, 0.02);
-            let pw = wa * p.uniform(rng, "post_width_ratio", 0.6, 1.0);
-            base.push(span(Vec3::new(-0.5 * pw, hb - 0.001, axis.z - 0.5 * pl), Vec3::new(0.5 * pw, y_bot, axis.z + 0.5 * pl), 0.001));
+            let pw = (wa * p.uniform(rng, "post_width_ratio", 0.6, 1.0)).min(2.0 * flat_x);
+            let pz0 = (axis.z - 0.5 * pl).max(flat_z0);
+            base.push(span(Vec3::new(-0.5 * pw, hb - 0.002, pz0), Vec3::new(0.5 * pw, y_bot, pz0 + pl), 0.001));
         }
         _ => {
-            let ct = p.uniform(rng, "cheek_thickness_m", 0.0015, 0.003);
-            let rc = p.uniform(rng, "cheek_radius_m", r_a, 1.5 * r_a);
+            let rc = p.uniform(rng, "cheek_radius_m", r_a, 1.5 * r_a).min(axis.z - flat_z0);
             for s in [-1.0f32, 1.0] {
                 let x0 = s * (0.5 * wa + 0.0005);
                 let x1 = x0 + s * ct;
@@ -90,7 +99,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let slope_len = (z_n - axis.z) * p.uniform(rng, "nose_slope_fraction", 0.2, 0.4);
     let hc = ha * p.uniform(rng, "cover_thickness_ratio", 0.4, 0.7);
     let mut arm: Vec<Solid> = Vec::new();
-    arm.push(cylinder(axis - Vec3::X * 0.45 * wa, axis + Vec3::X * 0.45 * wa, r_a));
+    // The magazine body (profile prism) is narrower than the rounded top cover and lies within
+    // the cover's flat underside, so their seams leave no crevice.
+    let cover_round = (0.49 * hc).min(0.25 * wa);
+    let pw = 0.5 * wa - cover_round - 0.0003;
+    arm.push(cylinder(axis - Vec3::X * pw, axis + Vec3::X * pw, r_a));
     // Side profile of the magazine body in (z, y), extruded across x.
     let y_body_top = y_top - 0.5 * hc;
     let y_nose_top = (y_bot + hn).min(y_body_top);
@@ -101,28 +114,31 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         Vec2::new(z_n - slope_len, y_body_top),
         Vec2::new(axis.z, y_body_top),
     ];
-    arm.push(prism(Vec3::ZERO, Vec3::Z, Vec3::Y, &profile, 0.45 * wa));
-    // Rounded top cover: a level beam and a beam sloping down to the nose.
-    let cover_round = 0.49 * hc.min(wa);
-    let (c0, c1) = (Vec3::new(0.0, y_top - 0.5 * hc, axis.z), Vec3::new(0.0, y_top - 0.5 * hc, z_n - slope_len));
-    let c2 = Vec3::new(0.0, y_nose_top + 0.5 * hc - 0.25 * hc, z_n);
+    arm.push(prism(Vec3::ZERO, Vec3::Z, Vec3::Y, &profile, pw));
+    // Rounded top cover: a level beam and a beam sloping down to the nose, both centred on the
+    // profile's top edge (so the profile's top lies at the cover's mid-height).
+    let (c0, c1) = (Vec3::new(0.0, y_body_top, axis.z), Vec3::new(0.0, y_body_top, z_n - slope_len));
+    let nose_top = Vec3::new(0.0, y_nose_top, z_n);
+    let slope_dir = (nose_top - c1).normalize();
+    let c2 = nose_top - slope_dir * 0.5 * hc;
     let half = Vec2::new(0.5 * wa, 0.5 * hc);
     arm.push(beam(c0, c1 + Vec3::Z * 0.3 * hc, Vec3::Y, half, cover_round));
-    let slope_dir = (c2 - c1).normalize();
     arm.push(beam(c1 - slope_dir * 0.3 * hc, c2, Vec3::Y, half, cover_round));
     // Nose block above the anvil.
     let nl = p.uniform(rng, "nose_length_m", 0.008, 0.016);
     let nd = p.uniform(rng, "nose_drop_m", 0.001, 0.006).min(throat - at - 0.002);
     p.set("nose_drop_used_m", nd);
-    arm.push(span(Vec3::new(-0.3 * wa, y_bot - nd, z_n - nl), Vec3::new(0.3 * wa, y_bot + 0.002, z_n), 0.001));
+    let nw = (0.3 * wa).min(pw - 0.0005);
+    arm.push(span(Vec3::new(-nw, y_bot - nd, z_n - nl), Vec3::new(nw, y_bot + 0.002, z_n), 0.001));
     if p.chance(rng, "rear_cap", 0.4) {
         let cap = p.uniform(rng, "rear_cap_length_m", 0.01, 0.025);
         arm.push(span(Vec3::new(-0.5 * wa, axis.y + 0.25 * r_a, axis.z), Vec3::new(0.5 * wa, y_top, axis.z + cap), 0.3 * wa.min(ha)));
     }
     // Anvil plate under the nose.
-    let anvil_z = z_n - 0.5 * nl;
-    let anvil_z = anvil_z.min(z_front - a_off + 0.5 * al);
-    base.push(span(Vec3::new(-0.5 * aw, hb - 0.0003, anvil_z - 0.5 * al), Vec3::new(0.5 * aw, hb + at, anvil_z + 0.5 * al), 0.0003));
+    // It stays on the flat part of the base's top.
+    let front_limit = if round_nose { zc + ((0.5 * wb).powi(2) - (0.5 * aw).powi(2)).max(0.0).sqrt() - 0.0005 } else { z_front - r_base - 0.0005 };
+    let anvil_front = (z_n - 0.5 * nl + 0.5 * al).min(z_front - a_off + al).min(front_limit);
+    base.push(span(Vec3::new(-0.5 * aw, hb - 0.0006, anvil_front - al), Vec3::new(0.5 * aw, hb + at, anvil_front), 0.0003));
 
     p.set("hinge_y_m", axis.y);
     p.set("hinge_z_m", axis.z);
@@ -132,12 +148,19 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::laptop::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
     fn templates_stapler_instances_are_valid() {
         harness::check(build, SCALE, 2, 20, |_| vec![[0.0, ARM_MAX]]);
+    }
+
+    #[test]
+    fn templates_stapler_surface_has_no_crevices() {
+        // Outer-surface samples step out of their part along their normals (see harness).
+        let worst = harness::crevices(build, 3, 4000, false);
+        assert!(worst < 0.005, "{worst} of the surface samples point into their own part");
     }
 
     #[test]
