@@ -29,6 +29,9 @@ pub struct ModelConfig {
     pub enc_hidden: usize,
     /// Latent size D_z.
     pub latent_dim: usize,
+    /// Initial bias of the log-variance outputs of Theta_enc: `2 ln(prior_std)` starts the
+    /// posterior at the prior's spread (no KL shock at step 0, little noise on Z); 0 starts at 1.
+    pub logvar_init: f32,
     /// Hidden width of Psi (normalised joint states -> alpha in R^{D_z}).
     pub psi_hidden: usize,
     /// Hidden width of Theta_dec (concat(Z, alpha) -> F_kg).
@@ -157,6 +160,9 @@ impl RunConfig {
         }
         if t.queries_per_shape < 2 {
             return Err("train.queries_per_shape must be at least 2 (half outside, half inside)".into());
+        }
+        if !(m.logvar_init.is_finite() && (-12.0..=6.0).contains(&m.logvar_init)) {
+            return Err(format!("model.logvar_init = {} must be in [-12, 6]", m.logvar_init));
         }
         let positive = [
             ("model.fourier_sigma", m.fourier_sigma as f64),

@@ -48,7 +48,11 @@ impl KaVae {
     pub fn new(cfg: &ModelConfig, kin: &Kinematics, seed: u64, device: &Device) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let phi = PointNet::new(&cfg.pointnet_widths, &mut rng, device);
-        let theta_enc = Mlp::new(&[phi.out_dim(), cfg.enc_hidden, 2 * cfg.latent_dim], &mut rng, device);
+        let theta_enc = Mlp::new(&[phi.out_dim(), cfg.enc_hidden, 2 * cfg.latent_dim], &mut rng, device).shift_output_bias(
+            cfg.latent_dim,
+            2 * cfg.latent_dim,
+            cfg.logvar_init,
+        );
         let psi = Mlp::new(&[kin.n_joints().max(1), cfg.psi_hidden, cfg.latent_dim], &mut rng, device);
         let theta_dec = Mlp::new(&[2 * cfg.latent_dim, cfg.dec_hidden, cfg.feature_dim], &mut rng, device);
         let omega = ArticulationDecoder::new(cfg, kin, &mut rng, device);

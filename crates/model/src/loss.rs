@@ -74,6 +74,7 @@ impl LossSettings {
 
 /// Every term of one step's loss, for logging (unweighted terms, plus the weighted total).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct LossTerms {
     /// The weighted total that was minimised.
     pub total: f32,
@@ -94,6 +95,11 @@ pub struct LossTerms {
     /// Spread of the posterior means over the batch (mean over dimensions of their standard
     /// deviation): near zero means the latent ignores the instance (posterior collapse).
     pub mu_std: f32,
+    /// Mean posterior standard deviation sigma over the batch and dimensions.
+    pub sigma_mean: f32,
+    /// Active latent dimensions: those whose posterior mean varies over the batch by more than
+    /// a tenth of the prior's spread (variance > 0.01 s^2; Burda et al.'s active units).
+    pub active_dims: f32,
 }
 
 /// Computes the loss of a forward pass at `step`; returns the differentiable total and every
@@ -134,19 +140,25 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
         + joint_params.clone().mul_scalar(s.lambda_joint_params)
         + kl_objective.clone().mul_scalar(beta);
 
-    let mu_std = out.mu.clone().var_bias(0).sqrt().mean();
-    let all = Tensor::cat(vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std], 0).detach();
-    let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 8]);
+    let mu_var = out.mu.clone().detach().var_bias(0);
+    let mu_std = mu_var.clone().sqrt().mean();
+    let active = mu_var.greater_elem(0.01 * s2).float().sum();
+    let sigma_mean = out.logvar.clone().detach().mul_scalar(0.5).exp().mean();
+    let all = Tensor::cat(vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std, sigma_mean, active], 0).detach();
+    let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 10]);
+    let at = |i: usize| v.get(i).copied().unwrap_or(f32::NAN);
     let terms = LossTerms {
-        total: v[0],
-        sdf: v[1],
-        seg: v[2],
-        joint_state: v[3],
-        joint_params: v[4],
-        kl: v[5],
-        kl_objective: v[6],
+        total: at(0),
+        sdf: at(1),
+        seg: at(2),
+        joint_state: at(3),
+        joint_params: at(4),
+        kl: at(5),
+        kl_objective: at(6),
         beta,
-        mu_std: v[7],
+        mu_std: at(7),
+        sigma_mean: at(8),
+        active_dims: at(9),
     };
     (total, terms)
 }

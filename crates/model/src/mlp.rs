@@ -33,6 +33,24 @@ impl Mlp {
         Self { layers }
     }
 
+    /// Adds `value` to the output bias of the last layer at outputs `start..end` (used to start
+    /// a log-variance head at a chosen value); outputs outside the layer are ignored.
+    pub fn shift_output_bias(mut self, start: usize, end: usize, value: f32) -> Self {
+        if let Some(last) = self.layers.last_mut()
+            && let Some(bias) = last.bias.take()
+        {
+            let b = bias.val();
+            let device = b.device();
+            let mut v: Vec<f32> = b.try_into_vec_as().unwrap_or_default();
+            let n = v.len();
+            for x in &mut v[start.min(n)..end.min(n)] {
+                *x += value;
+            }
+            last.bias = Some(Param::from_tensor(Tensor::<1>::from_data(TensorData::new(v, [n]), &device)));
+        }
+        self
+    }
+
     /// Applies the layers to the last axis of `x`.
     pub fn forward<const D: usize>(&self, mut x: Tensor<D>) -> Tensor<D> {
         let n = self.layers.len();

@@ -191,12 +191,12 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
 
 #[cfg(test)]
 mod tests {
-    use super::kit::harness;
+    use super::super::kit::harness;
     use super::*;
 
     #[test]
     fn templates_laptop_instances_are_valid() {
-        harness::check(build, SCALE, 2, 20, |_| vec![[0.0, super::kit::deg(150.0)]]);
+        harness::check(build, SCALE, 2, 20, |_| vec![[0.0, super::super::kit::deg(150.0)]]);
     }
 
     #[test]
