@@ -12,13 +12,38 @@ fn train_vae_tiny_then_resume_and_refuse() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("ds");
     let o = kinediff(&[
-        "data", "generate", "--category", "laptop", "--instances", "3", "--states", "3", "--views", "1", "--seed", "5",
-        "--sdf-samples", "2000", "--surface-samples", "2000", "--out", data.to_str().unwrap(),
+        "data",
+        "generate",
+        "--category",
+        "laptop",
+        "--instances",
+        "3",
+        "--states",
+        "3",
+        "--views",
+        "1",
+        "--seed",
+        "5",
+        "--sdf-samples",
+        "2000",
+        "--surface-samples",
+        "2000",
+        "--out",
+        data.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
     let run = tmp.path().join("run");
-    let args = ["train", "vae", "--data", data.to_str().unwrap(), "--config", tiny.to_str().unwrap(), "--out", run.to_str().unwrap()];
+    let args = [
+        "train",
+        "vae",
+        "--data",
+        data.to_str().unwrap(),
+        "--config",
+        tiny.to_str().unwrap(),
+        "--out",
+        run.to_str().unwrap(),
+    ];
     let o = kinediff(&args);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{text}{}", String::from_utf8_lossy(&o.stderr));
@@ -38,7 +63,8 @@ fn train_vae_tiny_then_resume_and_refuse() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("steps 40..40"));
     // A config with other model sizes: refused with the reason.
     let other = tmp.path().join("other.toml");
-    std::fs::write(&other, std::fs::read_to_string(&tiny).unwrap().replace("latent_dim = 16", "latent_dim = 8")).unwrap();
+    std::fs::write(&other, std::fs::read_to_string(&tiny).unwrap().replace("latent_dim = 16", "latent_dim = 8"))
+        .unwrap();
     let mut bad = resume.clone();
     bad[5] = other.to_str().unwrap();
     let o = kinediff(&bad);

@@ -52,17 +52,33 @@ impl ArticulationDecoder {
     /// A decoder for `kin`'s parts reading F_kg of `cfg.feature_dim` and Z of `cfg.latent_dim`.
     pub fn new(cfg: &ModelConfig, kin: &Kinematics, rng: &mut ChaCha8Rng, device: &Device) -> Self {
         let (k, j, h, nf) = (kin.n_parts, kin.n_joints(), cfg.sdf_hidden, cfg.fourier_features);
-        let normal = Normal::new(0.0f32, cfg.fourier_sigma).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
+        let normal =
+            Normal::new(0.0f32, cfg.fourier_sigma).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
         let freqs: Vec<f32> = (0..3 * nf.max(1)).map(|_| 2.0 * std::f32::consts::PI * normal.sample(rng)).collect();
         let fourier = Tensor::<2>::from_data(TensorData::new(freqs, [3, nf.max(1)]), device);
         let query_in = seeded_linear(3 + 2 * nf, h, true, rng, device);
         let latent_in = seeded_linear(cfg.feature_dim + k, h, false, rng, device);
         let hidden = (1..cfg.sdf_layers).map(|_| seeded_linear(h, h, true, rng, device)).collect();
         let out = seeded_linear(h, 1, true, rng, device);
-        let log_inv_temp = Param::from_tensor(Tensor::<1>::from_data(TensorData::new(vec![(1.0 / cfg.seg_temperature).ln()], [1]), device));
+        let log_inv_temp = Param::from_tensor(Tensor::<1>::from_data(
+            TensorData::new(vec![(1.0 / cfg.seg_temperature).ln()], [1]),
+            device,
+        ));
         let state_head = Mlp::new(&[cfg.feature_dim, cfg.head_hidden, j.max(1)], rng, device);
         let joint_head = Mlp::new(&[cfg.latent_dim, cfg.head_hidden, 6 * j.max(1)], rng, device);
-        Self { query_in, latent_in, hidden, out, log_inv_temp, state_head, joint_head, fourier, kin: kin.clone(), n_freq: nf, hidden_dim: h }
+        Self {
+            query_in,
+            latent_in,
+            hidden,
+            out,
+            log_inv_temp,
+            state_head,
+            joint_head,
+            fourier,
+            kin: kin.clone(),
+            n_freq: nf,
+            hidden_dim: h,
+        }
     }
 
     /// The kinematic structure the decoder was built for.

@@ -160,7 +160,8 @@ pub fn write_checkpoint(
 }
 
 fn json(v: &impl Serialize) -> Result<String> {
-    serde_json::to_string_pretty(v).map_err(|e| ModelError::Invalid(format!("cannot serialise checkpoint metadata: {e}")))
+    serde_json::to_string_pretty(v)
+        .map_err(|e| ModelError::Invalid(format!("cannot serialise checkpoint metadata: {e}")))
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -196,16 +197,23 @@ pub fn read_checkpoint_info(dir: &Path) -> Result<CheckpointInfo> {
         return Err(ModelError::checkpoint(dir, "no header.json: not a kinediff checkpoint folder"));
     }
     let text = std::fs::read_to_string(&hp).map_err(|e| ModelError::io(&hp, e))?;
-    let header: CheckpointHeader = serde_json::from_str(&text).map_err(|e| ModelError::checkpoint(&hp, e.to_string()))?;
+    let header: CheckpointHeader =
+        serde_json::from_str(&text).map_err(|e| ModelError::checkpoint(&hp, e.to_string()))?;
     if header.format_version != CHECKPOINT_FORMAT {
-        return Err(ModelError::checkpoint(&hp, format!("format_version {} is not the supported {CHECKPOINT_FORMAT}", header.format_version)));
+        return Err(ModelError::checkpoint(
+            &hp,
+            format!("format_version {} is not the supported {CHECKPOINT_FORMAT}", header.format_version),
+        ));
     }
     if header.model != KA_VAE_KIND {
         return Err(ModelError::checkpoint(&hp, format!("holds a '{}' model, not a {KA_VAE_KIND}", header.model)));
     }
     let config = RunConfig::load(&dir.join("config.toml"))?;
     if config.identity_hash() != header.config_hash {
-        return Err(ModelError::checkpoint(dir, "config.toml does not match the header's config hash (edited by hand?)"));
+        return Err(ModelError::checkpoint(
+            dir,
+            "config.toml does not match the header's config hash (edited by hand?)",
+        ));
     }
     Ok(CheckpointInfo { dir: dir.to_path_buf(), header, config })
 }

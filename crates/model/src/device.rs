@@ -28,6 +28,7 @@ fn gpu_device() -> Result<Device> {
 #[cfg(not(feature = "gpu"))]
 fn gpu_device() -> Result<Device> {
     Err(ModelError::Device(
-        "device = \"gpu\" needs kinediff built with `--features gpu` (Burn's Vulkan backend); use device = \"cpu\"".into(),
+        "device = \"gpu\" needs kinediff built with `--features gpu` (Burn's Vulkan backend); use device = \"cpu\""
+            .into(),
     ))
 }

@@ -48,11 +48,8 @@ impl KaVae {
     pub fn new(cfg: &ModelConfig, kin: &Kinematics, seed: u64, device: &Device) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let phi = PointNet::new(&cfg.pointnet_widths, &mut rng, device);
-        let theta_enc = Mlp::new(&[phi.out_dim(), cfg.enc_hidden, 2 * cfg.latent_dim], &mut rng, device).shift_output_bias(
-            cfg.latent_dim,
-            2 * cfg.latent_dim,
-            cfg.logvar_init,
-        );
+        let theta_enc = Mlp::new(&[phi.out_dim(), cfg.enc_hidden, 2 * cfg.latent_dim], &mut rng, device)
+            .shift_output_bias(cfg.latent_dim, 2 * cfg.latent_dim, cfg.logvar_init);
         let psi = Mlp::new(&[kin.n_joints().max(1), cfg.psi_hidden, cfg.latent_dim], &mut rng, device);
         let theta_dec = Mlp::new(&[2 * cfg.latent_dim, cfg.dec_hidden, cfg.feature_dim], &mut rng, device);
         let omega = ArticulationDecoder::new(cfg, kin, &mut rng, device);
@@ -105,7 +102,14 @@ impl KaVae {
 
     /// The whole pass: encode `points`, sample `Z` with `eps` (or take `mu` when `None`), decode
     /// at `queries` for joint states `a` with joint parameters `params`.
-    pub fn forward(&self, points: Tensor<3>, a: Tensor<2>, queries: Tensor<3>, params: &JointParams, eps: Option<Tensor<2>>) -> VaeOutput {
+    pub fn forward(
+        &self,
+        points: Tensor<3>,
+        a: Tensor<2>,
+        queries: Tensor<3>,
+        params: &JointParams,
+        eps: Option<Tensor<2>>,
+    ) -> VaeOutput {
         let (mu, logvar) = self.encode(points);
         let z = match eps {
             Some(eps) => Self::reparameterise(mu.clone(), logvar.clone(), eps),

@@ -40,7 +40,13 @@ impl Kinematics {
         let joints = tree
             .joints
             .iter()
-            .map(|j| JointSlot { name: j.name.clone(), kind: j.kind, parent: j.parent, child: j.child, limits: j.limits })
+            .map(|j| JointSlot {
+                name: j.name.clone(),
+                kind: j.kind,
+                parent: j.parent,
+                child: j.child,
+                limits: j.limits,
+            })
             .collect();
         Self { n_parts: tree.n_parts, joints }
     }
@@ -55,7 +61,11 @@ impl Kinematics {
     pub fn check_same_structure(&self, tree: &KinematicTree, what: &str) -> Result<()> {
         let same = tree.n_parts == self.n_parts
             && tree.joints.len() == self.joints.len()
-            && tree.joints.iter().zip(&self.joints).all(|(j, s)| j.kind == s.kind && j.parent == s.parent && j.child == s.child);
+            && tree
+                .joints
+                .iter()
+                .zip(&self.joints)
+                .all(|(j, s)| j.kind == s.kind && j.parent == s.parent && j.child == s.child);
         if same {
             Ok(())
         } else {

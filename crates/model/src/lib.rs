@@ -5,6 +5,8 @@
 //! Backend-agnostic: tensors are Burn's `Tensor<D>` on a runtime [`burn::prelude::Device`]
 //! (`flex` on the CPU; Vulkan with the `gpu` feature), chosen by the run config.
 
+#![warn(missing_docs)]
+
 pub mod articulation_decoder;
 pub mod checkpoint;
 pub mod config;

@@ -120,7 +120,8 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
 
     let [b, j] = batch.revolute.dims();
     let rev = batch.revolute.clone().reshape([b, j, 1]).expand([b, j, 3]);
-    let origin_l1 = ((out.joint_origin.clone() - batch.params.origin.clone()).abs() * rev.clone()).sum() / rev.sum().add_scalar(1e-6);
+    let origin_l1 = ((out.joint_origin.clone() - batch.params.origin.clone()).abs() * rev.clone()).sum()
+        / rev.sum().add_scalar(1e-6);
     let axis_l1 = (out.joint_axis.clone() - batch.params.axis.clone()).abs().mean();
     let joint_params = origin_l1 + axis_l1;
 
@@ -144,7 +145,11 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
     let mu_std = mu_var.clone().sqrt().mean();
     let active = mu_var.greater_elem(0.01 * s2).float().sum();
     let sigma_mean = out.logvar.clone().detach().mul_scalar(0.5).exp().mean();
-    let all = Tensor::cat(vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std, sigma_mean, active], 0).detach();
+    let all = Tensor::cat(
+        vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std, sigma_mean, active],
+        0,
+    )
+    .detach();
     let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 10]);
     let at = |i: usize| v.get(i).copied().unwrap_or(f32::NAN);
     let terms = LossTerms {

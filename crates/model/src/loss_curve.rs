@@ -24,11 +24,14 @@ pub fn plot_loss_curve(path: &Path, title: &str, log: &[(usize, LossTerms)]) -> 
     register_font();
     let (w, h) = (960u32, 540u32);
     let mut buf = vec![255u8; (w * h * 3) as usize];
-    draw(&mut buf, (w, h), title, log).map_err(|e| ModelError::Invalid(format!("{}: drawing the loss curve: {e}", path.display())))?;
-    let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| ModelError::Invalid("loss-curve buffer size".into()))?;
+    draw(&mut buf, (w, h), title, log)
+        .map_err(|e| ModelError::Invalid(format!("{}: drawing the loss curve: {e}", path.display())))?;
+    let img =
+        image::RgbImage::from_raw(w, h, buf).ok_or_else(|| ModelError::Invalid("loss-curve buffer size".into()))?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
-    img.save_with_format(&tmp, image::ImageFormat::Png).map_err(|e| ModelError::Invalid(format!("{}: {e}", tmp.display())))?;
+    img.save_with_format(&tmp, image::ImageFormat::Png)
+        .map_err(|e| ModelError::Invalid(format!("{}: {e}", tmp.display())))?;
     std::fs::rename(&tmp, path).map_err(|e| {
         let _ = std::fs::remove_file(&tmp);
         ModelError::io(path, e)
@@ -37,7 +40,12 @@ pub fn plot_loss_curve(path: &Path, title: &str, log: &[(usize, LossTerms)]) -> 
 
 type Series = (&'static str, RGBColor, fn(&LossTerms) -> f32);
 
-fn draw(buf: &mut [u8], size: (u32, u32), title: &str, log: &[(usize, LossTerms)]) -> std::result::Result<(), Box<dyn std::error::Error>> {
+fn draw(
+    buf: &mut [u8],
+    size: (u32, u32),
+    title: &str,
+    log: &[(usize, LossTerms)],
+) -> std::result::Result<(), Box<dyn std::error::Error>> {
     let series: [Series; 6] = [
         ("total", BLACK, |t| t.total),
         ("sdf L1", RGBColor(31, 119, 180), |t| t.sdf),
@@ -48,7 +56,8 @@ fn draw(buf: &mut [u8], size: (u32, u32), title: &str, log: &[(usize, LossTerms)
     ];
     let root = BitMapBackend::with_buffer(buf, size).into_drawing_area();
     root.fill(&WHITE)?;
-    let values = log.iter().flat_map(|(_, t)| series.iter().map(move |s| (s.2)(t))).filter(|v| v.is_finite() && *v > 0.0);
+    let values =
+        log.iter().flat_map(|(_, t)| series.iter().map(move |s| (s.2)(t))).filter(|v| v.is_finite() && *v > 0.0);
     let (lo, hi) = values.fold((f32::INFINITY, 0.0f32), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let (lo, hi) = if lo.is_finite() && hi > lo { (lo * 0.8, hi * 1.25) } else { (1e-4, 1.0) };
     let last = log.last().map_or(1, |(s, _)| (*s).max(1));
@@ -60,7 +69,8 @@ fn draw(buf: &mut [u8], size: (u32, u32), title: &str, log: &[(usize, LossTerms)
         .build_cartesian_2d(0usize..last, (lo..hi).log_scale())?;
     chart.configure_mesh().x_desc("step").y_desc("loss").label_style(("sans-serif", 14)).draw()?;
     for (name, color, f) in series {
-        let pts: Vec<(usize, f32)> = log.iter().map(|(s, t)| (*s, f(t))).filter(|(_, v)| v.is_finite() && *v > 0.0).collect();
+        let pts: Vec<(usize, f32)> =
+            log.iter().map(|(s, t)| (*s, f(t))).filter(|(_, v)| v.is_finite() && *v > 0.0).collect();
         if pts.is_empty() {
             continue;
         }
@@ -69,7 +79,12 @@ fn draw(buf: &mut [u8], size: (u32, u32), title: &str, log: &[(usize, LossTerms)
             .label(name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
     }
-    chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).label_font(("sans-serif", 14)).draw()?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()?;
     root.present()?;
     Ok(())
 }

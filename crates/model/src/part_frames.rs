@@ -35,7 +35,11 @@ impl JointParams {
         let (mut origin, mut axis, mut state) = (Vec::new(), Vec::new(), Vec::new());
         for (t, qs) in trees.iter().zip(q) {
             if t.joints.len() != nj || qs.len() != nj {
-                return Err(ModelError::Invalid(format!("expected {nj} joints, got a tree with {} and {} states", t.joints.len(), qs.len())));
+                return Err(ModelError::Invalid(format!(
+                    "expected {nj} joints, got a tree with {} and {} states",
+                    t.joints.len(),
+                    qs.len()
+                )));
             }
             for (j, &v) in t.joints.iter().zip(qs) {
                 origin.extend_from_slice(&(j.origin / scale).to_array());

@@ -7,7 +7,10 @@
 //! and the step, and the optimiser state is saved, so a resumed run continues exactly as an
 //! uninterrupted one would (same machine and backend).
 
-use crate::checkpoint::{CHECKPOINT_FORMAT, CheckpointHeader, KA_VAE_KIND, RunIdentity, latest_checkpoint, load_model, load_optimizer, write_checkpoint};
+use crate::checkpoint::{
+    CHECKPOINT_FORMAT, CheckpointHeader, KA_VAE_KIND, RunIdentity, latest_checkpoint, load_model, load_optimizer,
+    write_checkpoint,
+};
 use crate::config::RunConfig;
 use crate::device::training_device;
 use crate::error::{ModelError, Result};
@@ -168,12 +171,18 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
     let title = format!("KA-VAE {} ({} instances, {} states)", data.category, data.n_instances(), data.n_states());
     let mut times = Vec::new();
     let mut last = LossTerms::default();
-    let mut log_file = std::fs::OpenOptions::new().append(true).create(true).open(&log_path).map_err(|e| ModelError::io(&log_path, e))?;
+    let mut log_file = std::fs::OpenOptions::new()
+        .append(true)
+        .create(true)
+        .open(&log_path)
+        .map_err(|e| ModelError::io(&log_path, e))?;
     for step in start_step..end_step {
         let t0 = Instant::now();
-        let batch = data.batch(t.seed, step as u64, t.batch_size, t.points_per_cloud, t.queries_per_shape).to_tensors(&device);
+        let batch =
+            data.batch(t.seed, step as u64, t.batch_size, t.points_per_cloud, t.queries_per_shape).to_tensors(&device);
         let eps = step_noise(t.seed, step, t.batch_size, cfg.model.latent_dim, &device);
-        let out = model.forward(batch.cloud.clone(), batch.state_norm.clone(), batch.query.clone(), &batch.params, Some(eps));
+        let out =
+            model.forward(batch.cloud.clone(), batch.state_norm.clone(), batch.query.clone(), &batch.params, Some(eps));
         let (loss, terms) = ka_vae_loss(&out, &batch, &settings, step);
         if !terms.total.is_finite() {
             return Err(ModelError::Invalid(format!(

@@ -143,7 +143,11 @@ impl VaeBatch {
             part_sdf: t3(&self.part_sdf, [b, k, q]),
             labels: t3(&self.labels, [b, q, k]),
             state_norm: t2(&self.state_norm, [b, j]),
-            params: JointParams { origin: t3(&self.origin, [b, j, 3]), axis: t3(&self.axis, [b, j, 3]), state: t2(&self.theta, [b, j]) },
+            params: JointParams {
+                origin: t3(&self.origin, [b, j, 3]),
+                axis: t3(&self.axis, [b, j, 3]),
+                state: t2(&self.theta, [b, j]),
+            },
             revolute: t2(&self.revolute, [b, j]),
         }
     }
@@ -155,10 +159,18 @@ impl VaeDataset {
     pub fn load(dir: &Path, selection: Selection) -> Result<Self> {
         let manifest = Manifest::load(dir)?;
         if manifest.joints.is_empty() {
-            return Err(ModelError::Invalid(format!("{}: category '{}' has no joint; the KA-VAE needs an articulated category", dir.display(), manifest.category)));
+            return Err(ModelError::Invalid(format!(
+                "{}: category '{}' has no joint; the KA-VAE needs an articulated category",
+                dir.display(),
+                manifest.category
+            )));
         }
         if !(manifest.scale > 0.0 && manifest.scale.is_finite()) {
-            return Err(ModelError::Invalid(format!("{}: manifest scale {} must be positive", dir.display(), manifest.scale)));
+            return Err(ModelError::Invalid(format!(
+                "{}: manifest scale {} must be positive",
+                dir.display(),
+                manifest.scale
+            )));
         }
         let k = manifest.part_names.len();
         let mut kinematics: Option<Kinematics> = None;
@@ -184,7 +196,10 @@ impl VaeDataset {
             });
             kin.check_same_structure(&tree, &format!("{} (instance {})", inst.object, inst.id))?;
             if tree.n_parts != k {
-                return Err(ModelError::Invalid(format!("{}: {} parts but the manifest names {k}", inst.object, tree.n_parts)));
+                return Err(ModelError::Invalid(format!(
+                    "{}: {} parts but the manifest names {k}",
+                    inst.object, tree.n_parts
+                )));
             }
             let mut states = Vec::new();
             for st in &inst.states {
@@ -192,20 +207,42 @@ impl VaeDataset {
                     continue;
                 }
                 if st.q.len() != tree.n_joints() || st.q.iter().any(|v| !v.is_finite()) {
-                    return Err(ModelError::Invalid(format!("{}: state {} has joint values {:?} for {} joints", dir.display(), st.index, st.q, tree.n_joints())));
+                    return Err(ModelError::Invalid(format!(
+                        "{}: state {} has joint values {:?} for {} joints",
+                        dir.display(),
+                        st.index,
+                        st.q,
+                        tree.n_joints()
+                    )));
                 }
                 let surface = read_surface(&dir.join(&st.surface), manifest.scale)?;
                 let (pos, neg) = read_sdf(&dir.join(&st.sdf), k)?;
-                states.push(StateData { index: st.index, q: st.q.clone(), a: kin.normalise_state(&st.q), surface, pos, neg });
+                states.push(StateData {
+                    index: st.index,
+                    q: st.q.clone(),
+                    a: kin.normalise_state(&st.q),
+                    surface,
+                    pos,
+                    neg,
+                });
             }
             if !states.is_empty() {
                 instances.push(InstanceData { id: inst.id, tree, states });
             }
         }
         let Some(kinematics) = kinematics.filter(|_| !instances.is_empty()) else {
-            return Err(ModelError::Invalid(format!("{}: no (instance, state) pair matches {selection:?}", dir.display())));
+            return Err(ModelError::Invalid(format!(
+                "{}: no (instance, state) pair matches {selection:?}",
+                dir.display()
+            )));
         };
-        Ok(Self { category: manifest.category.clone(), scale: manifest.scale, part_names: manifest.part_names.clone(), kinematics, instances })
+        Ok(Self {
+            category: manifest.category.clone(),
+            scale: manifest.scale,
+            part_names: manifest.part_names.clone(),
+            kinematics,
+            instances,
+        })
     }
 
     /// Number of instances kept.
@@ -251,7 +288,13 @@ impl VaeDataset {
                 let i = rng.random_range(0..n_surf);
                 out.cloud.extend_from_slice(&s1.surface[3 * i..3 * i + 3]);
             }
-            let n_pos = if s2.neg.len() == 0 { queries } else if s2.pos.len() == 0 { 0 } else { queries / 2 };
+            let n_pos = if s2.neg.len() == 0 {
+                queries
+            } else if s2.pos.len() == 0 {
+                0
+            } else {
+                queries / 2
+            };
             for qi in 0..queries {
                 let set = if qi < n_pos { &s2.pos } else { &s2.neg };
                 let i = rng.random_range(0..set.len());
@@ -282,7 +325,11 @@ fn read_surface(path: &Path, scale: f32) -> Result<Vec<f32>> {
     let mut npz = open_npz(path)?;
     let pts = npz_array::<f32>(&mut npz, path, "points")?;
     if pts.ndim() != 2 || pts.shape()[1] != 3 || pts.shape()[0] == 0 {
-        return Err(ModelError::Invalid(format!("{}: 'points' has shape {:?}, expected [N > 0, 3]", path.display(), pts.shape())));
+        return Err(ModelError::Invalid(format!(
+            "{}: 'points' has shape {:?}, expected [N > 0, 3]",
+            path.display(),
+            pts.shape()
+        )));
     }
     let v: Vec<f32> = pts.iter().map(|x| x / scale).collect();
     if v.iter().any(|x| !x.is_finite()) {
@@ -299,17 +346,32 @@ fn read_sdf(path: &Path, k: usize) -> Result<(SampleSet, SampleSet)> {
         let p = npz_array::<f32>(&mut npz, path, parts)?;
         let n = r.shape().first().copied().unwrap_or(0);
         if r.ndim() != 2 || r.shape()[1] != 5 {
-            return Err(ModelError::Invalid(format!("{}: '{rows}' has shape {:?}, expected [N, 5]", path.display(), r.shape())));
+            return Err(ModelError::Invalid(format!(
+                "{}: '{rows}' has shape {:?}, expected [N, 5]",
+                path.display(),
+                r.shape()
+            )));
         }
         if p.ndim() != 2 || p.shape() != [n, k] {
-            return Err(ModelError::Invalid(format!("{}: '{parts}' has shape {:?}, expected [{n}, {k}]", path.display(), p.shape())));
+            return Err(ModelError::Invalid(format!(
+                "{}: '{parts}' has shape {:?}, expected [{n}, {k}]",
+                path.display(),
+                p.shape()
+            )));
         }
-        let mut s = SampleSet { xyz: Vec::with_capacity(3 * n), label: Vec::with_capacity(n), parts: p.iter().copied().collect() };
+        let mut s = SampleSet {
+            xyz: Vec::with_capacity(3 * n),
+            label: Vec::with_capacity(n),
+            parts: p.iter().copied().collect(),
+        };
         let r: Vec<f32> = r.iter().copied().collect();
         for row in r.chunks_exact(5) {
             let label = row[4];
             if !(label >= 0.0 && (label as usize) < k && label.fract() == 0.0) {
-                return Err(ModelError::Invalid(format!("{}: '{rows}' has part label {label} (the category has {k} parts)", path.display())));
+                return Err(ModelError::Invalid(format!(
+                    "{}: '{rows}' has part label {label} (the category has {k} parts)",
+                    path.display()
+                )));
             }
             s.xyz.extend_from_slice(&row[..3]);
             s.label.push(label as u8);

@@ -2,12 +2,14 @@
 //! generated laptop dataset and `configs/tiny.toml`.
 
 use glam::Vec3;
-use kinediff_data::dataset::{Existing, GenerateConfig, Manifest, Silent, generate};
 use kinediff_data::ObjectInfo;
+use kinediff_data::dataset::{Existing, GenerateConfig, Manifest, Silent, generate};
 use kinediff_data::files::read_json;
 use kinediff_geom::{Joint, JointKind, KinematicTree};
 use kinediff_model::burn::prelude::*;
-use kinediff_model::checkpoint::{RunIdentity, latest_checkpoint, load_model, write_checkpoint, CheckpointHeader, read_checkpoint_info};
+use kinediff_model::checkpoint::{
+    CheckpointHeader, RunIdentity, latest_checkpoint, load_model, read_checkpoint_info, write_checkpoint,
+};
 use kinediff_model::kinematics::Kinematics;
 use kinediff_model::part_frames::{JointParams, part_frames};
 use kinediff_model::train_vae::{LogLine, run_identity};
@@ -37,7 +39,14 @@ fn dataset() -> tempfile::TempDir {
 }
 
 fn options(data: &Path, out: &Path, config: RunConfig) -> TrainOptions {
-    TrainOptions { data: data.to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
+    TrainOptions {
+        data: data.to_path_buf(),
+        out: out.to_path_buf(),
+        config,
+        resume: false,
+        progress: false,
+        stop_after: None,
+    }
 }
 
 fn read_log(run: &Path) -> Vec<LogLine> {
@@ -71,11 +80,15 @@ fn configs_parse_and_typos_are_refused() {
         RunConfig::load(&root.join(format!("{name}.toml"))).unwrap_or_else(|e| panic!("{name}: {e}"));
     }
     let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
-    let err = RunConfig::from_toml(&text.replace("latent_dim", "latnt_dim"), Path::new("x.toml")).unwrap_err().to_string();
+    let err =
+        RunConfig::from_toml(&text.replace("latent_dim", "latnt_dim"), Path::new("x.toml")).unwrap_err().to_string();
     assert!(err.contains("x.toml") && err.contains("latnt_dim"), "{err}");
-    let err = RunConfig::from_toml(&text.replace("batch_size = 4", "batch_size = 0"), Path::new("x.toml")).unwrap_err().to_string();
+    let err = RunConfig::from_toml(&text.replace("batch_size = 4", "batch_size = 0"), Path::new("x.toml"))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("train.batch_size"), "{err}");
-    let err = RunConfig::from_toml(&text.replace("lr = 0.002", "lr = -1.0"), Path::new("x.toml")).unwrap_err().to_string();
+    let err =
+        RunConfig::from_toml(&text.replace("lr = 0.002", "lr = -1.0"), Path::new("x.toml")).unwrap_err().to_string();
     assert!(err.contains("train.lr"), "{err}");
     // The hash ignores run length and device, but not the model or the loss.
     let a = tiny_config();
@@ -99,9 +112,15 @@ fn loader_keeps_training_pairs_and_batches_are_deterministic() {
     let d = ds.path();
     let m = Manifest::load(d).unwrap();
     let data = VaeDataset::load(d, Selection::Training).unwrap();
-    let train: Vec<usize> = m.instances.iter().filter(|i| i.split == kinediff_data::dataset::Split::Train).map(|i| i.id).collect();
+    let train: Vec<usize> =
+        m.instances.iter().filter(|i| i.split == kinediff_data::dataset::Split::Train).map(|i| i.id).collect();
     assert_eq!(data.n_instances(), train.len());
-    let kept: usize = m.instances.iter().filter(|i| train.contains(&i.id)).map(|i| i.states.iter().filter(|s| !s.heldout).count()).sum();
+    let kept: usize = m
+        .instances
+        .iter()
+        .filter(|i| train.contains(&i.id))
+        .map(|i| i.states.iter().filter(|s| !s.heldout).count())
+        .sum();
     assert_eq!(data.n_states(), kept);
     assert_eq!(data.kinematics.n_parts, 2);
     let b1 = data.batch(5, 3, 4, 64, 50);
@@ -155,7 +174,11 @@ fn copy_dir(from: &Path, to: &Path) {
     for e in std::fs::read_dir(from).unwrap() {
         let e = e.unwrap();
         let p = e.path();
-        if p.is_dir() { copy_dir(&p, &to.join(e.file_name())) } else { std::fs::copy(&p, to.join(e.file_name())).map(|_| ()).unwrap() }
+        if p.is_dir() {
+            copy_dir(&p, &to.join(e.file_name()))
+        } else {
+            std::fs::copy(&p, to.join(e.file_name())).map(|_| ()).unwrap()
+        }
     }
 }
 
@@ -170,7 +193,17 @@ fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
     let log = read_log(&run);
     assert_eq!(log.len(), 40);
     for l in &log {
-        eprintln!("{} {:.4} sdf {:.4} seg {:.4} a {:.4} jp {:.4} kl {:.3} mu_std {:.4}", l.step, l.terms.total, l.terms.sdf, l.terms.seg, l.terms.joint_state, l.terms.joint_params, l.terms.kl, l.terms.mu_std);
+        eprintln!(
+            "{} {:.4} sdf {:.4} seg {:.4} a {:.4} jp {:.4} kl {:.3} mu_std {:.4}",
+            l.step,
+            l.terms.total,
+            l.terms.sdf,
+            l.terms.seg,
+            l.terms.joint_state,
+            l.terms.joint_params,
+            l.terms.kl,
+            l.terms.mu_std
+        );
     }
     let first: f32 = log[..5].iter().map(|l| l.terms.total).sum::<f32>() / 5.0;
     let last: f32 = log[35..].iter().map(|l| l.terms.total).sum::<f32>() / 5.0;
@@ -180,7 +213,18 @@ fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
     assert!(sdf_last < sdf_first, "SDF term {sdf_first} -> {sdf_last}");
     for l in &log {
         let t = l.terms;
-        for v in [t.total, t.sdf, t.seg, t.joint_state, t.joint_params, t.kl, t.kl_objective, t.mu_std] {
+        for v in [
+            t.total,
+            t.sdf,
+            t.seg,
+            t.joint_state,
+            t.joint_params,
+            t.kl,
+            t.kl_objective,
+            t.mu_std,
+            t.sigma_mean,
+            t.active_dims,
+        ] {
             assert!(v.is_finite() && v >= 0.0, "{l:?}");
         }
     }
@@ -193,12 +237,19 @@ fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
     }
     assert_eq!(latest_checkpoint(&run).unwrap().unwrap(), run.join("checkpoints/step_00000040"));
     let info = read_checkpoint_info(&run.join("checkpoints/step_00000040")).unwrap();
-    assert_eq!((info.header.category.as_str(), info.header.n_parts, info.header.n_joints, info.header.step), ("laptop", 2, 1, 40));
+    assert_eq!(
+        (info.header.category.as_str(), info.header.n_parts, info.header.n_joints, info.header.step),
+        ("laptop", 2, 1, 40)
+    );
     assert_eq!(info.config, tiny_config());
     let img = image::open(run.join("loss.png")).unwrap();
     assert_eq!((img.width(), img.height()), (960, 540));
     // No temporary files are left behind.
-    let leftovers: Vec<PathBuf> = std::fs::read_dir(run.join("checkpoints")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp")).collect();
+    let leftovers: Vec<PathBuf> = std::fs::read_dir(run.join("checkpoints"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.file_name().unwrap().to_string_lossy().contains(".tmp"))
+        .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
     // A second run into the same folder is refused without --resume.
     let err = train_vae(&options(d, &run, tiny_config())).unwrap_err().to_string();
@@ -286,6 +337,12 @@ fn checkpoints_for_another_category_or_config_are_refused() {
     cfg.model.latent_dim = 8;
     let err = load_model(&ckpt, Some(&run_identity(&data, &cfg)), &device).unwrap_err().to_string();
     assert!(err.contains("config hash"), "{err}");
+    // A truncated parameter file is an error naming it, not a panic.
+    let broken = tmp.path().join("broken");
+    copy_dir(&ckpt, &broken);
+    std::fs::write(broken.join("model.bpk"), b"not a burnpack").unwrap();
+    let err = load_model(&broken, Some(&ok), &device).unwrap_err().to_string();
+    assert!(err.contains("model.bpk"), "{err}");
     // Resuming under another config is refused and changes nothing on disk.
     let before = snapshot(&run);
     let mut o = options(d, &run, cfg);
@@ -317,7 +374,9 @@ fn round_trip_error(tree: &KinematicTree, q: &[f32], scale: f32, rng: &mut impl 
     let n = 64;
     let mut worst = 0.0f32;
     for (k, m) in motions.iter().enumerate() {
-        let rest: Vec<Vec3> = (0..n).map(|_| Vec3::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3))).collect();
+        let rest: Vec<Vec3> = (0..n)
+            .map(|_| Vec3::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3)))
+            .collect();
         let posed: Vec<f32> = rest.iter().flat_map(|p| (m.apply(*p) / scale).to_array()).collect();
         let x = Tensor::<3>::from_data(TensorData::new(posed, [1, n, 3]), &device);
         let params = JointParams::from_trees(&[tree], &[q.to_vec()], scale, &device).unwrap();
@@ -346,7 +405,15 @@ fn part_frames_invert_the_joint_transforms() {
     }
     // A chain: revolute 0 -> 1, prismatic 1 -> 2, revolute 2 -> 3 (off-axis origins, tilted axes),
     // given child-first to exercise the parent-first ordering.
-    let j = |kind, parent, child, axis: Vec3, origin| Joint { name: format!("j{child}"), kind, parent, child, axis: axis.normalize(), origin, limits: [-3.0, 3.0] };
+    let j = |kind, parent, child, axis: Vec3, origin| Joint {
+        name: format!("j{child}"),
+        kind,
+        parent,
+        child,
+        axis: axis.normalize(),
+        origin,
+        limits: [-3.0, 3.0],
+    };
     let tree = KinematicTree::new(
         4,
         vec![
@@ -365,7 +432,11 @@ fn part_frames_invert_the_joint_transforms() {
     let device = Device::flex().autodiff();
     let kin = Kinematics::from_tree(&tree);
     let params = JointParams::from_trees(&[&tree], &[vec![0.3, 0.1, -0.4]], 1.0, &device).unwrap();
-    let params = JointParams { origin: params.origin.require_grad(), axis: params.axis.require_grad(), state: params.state.require_grad() };
+    let params = JointParams {
+        origin: params.origin.require_grad(),
+        axis: params.axis.require_grad(),
+        state: params.state.require_grad(),
+    };
     let x = Tensor::<3>::ones([1, 4, 3], &device);
     let loss = part_frames(x, &params, &kin).into_iter().map(|t| t.sum()).reduce(|a, b| a + b).unwrap();
     let grads = loss.backward();
