@@ -137,7 +137,13 @@ fn run_generate(a: GenerateArgs) -> Result<()> {
     if a.noise {
         cfg.view.noise = Some(SensorNoise::default());
     }
-    let existing = if a.force { Existing::Overwrite } else if a.resume { Existing::Resume } else { Existing::Refuse };
+    let existing = if a.force {
+        Existing::Overwrite
+    } else if a.resume {
+        Existing::Resume
+    } else {
+        Existing::Refuse
+    };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads.unwrap_or(0)).build()?;
     let t = Instant::now();
     let bar = Bar::new(&format!("generating {}", a.category));
@@ -161,15 +167,27 @@ fn run_inspect(a: InspectArgs) -> Result<()> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&r)?);
     } else {
-        println!("dataset {} — category {} ({}), parts: {}", a.dir.display(), r.category, r.generator, r.part_names.join(", "));
+        println!(
+            "dataset {} — category {} ({}), parts: {}",
+            a.dir.display(),
+            r.category,
+            r.generator,
+            r.part_names.join(", ")
+        );
         println!("instances: {} train, {} test", r.instances[0], r.instances[1]);
         println!("joint states: {} training, {} held out; views: {}", r.states[0], r.states[1], r.views);
         for (name, tr, ho) in &r.joint_ranges {
-            println!("  joint {name}: training [{:.3}, {:.3}] mean {:.3}; held-out [{:.3}, {:.3}]", tr.min, tr.max, tr.mean, ho.min, ho.max);
+            println!(
+                "  joint {name}: training [{:.3}, {:.3}] mean {:.3}; held-out [{:.3}, {:.3}]",
+                tr.min, tr.max, tr.mean, ho.min, ho.max
+            );
         }
         let p = &r.points_per_view;
         println!("points per view: min {:.0}, mean {:.0}, max {:.0}", p.min, p.mean, p.max);
-        println!("SDF samples per state: {:.0} outside / {:.0} inside (mean)", r.sdf_pos_neg.0.mean, r.sdf_pos_neg.1.mean);
+        println!(
+            "SDF samples per state: {:.0} outside / {:.0} inside (mean)",
+            r.sdf_pos_neg.0.mean, r.sdf_pos_neg.1.mean
+        );
         println!("visible ratio histogram (0.0 .. 1.0, 10 bins):");
         let max = r.visible_ratio_histogram.iter().copied().max().unwrap_or(1).max(1);
         for (i, c) in r.visible_ratio_histogram.iter().enumerate() {
@@ -192,17 +210,30 @@ fn run_inspect(a: InspectArgs) -> Result<()> {
 fn run_preview(a: PreviewArgs) -> Result<()> {
     let m = Manifest::load(&a.dir)?;
     let (inst, state, view) = match &a.sample {
-        Some(id) => m.find_view(id).with_context(|| format!("no view '{id}' in {}; ids look like i0000_s00_v00", a.dir.display()))?,
+        Some(id) => m
+            .find_view(id)
+            .with_context(|| format!("no view '{id}' in {}; ids look like i0000_s00_v00", a.dir.display()))?,
         None => m.views().next().context("the dataset has no view")?,
     };
     let img = preview_view(&a.dir, &m, inst.object.as_str(), &state.q, &view.meta, &view.npz, &view.depth_png)?;
     write_png(&a.out, &img)?;
-    println!("wrote {} (left: depth with points coloured by part; middle: complete object from the same camera; right: three-quarter view)", a.out.display());
+    println!(
+        "wrote {} (left: depth with points coloured by part; middle: complete object from the same camera; right: three-quarter view)",
+        a.out.display()
+    );
     Ok(())
 }
 
 /// Builds the three-panel preview of one view.
-pub fn preview_view(dir: &Path, m: &Manifest, object: &str, q: &[f32], meta: &str, npz: &str, depth_png: &str) -> Result<image::RgbImage> {
+pub fn preview_view(
+    dir: &Path,
+    m: &Manifest,
+    object: &str,
+    q: &[f32],
+    meta: &str,
+    npz: &str,
+    depth_png: &str,
+) -> Result<image::RgbImage> {
     let meta: ViewMeta = read_json(&dir.join(meta))?;
     let (depth, _, _) = read_depth_png(&dir.join(depth_png))?;
     let npz_path = dir.join(npz);
@@ -306,8 +337,18 @@ fn run_bench(a: BenchArgs) -> Result<()> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!("{} jobs of {} ({} SDF samples, {} surface samples, one {}x{} view each):", a.jobs, cat, a.sdf_samples, cfg.surface_samples, cfg.view.intrinsics.width, cfg.view.intrinsics.height);
-        println!("  single thread: surface {:.3} s + SDF {:.3} s + view {:.3} s = {:.3} s per job in memory; {:.3} s with files", t_surface / n, t_sdf / n, t_view / n, (t_surface + t_sdf + t_view) / n, whole[0].1);
+        println!(
+            "{} jobs of {} ({} SDF samples, {} surface samples, one {}x{} view each):",
+            a.jobs, cat, a.sdf_samples, cfg.surface_samples, cfg.view.intrinsics.width, cfg.view.intrinsics.height
+        );
+        println!(
+            "  single thread: surface {:.3} s + SDF {:.3} s + view {:.3} s = {:.3} s per job in memory; {:.3} s with files",
+            t_surface / n,
+            t_sdf / n,
+            t_view / n,
+            (t_surface + t_sdf + t_view) / n,
+            whole[0].1
+        );
         println!("  all cores ({} threads): {:.3} s per job with files", whole[1].0, whole[1].1);
     }
     Ok(())

@@ -7,11 +7,11 @@
 use crate::progress::Bar;
 use anyhow::Result;
 use clap::Args;
+use kinediff_data::Category;
 use kinediff_data::dataset::{Existing, GenerateConfig, generate};
 use kinediff_data::preview::{depth_with_points, hstack, shaded, three_quarter_view};
 use kinediff_data::surface::sample_surface;
 use kinediff_data::view::{ViewConfig, render_view};
-use kinediff_data::Category;
 use rand::SeedableRng;
 use std::path::{Path, PathBuf};
 

@@ -11,8 +11,24 @@ fn generate_inspect_preview_round_trip() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("ds");
     let o = kinediff(&[
-        "data", "generate", "--category", "laptop", "--instances", "2", "--states", "2", "--views", "1", "--seed", "3",
-        "--sdf-samples", "2000", "--surface-samples", "2000", "--out", out.to_str().unwrap(),
+        "data",
+        "generate",
+        "--category",
+        "laptop",
+        "--instances",
+        "2",
+        "--states",
+        "2",
+        "--views",
+        "1",
+        "--seed",
+        "3",
+        "--sdf-samples",
+        "2000",
+        "--surface-samples",
+        "2000",
+        "--out",
+        out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let o = kinediff(&["data", "inspect", out.to_str().unwrap()]);
@@ -20,7 +36,15 @@ fn generate_inspect_preview_round_trip() {
     assert!(o.status.success(), "{text}{}", String::from_utf8_lossy(&o.stderr));
     assert!(text.contains("1 train, 1 test") && text.contains("all files present"), "{text}");
     let png = tmp.path().join("p.png");
-    let o = kinediff(&["data", "preview", out.to_str().unwrap(), "--sample", "i0001_s01_v00", "--out", png.to_str().unwrap()]);
+    let o = kinediff(&[
+        "data",
+        "preview",
+        out.to_str().unwrap(),
+        "--sample",
+        "i0001_s01_v00",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let img = image::open(&png).unwrap();
     assert!(img.width() > 3 * 640 && img.height() == 480);
@@ -54,7 +78,16 @@ fn unknown_category_lists_the_valid_ones_and_writes_nothing() {
 fn missing_urdf_names_the_file() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("u");
-    let o = kinediff(&["data", "generate", "--category", "cabinet", "--urdf", "/nonexistent/mobility.urdf", "--out", out.to_str().unwrap()]);
+    let o = kinediff(&[
+        "data",
+        "generate",
+        "--category",
+        "cabinet",
+        "--urdf",
+        "/nonexistent/mobility.urdf",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("/nonexistent/mobility.urdf"));
     assert!(!out.exists());

@@ -51,7 +51,12 @@ impl Intrinsics {
 
     /// Checks the numbers are usable.
     pub fn validate(&self) -> crate::Result<()> {
-        let ok = self.fx > 0.0 && self.fy > 0.0 && self.cx.is_finite() && self.cy.is_finite() && self.width > 0 && self.height > 0;
+        let ok = self.fx > 0.0
+            && self.fy > 0.0
+            && self.cx.is_finite()
+            && self.cy.is_finite()
+            && self.width > 0
+            && self.height > 0;
         if ok { Ok(()) } else { Err(crate::DataError::Invalid(format!("unusable camera intrinsics {self:?}"))) }
     }
 }
@@ -101,13 +106,21 @@ pub struct ViewRange {
 }
 
 /// Draws a tabletop viewpoint looking at a sphere (`centre`, `radius`) in canonical coordinates.
-pub fn sample_viewpoint(cfg: &ViewpointConfig, range: ViewRange, centre: Vec3, radius: f32, intr: &Intrinsics, rng: &mut impl Rng) -> Viewpoint {
+pub fn sample_viewpoint(
+    cfg: &ViewpointConfig,
+    range: ViewRange,
+    centre: Vec3,
+    radius: f32,
+    intr: &Intrinsics,
+    rng: &mut impl Rng,
+) -> Viewpoint {
     let az = rng.random_range(range.azimuth_deg[0]..=range.azimuth_deg[1]);
     let [e0, e1] = cfg.elevation_deg.unwrap_or(range.elevation_deg);
     let el = rng.random_range(e0..=e1);
     let fill = rng.random_range(cfg.fill[0]..=cfg.fill[1]);
     let dist = (radius / (fill * intr.half_fov_min()).tan()).clamp(cfg.distance_m[0], cfg.distance_m[1]);
-    let jitter = Vec3::new(rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0)) * (cfg.target_jitter * radius);
+    let jitter = Vec3::new(rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0), rng.random_range(-1.0..=1.0))
+        * (cfg.target_jitter * radius);
     let roll = rng.random_range(-cfg.max_roll_deg..=cfg.max_roll_deg).to_radians();
     let (a, e) = (az.to_radians(), el.to_radians());
     let target = centre + jitter;

@@ -5,6 +5,7 @@
 //! `samples/iNNNN_sMM.{sdf.npz,surface.npz,state.json}`, `views/iNNNN_sMM_vKK.{npz,json,depth.png,label.png}`
 //! and `manifest.json`, written last: a folder without it is an unfinished run.
 
+use crate::camera::{Intrinsics, Viewpoint};
 use crate::error::{DataError, Result};
 use crate::files::{encode_png, read_json, write_depth_png, write_json, write_npz};
 use crate::object::ArticulatedObject;
@@ -12,7 +13,6 @@ use crate::sdf_samples::{SdfSampleConfig, sample_sdf};
 use crate::surface::sample_surface;
 use crate::templates::Category;
 use crate::view::{JointInCamera, ViewConfig, render_view};
-use crate::camera::{Intrinsics, Viewpoint};
 use glam::Vec3;
 use kinediff_geom::{JointKind, Pose};
 use ndarray::{Array1, Array2};
@@ -77,7 +77,12 @@ impl GenerateConfig {
     /// Checks counts and fractions; names the field at fault.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(DataError::Invalid(m));
-        for (name, v) in [("instances", self.instances), ("states", self.states), ("views", self.views), ("surface_samples", self.surface_samples)] {
+        for (name, v) in [
+            ("instances", self.instances),
+            ("states", self.states),
+            ("views", self.views),
+            ("surface_samples", self.surface_samples),
+        ] {
             if v == 0 {
                 return bad(format!("{name} must be at least 1"));
             }
@@ -104,12 +109,20 @@ impl GenerateConfig {
 
     /// Number of test instances: a share of the instances, at least one when there are two.
     pub fn test_instances(&self) -> usize {
-        if self.instances < 2 { 0 } else { ((self.instances as f32 * self.test_fraction).round() as usize).clamp(1, self.instances - 1) }
+        if self.instances < 2 {
+            0
+        } else {
+            ((self.instances as f32 * self.test_fraction).round() as usize).clamp(1, self.instances - 1)
+        }
     }
 
     /// Number of held-out states per instance.
     pub fn heldout_states(&self) -> usize {
-        if self.states < 2 || self.heldout_fraction == 0.0 { 0 } else { ((self.states as f32 * self.heldout_fraction).round() as usize).clamp(1, self.states - 1) }
+        if self.states < 2 || self.heldout_fraction == 0.0 {
+            0
+        } else {
+            ((self.states as f32 * self.heldout_fraction).round() as usize).clamp(1, self.states - 1)
+        }
     }
 }
 
@@ -214,12 +227,22 @@ impl Manifest {
     pub fn load(dir: &Path) -> Result<Manifest> {
         let path = dir.join("manifest.json");
         if !path.exists() {
-            let hint = if dir.join("config.json").exists() { " (the folder holds an unfinished generation run: re-run it with --resume)" } else { "" };
-            return Err(DataError::Invalid(format!("{} is not a kinediff dataset: no manifest.json{hint}", dir.display())));
+            let hint = if dir.join("config.json").exists() {
+                " (the folder holds an unfinished generation run: re-run it with --resume)"
+            } else {
+                ""
+            };
+            return Err(DataError::Invalid(format!(
+                "{} is not a kinediff dataset: no manifest.json{hint}",
+                dir.display()
+            )));
         }
         let m: Manifest = read_json(&path)?;
         if m.format_version != FORMAT_VERSION {
-            return Err(DataError::format(&path, format!("format_version {} is not the supported {FORMAT_VERSION}", m.format_version)));
+            return Err(DataError::format(
+                &path,
+                format!("format_version {} is not the supported {FORMAT_VERSION}", m.format_version),
+            ));
         }
         Ok(m)
     }
@@ -418,7 +441,12 @@ pub fn generate(cfg: &GenerateConfig, out: &Path, existing: Existing, progress: 
         category: cfg.category.clone(),
         scale,
         part_names: first.info.part_names.clone(),
-        joints: first.tree().joints.iter().map(|j| JointSpec { name: j.name.clone(), kind: j.kind, limits: j.limits }).collect(),
+        joints: first
+            .tree()
+            .joints
+            .iter()
+            .map(|j| JointSpec { name: j.name.clone(), kind: j.kind, limits: j.limits })
+            .collect(),
         camera: cfg.view.intrinsics,
         instances,
     };
@@ -472,7 +500,15 @@ fn prepare_folder(cfg: &GenerateConfig, out: &Path, existing: Existing) -> Resul
 }
 
 /// Everything for one (instance, state): surface samples, SDF samples, views.
-fn generate_state(obj: &ArticulatedObject, cfg: &GenerateConfig, out: &Path, i: usize, s: usize, q: &[f32], heldout: bool) -> Result<StateEntry> {
+fn generate_state(
+    obj: &ArticulatedObject,
+    cfg: &GenerateConfig,
+    out: &Path,
+    i: usize,
+    s: usize,
+    q: &[f32],
+    heldout: bool,
+) -> Result<StateEntry> {
     let state = obj.at_state(q)?;
     let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(cfg.seed, &[3, i as u64, s as u64]));
     let surface = sample_surface(&state, cfg.surface_samples, &mut rng)?;
@@ -489,7 +525,9 @@ fn generate_state(obj: &ArticulatedObject, cfg: &GenerateConfig, out: &Path, i: 
             ("labels", Array1::from_iter(surface.labels.iter().map(|&l| l as u8)).into()),
         ],
     )?;
-    let range = Category::parse(&cfg.category).map(|c| c.view_range()).unwrap_or(crate::camera::ViewRange { azimuth_deg: [-70.0, 70.0], elevation_deg: [10.0, 60.0] });
+    let range = Category::parse(&cfg.category)
+        .map(|c| c.view_range())
+        .unwrap_or(crate::camera::ViewRange { azimuth_deg: [-70.0, 70.0], elevation_deg: [10.0, 60.0] });
     let mut views = Vec::with_capacity(cfg.views);
     for v in 0..cfg.views {
         let mut vrng = ChaCha8Rng::seed_from_u64(derive_seed(cfg.seed, &[4, i as u64, s as u64, v as u64]));
@@ -506,12 +544,20 @@ fn generate_state(obj: &ArticulatedObject, cfg: &GenerateConfig, out: &Path, i: 
         };
         write_npz(
             &out.join(&entry.npz),
-            vec![("points", vec3_array(&view.points).into()), ("labels", Array1::from_iter(view.labels.iter().map(|&l| l as u8)).into())],
+            vec![
+                ("points", vec3_array(&view.points).into()),
+                ("labels", Array1::from_iter(view.labels.iter().map(|&l| l as u8)).into()),
+            ],
         )?;
         let (w, h) = (view.intrinsics.width, view.intrinsics.height);
         write_depth_png(&out.join(&entry.depth_png), &view.depth, w, h)?;
-        let labels: Vec<u8> = view.label_image.iter().map(|&l| if l == crate::render::NO_PART { 255 } else { l.min(254) as u8 }).collect();
-        let img = image::GrayImage::from_raw(w, h, labels).ok_or_else(|| DataError::Invalid("label image size".into()))?;
+        let labels: Vec<u8> = view
+            .label_image
+            .iter()
+            .map(|&l| if l == crate::render::NO_PART { 255 } else { l.min(254) as u8 })
+            .collect();
+        let img =
+            image::GrayImage::from_raw(w, h, labels).ok_or_else(|| DataError::Invalid("label image size".into()))?;
         encode_png(&out.join(&entry.label_png), &image::DynamicImage::ImageLuma8(img))?;
         let meta = ViewMeta {
             id,
@@ -541,17 +587,24 @@ pub fn vec3_array(points: &[Vec3]) -> Array2<f32> {
 pub fn write_sdf_npz(path: &Path, s: &crate::sdf_samples::SdfSamples) -> Result<()> {
     let k = s.n_parts;
     let (pos, neg): (Vec<usize>, Vec<usize>) = (0..s.sdf.len()).partition(|&i| s.sdf[i] > 0.0);
-    let rows = |idx: &[usize]| Array2::from_shape_fn((idx.len(), 5), |(r, c)| {
-        let i = idx[r];
-        match c {
-            0..=2 => s.points[i][c],
-            3 => s.sdf[i],
-            _ => s.labels[i] as f32,
-        }
-    });
+    let rows = |idx: &[usize]| {
+        Array2::from_shape_fn((idx.len(), 5), |(r, c)| {
+            let i = idx[r];
+            match c {
+                0..=2 => s.points[i][c],
+                3 => s.sdf[i],
+                _ => s.labels[i] as f32,
+            }
+        })
+    };
     let parts = |idx: &[usize]| Array2::from_shape_fn((idx.len(), k), |(r, c)| s.part_sdf[idx[r] * k + c]);
     write_npz(
         path,
-        vec![("pos", rows(&pos).into()), ("neg", rows(&neg).into()), ("pos_parts", parts(&pos).into()), ("neg_parts", parts(&neg).into())],
+        vec![
+            ("pos", rows(&pos).into()),
+            ("neg", rows(&neg).into()),
+            ("pos_parts", parts(&pos).into()),
+            ("neg_parts", parts(&neg).into()),
+        ],
     )
 }

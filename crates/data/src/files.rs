@@ -101,7 +101,11 @@ pub fn open_npz(path: &Path) -> Result<NpzReader<File>> {
 }
 
 /// Reads one array from an open archive, naming the file and array at fault.
-pub fn npz_array<T: ReadableElement + WritableElement>(npz: &mut NpzReader<File>, path: &Path, name: &str) -> Result<ArrayD<T>> {
+pub fn npz_array<T: ReadableElement + WritableElement>(
+    npz: &mut NpzReader<File>,
+    path: &Path,
+    name: &str,
+) -> Result<ArrayD<T>> {
     npz.by_name(name).map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
 }
 
@@ -118,7 +122,12 @@ pub fn read_depth_png(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
     let img = image::open(path).map_err(|e| DataError::format(path, format!("unreadable PNG: {e}")))?;
     let img = match img {
         image::DynamicImage::ImageLuma16(i) => i,
-        other => return Err(DataError::format(path, format!("expected a 16-bit single-channel depth PNG, got {:?}", other.color()))),
+        other => {
+            return Err(DataError::format(
+                path,
+                format!("expected a 16-bit single-channel depth PNG, got {:?}", other.color()),
+            ));
+        }
     };
     let (w, h) = img.dimensions();
     Ok((img.into_raw().into_iter().map(|mm| mm as f32 / 1000.0).collect(), w, h))
@@ -127,6 +136,7 @@ pub fn read_depth_png(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
 /// Encodes any image as PNG, atomically.
 pub fn encode_png(path: &Path, img: &image::DynamicImage) -> Result<()> {
     let mut bytes = Vec::new();
-    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png).map_err(|e| DataError::format(path, e.to_string()))?;
+    img.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .map_err(|e| DataError::format(path, e.to_string()))?;
     write_atomic(path, |w| w.write_all(&bytes))
 }

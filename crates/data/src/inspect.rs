@@ -89,17 +89,25 @@ pub fn inspect(dir: &Path) -> Result<InspectReport> {
                 hist[((v.visible_ratio * 10.0) as usize).min(9)] += 1;
                 points.push(v.n_points as f64);
                 match check_points(dir, &v.npz, "points") {
-                    Ok(n) if n != v.n_points => problems.push(format!("{}: {n} points, manifest says {}", v.npz, v.n_points)),
+                    Ok(n) if n != v.n_points => {
+                        problems.push(format!("{}: {n} points, manifest says {}", v.npz, v.n_points))
+                    }
                     Ok(_) => {}
                     Err(e) => problems.push(e),
                 }
                 match read_json::<ViewMeta>(&dir.join(&v.meta)) {
-                    Ok(meta) if meta.joints.len() != m.joints.len() => problems.push(format!("{}: {} joints, manifest has {}", v.meta, meta.joints.len(), m.joints.len())),
+                    Ok(meta) if meta.joints.len() != m.joints.len() => problems.push(format!(
+                        "{}: {} joints, manifest has {}",
+                        v.meta,
+                        meta.joints.len(),
+                        m.joints.len()
+                    )),
                     Ok(_) => {}
                     Err(e) => problems.push(e.to_string()),
                 }
                 match read_depth_png(&dir.join(&v.depth_png)) {
-                    Ok((_, w, h)) if (w, h) != (m.camera.width, m.camera.height) => problems.push(format!("{}: {w}x{h}, camera is {}x{}", v.depth_png, m.camera.width, m.camera.height)),
+                    Ok((_, w, h)) if (w, h) != (m.camera.width, m.camera.height) => problems
+                        .push(format!("{}: {w}x{h}, camera is {}x{}", v.depth_png, m.camera.width, m.camera.height)),
                     Ok(_) => {}
                     Err(e) => problems.push(e.to_string()),
                 }
@@ -114,7 +122,15 @@ pub fn inspect(dir: &Path) -> Result<InspectReport> {
         .iter()
         .enumerate()
         .map(|(j, spec)| {
-            let vals = |held: bool| Range::of(m.instances.iter().flat_map(|i| i.states.iter()).filter(|s| s.heldout == held).filter_map(|s| s.q.get(j).map(|v| *v as f64)));
+            let vals = |held: bool| {
+                Range::of(
+                    m.instances
+                        .iter()
+                        .flat_map(|i| i.states.iter())
+                        .filter(|s| s.heldout == held)
+                        .filter_map(|s| s.q.get(j).map(|v| *v as f64)),
+                )
+            };
             (spec.name.clone(), vals(false), vals(true))
         })
         .collect();

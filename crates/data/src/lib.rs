@@ -2,6 +2,7 @@
 //! single-view depth rendering, SDF and surface sampling, and the on-disk dataset.
 
 pub mod camera;
+pub mod cloud_io;
 pub mod dataset;
 pub mod error;
 pub mod files;

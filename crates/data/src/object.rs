@@ -60,7 +60,8 @@ impl Part {
             bounds.push(bounding_sphere(&m));
             meshes.push(m);
         }
-        let face_solid = meshes.iter().enumerate().flat_map(|(i, m)| std::iter::repeat_n(i as u32, m.faces.len())).collect();
+        let face_solid =
+            meshes.iter().enumerate().flat_map(|(i, m)| std::iter::repeat_n(i as u32, m.faces.len())).collect();
         let mesh = Arc::new(TriMesh::merged(meshes.iter()));
         Ok(Self { name, shape: PartShape::Solids(solids), bounds, mesh, face_solid: Arc::new(face_solid) })
     }
@@ -75,7 +76,13 @@ impl Part {
         let sdf = MeshSdf::new(&mesh)?;
         let bounds = vec![bounding_sphere(&mesh)];
         let shared = Arc::new(mesh.clone());
-        Ok(Self { name, shape: PartShape::Mesh(Arc::new(MeshPart { mesh, sdf })), bounds, mesh: shared, face_solid: Arc::new(Vec::new()) })
+        Ok(Self {
+            name,
+            shape: PartShape::Mesh(Arc::new(MeshPart { mesh, sdf })),
+            bounds,
+            mesh: shared,
+            face_solid: Arc::new(Vec::new()),
+        })
     }
 
     /// Signed distance at a rest-frame point.
@@ -167,9 +174,19 @@ pub struct ObjectState<'a> {
 
 impl ArticulatedObject {
     /// Assembles an object, checking that parts and joints agree.
-    pub fn new(category: &str, params: serde_json::Value, parts: Vec<Part>, tree: KinematicTree, scale: f32) -> Result<Self> {
+    pub fn new(
+        category: &str,
+        params: serde_json::Value,
+        parts: Vec<Part>,
+        tree: KinematicTree,
+        scale: f32,
+    ) -> Result<Self> {
         if parts.len() != tree.n_parts {
-            return Err(DataError::Invalid(format!("{} parts but the kinematic tree has {}", parts.len(), tree.n_parts)));
+            return Err(DataError::Invalid(format!(
+                "{} parts but the kinematic tree has {}",
+                parts.len(),
+                tree.n_parts
+            )));
         }
         if !(scale > 0.0) {
             return Err(DataError::Invalid(format!("scale {scale} must be positive")));
@@ -229,7 +246,11 @@ impl ObjectState<'_> {
         let mut best = f32::INFINITY;
         for k in 0..self.object.n_parts() {
             let local = self.inverse[k].apply(p);
-            let d = if k == part { self.object.parts[k].sdf_rest_without(local, solid) } else { self.object.parts[k].sdf_rest(local) };
+            let d = if k == part {
+                self.object.parts[k].sdf_rest_without(local, solid)
+            } else {
+                self.object.parts[k].sdf_rest(local)
+            };
             best = best.min(d);
         }
         best

@@ -9,8 +9,16 @@ use image::{Rgb, RgbImage};
 use kinediff_geom::{Pose, TriMesh};
 
 /// Distinct colours for part labels (base first).
-pub const PART_COLORS: [[u8; 3]; 8] =
-    [[90, 140, 230], [235, 110, 60], [90, 190, 100], [220, 190, 60], [170, 100, 210], [70, 200, 200], [230, 90, 150], [150, 150, 150]];
+pub const PART_COLORS: [[u8; 3]; 8] = [
+    [90, 140, 230],
+    [235, 110, 60],
+    [90, 190, 100],
+    [220, 190, 60],
+    [170, 100, 210],
+    [70, 200, 200],
+    [230, 90, 150],
+    [150, 150, 150],
+];
 
 /// The colour of part `k`.
 pub fn part_color(k: usize) -> [u8; 3] {
@@ -65,15 +73,27 @@ pub fn shaded(parts_cam: &[TriMesh], intr: &Intrinsics) -> RgbImage {
 /// The complete object at `state` seen from a fixed three-quarter front viewpoint.
 pub fn three_quarter_view(state: &ObjectState<'_>, intr: &Intrinsics) -> RgbImage {
     let meshes = state.part_meshes();
-    let all = TriMesh::merged(meshes.iter());
+    let frame = framing(&meshes);
+    three_quarter_parts(&meshes, intr, frame)
+}
+
+/// Centre and radius of part meshes (their merged bounding box centre, farthest vertex).
+pub fn framing(parts: &[TriMesh]) -> (Vec3, f32) {
+    let all = TriMesh::merged(parts.iter());
     let (lo, hi) = all.bounds().unwrap_or((Vec3::ZERO, Vec3::ONE));
     let centre = 0.5 * (lo + hi);
     let radius = all.vertices.iter().map(|v| (*v - centre).length()).fold(1e-3, f32::max);
+    (centre, radius)
+}
+
+/// Part meshes (canonical frame, +y up, +z front) seen from the three-quarter front viewpoint
+/// that frames a sphere `(centre, radius)`; a fixed framing keeps a sweep's frames comparable.
+pub fn three_quarter_parts(parts: &[TriMesh], intr: &Intrinsics, (centre, radius): (Vec3, f32)) -> RgbImage {
     let (az, el) = (35f32.to_radians(), 25f32.to_radians());
     let dist = radius / (0.8 * intr.half_fov_min()).tan();
     let eye = centre + dist * Vec3::new(el.cos() * az.sin(), el.sin(), el.cos() * az.cos());
     let pose: Pose = look_at(eye, centre, Vec3::Y, 0.0);
-    let cam: Vec<TriMesh> = meshes.iter().map(|m| m.transformed(&pose)).collect();
+    let cam: Vec<TriMesh> = parts.iter().map(|m| m.transformed(&pose)).collect();
     shaded(&cam, intr)
 }
 

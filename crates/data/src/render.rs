@@ -45,7 +45,8 @@ impl DepthRender {
 pub fn render_depth(parts: &[TriMesh], intr: &Intrinsics) -> DepthRender {
     let (w, h) = (intr.width, intr.height);
     let n = (w * h) as usize;
-    let mut out = DepthRender { width: w, height: h, depth: vec![f32::INFINITY; n], label: vec![NO_PART; n], face: vec![0; n] };
+    let mut out =
+        DepthRender { width: w, height: h, depth: vec![f32::INFINITY; n], label: vec![NO_PART; n], face: vec![0; n] };
     for (k, mesh) in parts.iter().enumerate() {
         for (fi, f) in mesh.faces.iter().enumerate() {
             let tri = [mesh.vertices[f[0] as usize], mesh.vertices[f[1] as usize], mesh.vertices[f[2] as usize]];
@@ -91,7 +92,8 @@ fn raster_triangle(tri: &[Vec3; 3], intr: &Intrinsics, out: &mut DepthRender, la
             let p = Vec2::new(u as f32, v as f32);
             let (e0, e1, e2) = (edge(s[1], s[2], p), edge(s[2], s[0], p), edge(s[0], s[1], p));
             // Inside when all edge functions share the triangle's orientation (edges inclusive).
-            let inside = if area > 0.0 { e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0 } else { e0 <= 0.0 && e1 <= 0.0 && e2 <= 0.0 };
+            let inside =
+                if area > 0.0 { e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0 } else { e0 <= 0.0 && e1 <= 0.0 && e2 <= 0.0 };
             if !inside {
                 continue;
             }
@@ -142,8 +144,12 @@ mod tests {
     #[test]
     fn nearer_part_wins_the_z_test() {
         let k = Intrinsics::default();
-        let far = Primitive::Cuboid { half: Vec3::splat(0.2), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 2.0)));
-        let near = Primitive::Cuboid { half: Vec3::splat(0.05), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 1.0)));
+        let far = Primitive::Cuboid { half: Vec3::splat(0.2), round: 0.0 }
+            .mesh()
+            .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 2.0)));
+        let near = Primitive::Cuboid { half: Vec3::splat(0.05), round: 0.0 }
+            .mesh()
+            .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 1.0)));
         let r = render_depth(&[far, near], &k);
         assert_eq!(r.label[r.index(320, 240)], 1);
         assert!((r.depth[r.index(320, 240)] - 0.95).abs() < 1e-5);

@@ -53,7 +53,13 @@ pub struct SdfSamples {
 }
 
 /// Draws SDF samples around `surface` (canonical metres) for `state`, normalised by `scale`.
-pub fn sample_sdf(state: &ObjectState<'_>, surface: &SurfaceSamples, scale: f32, cfg: &SdfSampleConfig, rng: &mut impl Rng) -> Result<SdfSamples> {
+pub fn sample_sdf(
+    state: &ObjectState<'_>,
+    surface: &SurfaceSamples,
+    scale: f32,
+    cfg: &SdfSampleConfig,
+    rng: &mut impl Rng,
+) -> Result<SdfSamples> {
     cfg.validate()?;
     if surface.points.is_empty() {
         return Err(DataError::Invalid("no surface samples to perturb".into()));

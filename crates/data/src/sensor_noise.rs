@@ -22,7 +22,13 @@ pub struct SensorNoise {
 
 impl Default for SensorNoise {
     fn default() -> Self {
-        Self { axial_sigma: [0.0012, 0.0019, 0.4], edge_dropout: 0.5, edge_jump_m: 0.02, random_dropout: 0.002, quantisation_m: 0.001 }
+        Self {
+            axial_sigma: [0.0012, 0.0019, 0.4],
+            edge_dropout: 0.5,
+            edge_jump_m: 0.02,
+            random_dropout: 0.002,
+            quantisation_m: 0.001,
+        }
     }
 }
 

@@ -254,7 +254,10 @@ impl LinkTree {
             }
             let find = |name: &str, role: &str| {
                 index.get(name).copied().ok_or_else(|| {
-                    DataError::format(path, format!("joint '{}' names {role} link '{name}', which is not defined", j.name))
+                    DataError::format(
+                        path,
+                        format!("joint '{}' names {role} link '{name}', which is not defined", j.name),
+                    )
                 })
             };
             let p = find(&j.parent.link, "parent")?;
@@ -265,7 +268,10 @@ impl LinkTree {
             if let Some(other) = parent_joint[c].replace(ji) {
                 return Err(DataError::format(
                     path,
-                    format!("link '{}' is the child of two joints ('{}' and '{}')", j.child.link, robot.joints[other].name, j.name),
+                    format!(
+                        "link '{}' is the child of two joints ('{}' and '{}')",
+                        j.child.link, robot.joints[other].name, j.name
+                    ),
                 ));
             }
             children[p].push(ji);
@@ -304,8 +310,12 @@ impl LinkTree {
             }
         }
         if order.len() != n {
-            let lost: Vec<&str> = (0..n).filter(|&i| group[i] == usize::MAX).map(|i| robot.links[i].name.as_str()).collect();
-            return Err(DataError::format(path, format!("links [{}] are not connected to the root (a joint cycle)", lost.join(", "))));
+            let lost: Vec<&str> =
+                (0..n).filter(|&i| group[i] == usize::MAX).map(|i| robot.links[i].name.as_str()).collect();
+            return Err(DataError::format(
+                path,
+                format!("links [{}] are not connected to the root (a joint cycle)", lost.join(", ")),
+            ));
         }
         for g in &mut groups {
             if let Some(&l) = g.links.iter().find(|&&l| !robot.links[l].visual.is_empty()) {
@@ -315,7 +325,8 @@ impl LinkTree {
         let canonical_link = groups[0].name_link;
         let from_root = rest[canonical_link].inverse();
         let canonical = rest.iter().map(|r| from_root.mul(r)).collect();
-        let parent_link = parent_joint.iter().map(|j| j.map(|ji| index[robot.joints[ji].parent.link.as_str()])).collect();
+        let parent_link =
+            parent_joint.iter().map(|j| j.map(|ji| index[robot.joints[ji].parent.link.as_str()])).collect();
         Ok(Self { order, group, groups, canonical, canonical_link, parent_link })
     }
 
@@ -388,10 +399,12 @@ fn visual_mesh(geometry: &urdf_rs::Geometry, base_dir: &Path, link: &str, urdf: 
             checked(Primitive::Cuboid { half, round: 0.0 }, link, urdf).and_then(prim)
         }
         G::Cylinder { radius, length } => {
-            checked(Primitive::Cylinder { radius: *radius as f32, half_height: *length as f32 * 0.5 }, link, urdf).and_then(prim)
+            checked(Primitive::Cylinder { radius: *radius as f32, half_height: *length as f32 * 0.5 }, link, urdf)
+                .and_then(prim)
         }
         G::Capsule { radius, length } => {
-            checked(Primitive::Capsule { half_length: *length as f32 * 0.5, radius: *radius as f32 }, link, urdf).and_then(prim)
+            checked(Primitive::Capsule { half_length: *length as f32 * 0.5, radius: *radius as f32 }, link, urdf)
+                .and_then(prim)
         }
         G::Sphere { radius } => {
             // A capsule of zero length; its zero-height band is dropped by the clean-up.
@@ -612,9 +625,7 @@ fn ray_vote(mesh: &TriMesh, members: &[u32], caster: &kinediff_geom::raycast::Me
         for side in [1.0f32, -1.0] {
             let dir0 = n * side;
             let origin = centre + dir0 * offset;
-            let escaped = hemisphere_dirs(dir0)
-                .filter(|d| caster.cast(origin, *d, f32::MAX).is_none())
-                .count() as i64;
+            let escaped = hemisphere_dirs(dir0).filter(|d| caster.cast(origin, *d, f32::MAX).is_none()).count() as i64;
             vote += if side > 0.0 { escaped } else { -escaped };
         }
     }
@@ -667,7 +678,8 @@ fn sweep_states(tree: &KinematicTree) -> Vec<Vec<f32>> {
         if count.is_some() {
             let mut states = vec![Vec::with_capacity(vals.len())];
             for v in &vals {
-                states = states.into_iter().flat_map(|s| v.iter().map(move |&x| [s.as_slice(), &[x]].concat())).collect();
+                states =
+                    states.into_iter().flat_map(|s| v.iter().map(move |&x| [s.as_slice(), &[x]].concat())).collect();
             }
             return states;
         }
@@ -754,7 +766,20 @@ mod tests {
             );
             s += &format!("v {} {} {}\n", v.x, v.y, v.z);
         }
-        for f in [[1, 3, 2], [2, 3, 4], [5, 6, 8], [5, 8, 7], [1, 2, 6], [1, 6, 5], [3, 7, 8], [3, 8, 4], [1, 5, 7], [1, 7, 3], [2, 4, 8], [2, 8, 6]] {
+        for f in [
+            [1, 3, 2],
+            [2, 3, 4],
+            [5, 6, 8],
+            [5, 8, 7],
+            [1, 2, 6],
+            [1, 6, 5],
+            [3, 7, 8],
+            [3, 8, 4],
+            [1, 5, 7],
+            [1, 7, 3],
+            [2, 4, 8],
+            [2, 8, 6],
+        ] {
             s += &format!("f {} {} {}\n", f[0], f[1], f[2]);
         }
         s
@@ -957,9 +982,13 @@ mod tests {
         let body = DPose { rot: rz, trans: DVec3::new(0.1, 0.0, 0.0) };
         let plate = DPose { rot: rx, trans: DVec3::new(0.0, 0.0, 1.0) }
             .mul(&DPose { rot: urdf_rpy_rotation([0.3, 0.2, 0.1]), trans: DVec3::new(0.0, 0.0, 0.5) });
-        let corners: Vec<DVec3> =
-            (0..8).map(|i| DVec3::new((i & 1) as f64 * 0.1, ((i >> 1) & 1) as f64 * 0.2, ((i >> 2) & 1) as f64 * 0.3)).collect();
-        let expect = corners.iter().map(|c| body.rot * *c + body.trans).chain(corners.iter().map(|c| plate.rot * *c + plate.trans));
+        let corners: Vec<DVec3> = (0..8)
+            .map(|i| DVec3::new((i & 1) as f64 * 0.1, ((i >> 1) & 1) as f64 * 0.2, ((i >> 2) & 1) as f64 * 0.3))
+            .collect();
+        let expect = corners
+            .iter()
+            .map(|c| body.rot * *c + body.trans)
+            .chain(corners.iter().map(|c| plate.rot * *c + plate.trans));
         let (elo, ehi) = expect.fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
         assert!(close(lo, elo.as_vec3()) && close(hi, ehi.as_vec3()), "{lo} {hi} vs {elo} {ehi}");
         // Hinge: child frame = plate * Tr(0, .1, .2) Rz(90); its x axis in the canonical frame.
@@ -977,7 +1006,8 @@ mod tests {
         let half = (hinge_frame.rot * DVec3::new(0.1, 0.05, 0.01)).abs().as_vec3();
         assert!(close(lo, centre - half) && close(hi, centre + half), "{lo} {hi}");
         // The rail rides on the lid: its axis turns with the hinge.
-        let rail = DPose { rot: hinge_frame.rot, trans: hinge_frame.rot * DVec3::new(0.5, 0.0, 0.0) + hinge_frame.trans };
+        let rail =
+            DPose { rot: hinge_frame.rot, trans: hinge_frame.rot * DVec3::new(0.5, 0.0, 0.0) + hinge_frame.trans };
         assert_eq!((j[1].parent, j[1].child, j[1].kind), (1, 2, JointKind::Prismatic));
         assert_eq!(j[1].limits, [-0.1, 0.2]);
         assert!(close(j[1].axis, (rail.rot * DVec3::Z).as_vec3()));
@@ -1013,7 +1043,9 @@ mod tests {
 
     #[test]
     fn unsupported_joints_and_axes_are_refused() {
-        let dir = toy_dir(r#"<link name="free"/><joint name="drift" type="floating"><parent link="lid"/><child link="free"/></joint>"#);
+        let dir = toy_dir(
+            r#"<link name="free"/><joint name="drift" type="floating"><parent link="lid"/><child link="free"/></joint>"#,
+        );
         let err = load_urdf(&dir.path().join("toy.urdf"), None).unwrap_err().to_string();
         assert!(err.contains("floating") && err.contains("drift") && err.contains("toy.urdf"), "{err}");
         let dir = toy_dir(

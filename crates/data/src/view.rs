@@ -91,7 +91,13 @@ pub fn render_view(
 }
 
 /// Renders `state` from a given viewpoint.
-pub fn render_from(state: &ObjectState<'_>, surface: &SurfaceSamples, viewpoint: Viewpoint, cfg: &ViewConfig, rng: &mut impl Rng) -> Result<SingleView> {
+pub fn render_from(
+    state: &ObjectState<'_>,
+    surface: &SurfaceSamples,
+    viewpoint: Viewpoint,
+    cfg: &ViewConfig,
+    rng: &mut impl Rng,
+) -> Result<SingleView> {
     let base = viewpoint.base_pose;
     let intr = cfg.intrinsics;
     let cam_meshes: Vec<_> = state.part_meshes().iter().map(|m| m.transformed(&base)).collect();
@@ -120,10 +126,30 @@ pub fn render_from(state: &ObjectState<'_>, surface: &SurfaceSamples, viewpoint:
         .zip(&state.q)
         .map(|(j, &q)| {
             let cam = j.expressed_in(&base);
-            JointInCamera { name: j.name.clone(), kind: j.kind, parent: j.parent, child: j.child, state: q, origin: cam.origin, axis: cam.axis, limits: j.limits }
+            JointInCamera {
+                name: j.name.clone(),
+                kind: j.kind,
+                parent: j.parent,
+                child: j.child,
+                state: q,
+                origin: cam.origin,
+                axis: cam.axis,
+                limits: j.limits,
+            }
         })
         .collect();
-    Ok(SingleView { intrinsics: intr, viewpoint, part_poses, joints, depth, label_image: render.label, points, labels, pixels, visible_ratio })
+    Ok(SingleView {
+        intrinsics: intr,
+        viewpoint,
+        part_poses,
+        joints,
+        depth,
+        label_image: render.label,
+        points,
+        labels,
+        pixels,
+        visible_ratio,
+    })
 }
 
 /// Fraction of surface samples whose projection is the first surface the camera sees.

@@ -1,10 +1,10 @@
 //! Dataset generation: ground truth consistency, determinism, and refusal of bad input.
 
 use glam::Vec3;
+use kinediff_data::Category;
 use kinediff_data::dataset::{Existing, GenerateConfig, Manifest, Silent, generate};
 use kinediff_data::surface::sample_surface;
 use kinediff_data::view::{ViewConfig, render_view};
-use kinediff_data::Category;
 use rand::SeedableRng;
 use std::path::Path;
 
@@ -59,7 +59,11 @@ fn surface_samples_are_on_the_outer_surface() {
         // meet within the sampling tolerance.
         outward += (st.sdf(*p + *n * 5e-4).0 > 0.0) as usize;
     }
-    assert!(outward as f32 > 0.995 * s.points.len() as f32, "only {outward} of {} normals point outward", s.points.len());
+    assert!(
+        outward as f32 > 0.995 * s.points.len() as f32,
+        "only {outward} of {} normals point outward",
+        s.points.len()
+    );
 }
 
 fn files_of(dir: &Path) -> Vec<(String, Vec<u8>)> {
@@ -192,5 +196,7 @@ fn an_interrupted_run_resumes_to_the_same_bytes() {
     // Resuming with other settings is refused.
     let mut other = cfg.clone();
     other.seed = 99;
-    assert!(generate(&other, &part, Existing::Resume, &Silent).unwrap_err().to_string().contains("different configuration"));
+    assert!(
+        generate(&other, &part, Existing::Resume, &Silent).unwrap_err().to_string().contains("different configuration")
+    );
 }

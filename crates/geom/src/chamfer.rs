@@ -8,7 +8,7 @@ use glam::Vec3;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
 /// Both Chamfer conventions for one pair of point sets.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ChamferPair {
     /// The paper's CD-L1: mean of the two directional mean Euclidean distances.
     pub l1: f64,

@@ -5,8 +5,8 @@
 //! `J = Tr(theta d)`. A part's motion is its parent's motion composed with its own joint, so a
 //! child's pose in the camera is `T_base * J_parent * ... * J_child`.
 
-use crate::transform::{Pose, rodrigues};
 use crate::GeomError;
+use crate::transform::{Pose, rodrigues};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
@@ -104,19 +104,32 @@ impl KinematicTree {
             return Err(GeomError::Invalid("a kinematic tree needs at least one part".into()));
         }
         if joints.len() + 1 != n_parts {
-            return Err(GeomError::Invalid(format!("{n_parts} parts need {} joints, got {}", n_parts - 1, joints.len())));
+            return Err(GeomError::Invalid(format!(
+                "{n_parts} parts need {} joints, got {}",
+                n_parts - 1,
+                joints.len()
+            )));
         }
         let mut seen_child = vec![false; n_parts];
         for j in &mut joints {
             if j.parent >= n_parts || j.child >= n_parts || j.child == 0 || j.parent == j.child {
-                return Err(GeomError::Invalid(format!("joint '{}' links parts {} -> {} of {n_parts}", j.name, j.parent, j.child)));
+                return Err(GeomError::Invalid(format!(
+                    "joint '{}' links parts {} -> {} of {n_parts}",
+                    j.name, j.parent, j.child
+                )));
             }
             if std::mem::replace(&mut seen_child[j.child], true) {
                 return Err(GeomError::Invalid(format!("part {} has two parent joints", j.child)));
             }
-            j.axis = j.axis.try_normalize().ok_or_else(|| GeomError::Invalid(format!("joint '{}' has a zero or non-finite axis", j.name)))?;
+            j.axis = j
+                .axis
+                .try_normalize()
+                .ok_or_else(|| GeomError::Invalid(format!("joint '{}' has a zero or non-finite axis", j.name)))?;
             if !(j.limits[0] <= j.limits[1]) || !j.origin.is_finite() {
-                return Err(GeomError::Invalid(format!("joint '{}' has limits {:?} or origin {}", j.name, j.limits, j.origin)));
+                return Err(GeomError::Invalid(format!(
+                    "joint '{}' has limits {:?} or origin {}",
+                    j.name, j.limits, j.origin
+                )));
             }
         }
         // Topological order from the base; a part that is never reached means a cycle.
@@ -150,7 +163,11 @@ impl KinematicTree {
     /// Checks a joint state vector: right length, finite, within every joint's limits.
     pub fn check_state(&self, q: &[f32]) -> Result<(), GeomError> {
         if q.len() != self.joints.len() {
-            return Err(GeomError::Invalid(format!("{} joint values given, the object has {} joints", q.len(), self.joints.len())));
+            return Err(GeomError::Invalid(format!(
+                "{} joint values given, the object has {} joints",
+                q.len(),
+                self.joints.len()
+            )));
         }
         for (j, &t) in self.joints.iter().zip(q) {
             if !j.within_limits(t) {
@@ -215,7 +232,11 @@ mod tests {
 
     #[test]
     fn prismatic_translates_along_axis() {
-        let j = Joint { kind: JointKind::Prismatic, limits: [0.0, 0.5], ..hinge(0, 1, Vec3::ZERO, Vec3::new(0.0, 0.0, 2.0)) };
+        let j = Joint {
+            kind: JointKind::Prismatic,
+            limits: [0.0, 0.5],
+            ..hinge(0, 1, Vec3::ZERO, Vec3::new(0.0, 0.0, 2.0))
+        };
         let tree = KinematicTree::new(2, vec![j]).unwrap();
         let m = tree.part_motions(&[0.3]).unwrap();
         assert!((m[1].apply(Vec3::ONE) - Vec3::new(1.0, 1.0, 1.3)).length() < 1e-6);
@@ -246,7 +267,9 @@ mod tests {
     fn bad_trees_and_states_are_refused() {
         assert!(KinematicTree::new(2, vec![]).is_err());
         assert!(KinematicTree::new(2, vec![hinge(0, 1, Vec3::ZERO, Vec3::ZERO)]).is_err());
-        assert!(KinematicTree::new(3, vec![hinge(2, 1, Vec3::ZERO, Vec3::Z), hinge(1, 2, Vec3::ZERO, Vec3::Z)]).is_err());
+        assert!(
+            KinematicTree::new(3, vec![hinge(2, 1, Vec3::ZERO, Vec3::Z), hinge(1, 2, Vec3::ZERO, Vec3::Z)]).is_err()
+        );
         let tree = KinematicTree::new(2, vec![hinge(0, 1, Vec3::ZERO, Vec3::Z)]).unwrap();
         let err = tree.part_motions(&[2.5]).unwrap_err().to_string();
         assert!(err.contains("outside its limits"), "{err}");

@@ -2,13 +2,16 @@
 //! analytic primitives, triangle meshes and their I/O, surface sampling, ray casting, mesh SDF,
 //! iso-surfacing and nearest-neighbour Chamfer distances.
 
+pub mod articulated_glb;
 pub mod chamfer;
 pub mod error;
 pub mod isosurface;
 pub mod joint;
+pub mod joint_error;
 pub mod mesh;
 pub mod mesh_io;
 pub mod mesh_sdf;
+pub mod part_chamfer;
 pub mod primitive;
 pub mod raycast;
 pub mod rotation6d;

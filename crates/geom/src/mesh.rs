@@ -97,6 +97,39 @@ impl TriMesh {
         v as f32
     }
 
+    /// True when every undirected edge is shared by exactly two faces (a closed surface).
+    pub fn is_closed(&self) -> bool {
+        let mut count: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+        for f in &self.faces {
+            for k in 0..3 {
+                let (a, b) = (f[k], f[(k + 1) % 3]);
+                *count.entry((a.min(b), a.max(b))).or_default() += 1;
+            }
+        }
+        !count.is_empty() && count.values().all(|&c| c == 2)
+    }
+
+    /// The faces whose index passes `keep`, with only the vertices they use (re-indexed in order).
+    pub fn select_faces(&self, mut keep: impl FnMut(usize) -> bool) -> TriMesh {
+        let mut remap = vec![u32::MAX; self.vertices.len()];
+        let mut out = TriMesh::default();
+        for (i, f) in self.faces.iter().enumerate() {
+            if !keep(i) {
+                continue;
+            }
+            let face = f.map(|v| {
+                let r = &mut remap[v as usize];
+                if *r == u32::MAX {
+                    *r = out.vertices.len() as u32;
+                    out.vertices.push(self.vertices[v as usize]);
+                }
+                *r
+            });
+            out.faces.push(face);
+        }
+        out
+    }
+
     /// Checks that every index is in range and every coordinate finite.
     pub fn validate(&self) -> Result<(), crate::GeomError> {
         let n = self.vertices.len() as u32;

@@ -112,10 +112,10 @@ impl Primitive {
                 let z = p.z.clamp(-half_length, *half_length);
                 (p - Vec3::new(0.0, 0.0, z)).length() - radius
             }
-            Primitive::Torus { major, minor } => {
-                Vec2::new(Vec2::new(p.x, p.y).length() - major, p.z).length() - minor
+            Primitive::Torus { major, minor } => Vec2::new(Vec2::new(p.x, p.y).length() - major, p.z).length() - minor,
+            Primitive::Prism { polygon, half_height } => {
+                extrude(polygon_sdf(polygon, Vec2::new(p.x, p.y)), p.z, *half_height)
             }
-            Primitive::Prism { polygon, half_height } => extrude(polygon_sdf(polygon, Vec2::new(p.x, p.y)), p.z, *half_height),
         }
     }
 
@@ -234,7 +234,8 @@ fn cuboid_mesh(half: Vec3, round: f32) -> TriMesh {
             let w = cu.len() as u32;
             for j in 0..cv.len() as u32 - 1 {
                 for i in 0..w - 1 {
-                    let (a, b, c, d) = (base + j * w + i, base + j * w + i + 1, base + (j + 1) * w + i + 1, base + (j + 1) * w + i);
+                    let (a, b, c, d) =
+                        (base + j * w + i, base + j * w + i + 1, base + (j + 1) * w + i + 1, base + (j + 1) * w + i);
                     // (u, v, axis) is right-handed, so CCW in (u, v) faces +axis.
                     if sign > 0.0 {
                         mesh.faces.extend([[a, b, c], [a, c, d]]);
@@ -319,7 +320,10 @@ mod tests {
             Primitive::Cylinder { radius: 0.05, half_height: 0.1 },
             Primitive::Capsule { half_length: 0.1, radius: 0.02 },
             Primitive::Torus { major: 0.05, minor: 0.01 },
-            Primitive::Prism { polygon: vec![Vec2::new(0.0, 0.0), Vec2::new(0.2, 0.0), Vec2::new(0.1, 0.05)], half_height: 0.01 },
+            Primitive::Prism {
+                polygon: vec![Vec2::new(0.0, 0.0), Vec2::new(0.2, 0.0), Vec2::new(0.1, 0.05)],
+                half_height: 0.01,
+            },
         ]
     }
 
@@ -342,7 +346,8 @@ mod tests {
         assert!((t.sdf(Vec3::new(0.05, 0.0, 0.0)) + 0.01).abs() < 1e-6);
         let k = Primitive::Capsule { half_length: 0.1, radius: 0.02 };
         assert!((k.sdf(Vec3::new(0.0, 0.0, 0.15)) - 0.03).abs() < 1e-6);
-        let p = Primitive::Prism { polygon: vec![Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0)], half_height: 0.1 };
+        let p =
+            Primitive::Prism { polygon: vec![Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0)], half_height: 0.1 };
         assert!((p.sdf(Vec3::new(1.0, 1.0, 0.0)) - 0.5f32.sqrt()).abs() < 1e-5);
         assert!((p.sdf(Vec3::new(0.1, 0.1, 0.0)) + 0.1).abs() < 1e-5);
         assert!((p.sdf(Vec3::new(-0.5, 0.5, 0.0)) - 0.5).abs() < 1e-5);

@@ -215,14 +215,7 @@ pub(crate) mod fixtures {
 
     /// True when every undirected edge is shared by exactly two faces.
     pub fn is_closed(m: &TriMesh) -> bool {
-        let mut count: HashMap<(u32, u32), u32> = HashMap::new();
-        for f in &m.faces {
-            for k in 0..3 {
-                let (a, b) = (f[k], f[(k + 1) % 3]);
-                *count.entry((a.min(b), a.max(b))).or_default() += 1;
-            }
-        }
-        !count.is_empty() && count.values().all(|&c| c == 2)
+        m.is_closed()
     }
 }
 

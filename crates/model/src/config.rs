@@ -108,6 +108,58 @@ pub struct RunConfig {
     pub model: ModelConfig,
     /// Training settings.
     pub train: TrainConfig,
+    /// Meshing of decoded shapes (optional section; not part of the identity hash).
+    #[serde(default)]
+    pub mesh: MeshConfig,
+}
+
+/// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
+/// nodes along the longest side of the box `[-bound, bound]^3` (normalised canonical units).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeshConfig {
+    /// Cells along each side at the coarsest level (every node is decoded).
+    pub coarse: u32,
+    /// Halvings of the cells near the surface (only their new nodes are decoded).
+    pub levels: u32,
+    /// Half extent of the meshing box; shapes fill the unit sphere, so a little over 1.
+    pub bound: f32,
+    /// Query points per decoder call (bounds memory).
+    pub chunk: usize,
+}
+
+impl Default for MeshConfig {
+    fn default() -> Self {
+        Self { coarse: 32, levels: 2, bound: 1.05, chunk: 16384 }
+    }
+}
+
+impl MeshConfig {
+    /// Nodes per side of the fine lattice.
+    pub fn fine_nodes(&self) -> u64 {
+        self.coarse as u64 * (1u64 << self.levels.min(16)) + 1
+    }
+
+    /// Checks the ranges; the message names the field at fault.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        if !(1..=1024).contains(&self.coarse) {
+            return Err(format!("mesh.coarse = {} must be in 1..=1024", self.coarse));
+        }
+        if self.levels > 6 || self.fine_nodes() > 2049 {
+            return Err(format!(
+                "mesh.levels = {} gives {} nodes per side (at most 6 levels and 2049 nodes)",
+                self.levels,
+                self.fine_nodes()
+            ));
+        }
+        if !(self.bound > 0.0 && self.bound.is_finite()) {
+            return Err(format!("mesh.bound = {} must be a positive number", self.bound));
+        }
+        if self.chunk == 0 {
+            return Err("mesh.chunk must be at least 1".into());
+        }
+        Ok(())
+    }
 }
 
 impl RunConfig {
@@ -131,6 +183,7 @@ impl RunConfig {
 
     /// Checks every range; the message names the field at fault.
     pub fn validate(&self) -> std::result::Result<(), String> {
+        self.mesh.validate()?;
         let m = &self.model;
         let t = &self.train;
         if m.pointnet_widths.is_empty() {
@@ -195,15 +248,22 @@ impl RunConfig {
     }
 
     /// FNV-1a fingerprint of everything that shapes the model or the training trajectory:
-    /// all fields except `train.steps`, `train.checkpoint_every`, `train.log_every` and
-    /// `train.device` (so a run may be extended or moved to another device and resumed).
+    /// the model and train sections except `train.steps`, `train.checkpoint_every`,
+    /// `train.log_every` and `train.device` (so a run may be extended or moved to another device
+    /// and resumed); `[mesh]` changes no weight and is left out.
     pub fn identity_hash(&self) -> String {
         let mut c = self.clone();
         c.train.steps = 0;
         c.train.checkpoint_every = 0;
         c.train.log_every = 0;
         c.train.device = DeviceChoice::Cpu;
-        let text = serde_json::to_string(&c).unwrap_or_default();
+        // The same text as a config without a `[mesh]` section, so older checkpoints still match.
+        #[derive(Serialize)]
+        struct Hashed<'a> {
+            model: &'a ModelConfig,
+            train: &'a TrainConfig,
+        }
+        let text = serde_json::to_string(&Hashed { model: &c.model, train: &c.train }).unwrap_or_default();
         format!("{:016x}", fnv1a(text.as_bytes()))
     }
 }

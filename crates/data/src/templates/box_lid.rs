@@ -49,7 +49,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         for sx in [-1.0f32, 1.0] {
             for sz in [-1.0f32, 1.0] {
                 let c = Vec3::new(sx * (hx - fs), 0.0, sz * (hz - fs));
-                body.push(span(c - Vec3::new(0.5 * fs, fh, 0.5 * fs), c + Vec3::new(0.5 * fs, 0.0015, 0.5 * fs), 0.001));
+                body.push(span(
+                    c - Vec3::new(0.5 * fs, fh, 0.5 * fs),
+                    c + Vec3::new(0.5 * fs, 0.0015, 0.5 * fs),
+                    0.001,
+                ));
             }
         }
     }
@@ -122,7 +126,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         let tab_t = p.uniform(rng, "latch_thickness_m", 0.0015, 0.003);
         let z0 = lz_front + 0.0005;
         lid.push(span(Vec3::new(-0.5 * lw, hb - tab_h, z0), Vec3::new(0.5 * lw, hb + 0.5 * lt, z0 + tab_t), 0.0005));
-        body.push(span(Vec3::new(-0.4 * lw, hb - tab_h - 0.006, hz - 0.0005), Vec3::new(0.4 * lw, hb - tab_h - 0.0005, z0 + tab_t + 0.002), 0.0005));
+        body.push(span(
+            Vec3::new(-0.4 * lw, hb - tab_h - 0.006, hz - 0.0005),
+            Vec3::new(0.4 * lw, hb - tab_h - 0.0005, z0 + tab_t + 0.002),
+            0.0005,
+        ));
     }
 
     // Lid handle.

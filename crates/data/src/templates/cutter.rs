@@ -155,9 +155,17 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let sb_h = p.uniform(rng, "slider_height_m", 0.002, 0.005);
     let sb_w = wh * p.uniform(rng, "slider_width_ratio", 0.6, 1.0);
     let r_sb = 0.45 * sb_h.min(0.5 * sb_w);
-    blade.push(span(Vec3::new(-0.5 * cw + 0.0003, -cy + 0.0002, zc0), Vec3::new(0.5 * cw - 0.0003, cy - 0.0002, zc1), 0.0002));
+    blade.push(span(
+        Vec3::new(-0.5 * cw + 0.0003, -cy + 0.0002, zc0),
+        Vec3::new(0.5 * cw - 0.0003, cy - 0.0002, zc1),
+        0.0002,
+    ));
     let (sz0, sz1) = (zc0 + r_sb + 0.0005, zc1 - r_sb - 0.0005);
-    blade.push(span(Vec3::new(-0.5 * sw + 0.0003, 0.0, sz0), Vec3::new(0.5 * sw - 0.0003, hy + 0.5 * sb_h, sz1), 0.0002));
+    blade.push(span(
+        Vec3::new(-0.5 * sw + 0.0003, 0.0, sz0),
+        Vec3::new(0.5 * sw - 0.0003, hy + 0.5 * sb_h, sz1),
+        0.0002,
+    ));
     blade.push(span(Vec3::new(-0.5 * sb_w, hy, zc0), Vec3::new(0.5 * sb_w, hy + sb_h, zc1), r_sb));
     if p.chance(rng, "slider_ridges", 0.6) {
         let n = p.int(rng, "slider_ridge_count", 2, 4);

@@ -68,7 +68,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         span(Vec3::new(-hx, h - tw, -d), Vec3::new(hx, h, 0.0), r_panel),
         span(Vec3::new(-hx, 0.0, -d), Vec3::new(hx, h, -d + tw), r_panel),
         span(Vec3::new(-hx + tw - 0.003, kick_h - tw, -d + 0.003), Vec3::new(hx - tw + 0.003, kick_h, 0.0), r_panel),
-        span(Vec3::new(-hx + tw - 0.003, 0.004, -kick_recess - kick_t), Vec3::new(hx - tw + 0.003, kick_h - tw + 0.002, -kick_recess), 0.001),
+        span(
+            Vec3::new(-hx + tw - 0.003, 0.004, -kick_recess - kick_t),
+            Vec3::new(hx - tw + 0.003, kick_h - tw + 0.002, -kick_recess),
+            0.001,
+        ),
     ];
     let ctrl_front = p.uniform(rng, "control_strip_front_m", (td - 0.01).max(0.005), td + 0.01);
     let (cy0, cy1) = (h - ctrl_h, h);
@@ -93,14 +97,22 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let x0 = p.uniform(rng, "button_row_x_m", -0.35 * w, 0.35 * w - n as f32 * pitch).max(-hx + 0.02);
             for i in 0..n {
                 let x = x0 + i as f32 * pitch;
-                body.push(span(Vec3::new(x, cy - 0.5 * bs, ctrl_front - 0.002), Vec3::new(x + bs, cy + 0.5 * bs, ctrl_front + bd), 0.001));
+                body.push(span(
+                    Vec3::new(x, cy - 0.5 * bs, ctrl_front - 0.002),
+                    Vec3::new(x + bs, cy + 0.5 * bs, ctrl_front + bd),
+                    0.001,
+                ));
             }
         }
         _ => {
             let dw = p.uniform(rng, "display_width_m", 0.06, 0.14);
             let dx = p.uniform(rng, "display_x_m", -0.3 * w + 0.5 * dw, 0.3 * w - 0.5 * dw);
             let dh = 0.5 * ctrl_h;
-            body.push(span(Vec3::new(dx - 0.5 * dw, cy - 0.5 * dh, ctrl_front - 0.002), Vec3::new(dx + 0.5 * dw, cy + 0.5 * dh, ctrl_front + 0.002), 0.0008));
+            body.push(span(
+                Vec3::new(dx - 0.5 * dw, cy - 0.5 * dh, ctrl_front - 0.002),
+                Vec3::new(dx + 0.5 * dw, cy + 0.5 * dh, ctrl_front + 0.002),
+                0.0008,
+            ));
             for s in [-1.0f32, 1.0] {
                 let x = dx + s * (0.5 * dw + 0.02);
                 body.push(cylinder(Vec3::new(x, cy, ctrl_front - 0.002), Vec3::new(x, cy, ctrl_front + 0.004), 0.006));
@@ -122,7 +134,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     if p.chance(rng, "door_front_panel", 0.4) {
         let ix = p.uniform(rng, "door_panel_inset_m", r_door + 0.002, r_door + 0.025);
         let pt = p.uniform(rng, "door_panel_thickness_m", 0.002, 0.005);
-        door.push(span(Vec3::new(-dx + ix, y_h + ix, td - 0.002), Vec3::new(dx - ix, y_top - 3.0 * ix, td + pt), 0.001));
+        door.push(span(
+            Vec3::new(-dx + ix, y_h + ix, td - 0.002),
+            Vec3::new(dx - ix, y_top - 3.0 * ix, td + pt),
+            0.001,
+        ));
     }
     let max_reach = y_h - 0.005 - td; // a handle must clear the floor when the door lies open
     match p.choose(rng, "handle_style", &[("bar", 0.6), ("lip", 0.4)]) {
@@ -136,7 +152,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             door.push(capsule(Vec3::new(-0.5 * hl + hr, y, z), Vec3::new(0.5 * hl - hr, y, z), hr));
             for s in [-1.0f32, 1.0] {
                 let x = s * (0.5 * hl - 2.0 * hr);
-                door.push(span(Vec3::new(x - 0.6 * hr, y - 0.6 * hr, td - 0.002), Vec3::new(x + 0.6 * hr, y + 0.6 * hr, z), 0.001));
+                door.push(span(
+                    Vec3::new(x - 0.6 * hr, y - 0.6 * hr, td - 0.002),
+                    Vec3::new(x + 0.6 * hr, y + 0.6 * hr, z),
+                    0.001,
+                ));
             }
         }
         _ => {
@@ -145,7 +165,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             let lip_d = p.uniform(rng, "handle_lip_depth_m", 0.01, 0.025).min(max_reach);
             // Along the top of the door front, on its flat part.
             let ly1 = y_top - r_door - 0.001;
-            door.push(span(Vec3::new(-0.5 * lip_w, ly1 - lip_h, td - 0.005), Vec3::new(0.5 * lip_w, ly1, td + lip_d), 0.003));
+            door.push(span(
+                Vec3::new(-0.5 * lip_w, ly1 - lip_h, td - 0.005),
+                Vec3::new(0.5 * lip_w, ly1, td + lip_d),
+                0.003,
+            ));
         }
     }
 

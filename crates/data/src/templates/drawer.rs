@@ -80,7 +80,8 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     cab.push(span(Vec3::new(hx - tp, y_side, -d), Vec3::new(hx, y_side_top, 0.0), r_p));
     cab.push(span(Vec3::new(-xin, y_bottom, -d + 0.3 * tbk), Vec3::new(xin, y_bottom + tp, 0.0), r_p));
     cab.push(span(Vec3::new(-hx, y_side, -d), Vec3::new(hx, y_side_top, -d + tbk), 0.001));
-    let overhang = if p.chance(rng, "top_overhang", 0.5) { p.uniform(rng, "top_overhang_m", 0.005, 0.025) } else { 0.0 };
+    let overhang =
+        if p.chance(rng, "top_overhang", 0.5) { p.uniform(rng, "top_overhang_m", 0.005, 0.025) } else { 0.0 };
     let r_top = p.uniform(rng, "top_edge_round_m", 0.001, (0.5 * tt).min(0.8 * tbk));
     cab.push(span(Vec3::new(-hx - overhang, y_top, -d), Vec3::new(hx + overhang, h, overhang), r_top));
 
@@ -115,7 +116,8 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     let ts = p.uniform(rng, "box_wall_thickness_m", 0.008, 0.015);
     let tb = p.uniform(rng, "box_bottom_thickness_m", 0.004, 0.01);
     let handle = p.choose(rng, "handle_style", &[("bar", 0.45), ("knob", 0.3), ("lip", 0.25)]);
-    let handle_level = if p.chance(rng, "handle_centred", 0.6) { 0.5 } else { p.uniform(rng, "handle_height_fraction", 0.6, 0.8) };
+    let handle_level =
+        if p.chance(rng, "handle_centred", 0.6) { 0.5 } else { p.uniform(rng, "handle_height_fraction", 0.6, 0.8) };
     let bar_r = p.uniform(rng, "bar_radius_m", 0.005, 0.008);
     let bar_len = p.uniform(rng, "bar_length_m", 0.08, (0.5 * w).min(0.3));
     let standoff = p.uniform(rng, "bar_standoff_m", 0.02, 0.035);
@@ -182,7 +184,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
                 // A lip runs along the top edge of the front (on its flat part).
                 let ly1 = fy1 - r_front - 0.001;
                 let lip_half = (0.5 * lip_len).min(fx - r_front - 0.002);
-                v.push(span(Vec3::new(-lip_half, ly1 - lip_h, fz1 - 0.004), Vec3::new(lip_half, ly1, fz1 + lip_d), 0.003));
+                v.push(span(
+                    Vec3::new(-lip_half, ly1 - lip_h, fz1 - 0.004),
+                    Vec3::new(lip_half, ly1, fz1 + lip_d),
+                    0.003,
+                ));
             }
         }
         drawers.push(v);

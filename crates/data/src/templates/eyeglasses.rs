@@ -96,7 +96,10 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
             frame.push(torus(wp.apply(centre_of(s)), wp.apply_vector(Vec3::Z), lens.a, r));
         } else {
             for i in 0..n_seg {
-                let (t0, t1) = (i as f32 / n_seg as f32 * std::f32::consts::TAU, (i + 1) as f32 / n_seg as f32 * std::f32::consts::TAU);
+                let (t0, t1) = (
+                    i as f32 / n_seg as f32 * std::f32::consts::TAU,
+                    (i + 1) as f32 / n_seg as f32 * std::f32::consts::TAU,
+                );
                 let (q0, q1) = (rim_point(s, t0), rim_point(s, t1));
                 if half_rim && q0.y.min(q1.y) < -0.2 * lens.b {
                     continue;
@@ -137,7 +140,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
                 let q = rim_point(s, std::f32::consts::PI + tp);
                 let pad = Vec3::new(q.x + s * 0.002, q.y - 0.001, -r - depth);
                 frame.push(capsule(q, pad + Vec3::new(0.0, 0.0, 0.001), 0.0005));
-                frame.push(span(pad - Vec3::new(0.0025, 0.5 * ph, 0.0008), pad + Vec3::new(0.0025, 0.5 * ph, 0.0008), 0.0007));
+                frame.push(span(
+                    pad - Vec3::new(0.0025, 0.5 * ph, 0.0008),
+                    pad + Vec3::new(0.0025, 0.5 * ph, 0.0008),
+                    0.0007,
+                ));
             }
         }
         "moulded" => {
@@ -172,7 +179,13 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         frame.push(beam(q, stop, Vec3::Y, Vec2::new(0.85 * r_b, k1 + kh), 0.0004));
         for sy in [-1.0f32, 1.0] {
             let yc = sy * (k1 + 0.5 * kh);
-            frame.push(beam(stop + to_rim * 0.001 + Vec3::Y * yc, axis + to_rim * 0.3 * r_b + Vec3::Y * yc, Vec3::Y, Vec2::new(0.6 * r_b, 0.5 * kh - 0.0002), 0.0));
+            frame.push(beam(
+                stop + to_rim * 0.001 + Vec3::Y * yc,
+                axis + to_rim * 0.3 * r_b + Vec3::Y * yc,
+                Vec3::Y,
+                Vec2::new(0.6 * r_b, 0.5 * kh - 0.0002),
+                0.0,
+            ));
             frame.push(cylinder(axis + Vec3::Y * sy * k1, axis + Vec3::Y * sy * (k1 + kh), r_b));
         }
     }
@@ -211,7 +224,13 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
         if style == "acetate" {
             let half = |h: f32| Vec2::new(0.5 * thick, 0.5 * h);
             v.push(beam(pt(-r_b, 0.0), pt(0.3 * ls, 0.0), Vec3::Y, half(h_t), 0.0006));
-            v.push(beam(pt(0.25 * ls, 0.0), pt(ls + 0.3 * h_t2, 0.0), Vec3::Y, Vec2::new(0.45 * thick, 0.5 * h_t2), 0.0006));
+            v.push(beam(
+                pt(0.25 * ls, 0.0),
+                pt(ls + 0.3 * h_t2, 0.0),
+                Vec3::Y,
+                Vec2::new(0.45 * thick, 0.5 * h_t2),
+                0.0006,
+            ));
             v.push(beam(pt(ls - 0.3 * h_t2, 0.0), ear_end, Vec3::Y, Vec2::new(0.45 * thick, 0.45 * h_t2), 0.0006));
         } else {
             v.push(capsule(pt(-r_b + rw, 0.0), pt(ls, 0.0), rw));
@@ -245,7 +264,9 @@ mod tests {
         let open = obj.at_state(&[TEMPLE_MAX, TEMPLE_MAX]).unwrap();
         let closed = obj.at_state(&[0.0, 0.0]).unwrap();
         for k in 1..3 {
-            let zmin = |s: &crate::object::ObjectState| s.part_meshes()[k].vertices.iter().map(|v| v.z).fold(f32::INFINITY, f32::min);
+            let zmin = |s: &crate::object::ObjectState| {
+                s.part_meshes()[k].vertices.iter().map(|v| v.z).fold(f32::INFINITY, f32::min)
+            };
             assert!(zmin(&open) < zmin(&closed) - 0.08, "temple {k} does not swing back");
         }
     }

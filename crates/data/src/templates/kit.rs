@@ -40,7 +40,12 @@ impl Params {
     }
 
     /// One of `options` (name, weight), recorded by name under `key`.
-    pub(in crate::templates) fn choose(&mut self, rng: &mut ChaCha8Rng, key: &str, options: &[(&'static str, f64)]) -> &'static str {
+    pub(in crate::templates) fn choose(
+        &mut self,
+        rng: &mut ChaCha8Rng,
+        key: &str,
+        options: &[(&'static str, f64)],
+    ) -> &'static str {
         let total: f64 = options.iter().map(|o| o.1).sum();
         let mut u = rng.random_range(0.0..total);
         let mut pick = options[options.len() - 1].0;
@@ -119,10 +124,7 @@ pub(in crate::templates) fn beam(a: Vec3, b: Vec3, up: Vec3, half_xy: Vec2, roun
 /// A cylinder with its axis from `a` to `b`.
 pub(in crate::templates) fn cylinder(a: Vec3, b: Vec3, radius: f32) -> Solid {
     let d = b - a;
-    Solid::new(
-        Primitive::Cylinder { radius, half_height: 0.5 * d.length() },
-        Pose::new(basis_z(d), 0.5 * (a + b)),
-    )
+    Solid::new(Primitive::Cylinder { radius, half_height: 0.5 * d.length() }, Pose::new(basis_z(d), 0.5 * (a + b)))
 }
 
 /// A capsule around the segment from `a` to `b`.
@@ -160,7 +162,8 @@ pub(in crate::templates) fn convex_hull(pts: &[Vec2]) -> Vec<Vec2> {
     let mut hull: Vec<Vec2> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &Vec2>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &Vec2>> =
+            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
         for &q in iter {
             while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= eps {
                 hull.pop();
@@ -173,7 +176,14 @@ pub(in crate::templates) fn convex_hull(pts: &[Vec2]) -> Vec<Vec2> {
 }
 
 /// A revolute joint opening from 0 to `hi` radians.
-pub(in crate::templates) fn revolute(name: &str, parent: usize, child: usize, origin: Vec3, axis: Vec3, hi: f32) -> Joint {
+pub(in crate::templates) fn revolute(
+    name: &str,
+    parent: usize,
+    child: usize,
+    origin: Vec3,
+    axis: Vec3,
+    hi: f32,
+) -> Joint {
     Joint { name: name.into(), kind: JointKind::Revolute, parent, child, axis, origin, limits: [0.0, hi] }
 }
 
@@ -241,7 +251,9 @@ fn probe_points(p: &Primitive) -> Vec<Vec3> {
 fn swept_points(parts: &[(&str, Vec<Solid>)], tree: &KinematicTree, steps: usize) -> Vec<Vec3> {
     let local: Vec<Vec<Vec3>> = parts
         .iter()
-        .map(|(_, solids)| solids.iter().flat_map(|s| probe_points(&s.primitive).into_iter().map(|p| s.pose.apply(p))).collect())
+        .map(|(_, solids)| {
+            solids.iter().flat_map(|s| probe_points(&s.primitive).into_iter().map(|p| s.pose.apply(p))).collect()
+        })
         .collect();
     let moving: Vec<bool> = (0..parts.len()).map(|k| tree.joints.iter().any(|j| j.child == k)).collect();
     let mut out: Vec<Vec3> = local[0].clone();
@@ -339,7 +351,9 @@ pub(in crate::templates) fn finish(
     let centre = enclosing_centre(&pts, symmetric_x);
     let radius = pts.iter().fold(0.0f32, |m, p| m.max((*p - centre).length()));
     if !(radius.is_finite() && radius < scale) {
-        return Err(DataError::Invalid(format!("{category}: instance radius {radius:.4} m exceeds the category scale {scale} m")));
+        return Err(DataError::Invalid(format!(
+            "{category}: instance radius {radius:.4} m exceeds the category scale {scale} m"
+        )));
     }
     params.set("origin_in_design_frame_m", vec![centre.x, centre.y, centre.z]);
     params.set("swept_radius_m", radius);
@@ -377,7 +391,13 @@ pub(in crate::templates) mod harness {
     /// 0.4 `scale`, no part's tessellation vertex deeper than 2 mm inside another part at the
     /// closed state (and none between the base and a moving part at the other two states),
     /// deterministic and varied parameters.
-    pub(in crate::templates) fn check(build: Build, scale: f32, n_parts: usize, seeds: u64, limits: impl Fn(&ArticulatedObject) -> Vec<[f32; 2]>) {
+    pub(in crate::templates) fn check(
+        build: Build,
+        scale: f32,
+        n_parts: usize,
+        seeds: u64,
+        limits: impl Fn(&ArticulatedObject) -> Vec<[f32; 2]>,
+    ) {
         let mut previous: Option<Value> = None;
         for seed in 0..seeds {
             let obj = instance(build, seed);
@@ -387,10 +407,14 @@ pub(in crate::templates) mod harness {
             let want = limits(&obj);
             assert_eq!(got.len(), want.len(), "seed {seed}: joint count");
             for (g, w) in got.iter().zip(&want) {
-                assert!((g[0] - w[0]).abs() < 1e-6 && (g[1] - w[1]).abs() < 1e-6, "seed {seed}: limits {g:?}, documented {w:?}");
+                assert!(
+                    (g[0] - w[0]).abs() < 1e-6 && (g[1] - w[1]).abs() < 1e-6,
+                    "seed {seed}: limits {g:?}, documented {w:?}"
+                );
             }
             for t in [0.0f32, 0.5, 1.0] {
-                let q: Vec<f32> = obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
+                let q: Vec<f32> =
+                    obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
                 let state = obj.at_state(&q).unwrap();
                 let meshes = state.part_meshes();
                 let mut max_norm = 0.0f32;
@@ -412,7 +436,10 @@ pub(in crate::templates) mod harness {
                         }
                         for v in &m.vertices {
                             let d = state.part_sdf(b, *v);
-                            assert!(d > -0.002, "seed {seed} t {t}: a vertex of part {a} at {v} lies {d} inside part {b}");
+                            assert!(
+                                d > -0.002,
+                                "seed {seed} t {t}: a vertex of part {a} at {v} lies {d} inside part {b}"
+                            );
                         }
                     }
                 }
@@ -460,10 +487,15 @@ pub(in crate::templates) mod harness {
                             let near: Vec<String> = solids
                                 .iter()
                                 .enumerate()
-                                .filter(|(_, so)| so.sdf(smp.point).abs() < 1e-3 || so.sdf(smp.point + smp.normal * 5e-4) < 0.0)
+                                .filter(|(_, so)| {
+                                    so.sdf(smp.point).abs() < 1e-3 || so.sdf(smp.point + smp.normal * 5e-4) < 0.0
+                                })
                                 .map(|(i, so)| format!("#{i} {:?}", std::mem::discriminant(&so.primitive)))
                                 .collect();
-                            println!("seed {seed} part {k} ({}): point {} normal {} -> {out}; solids {near:?}", part.name, smp.point, smp.normal);
+                            println!(
+                                "seed {seed} part {k} ({}): point {} normal {} -> {out}; solids {near:?}",
+                                part.name, smp.point, smp.normal
+                            );
                         }
                     }
                 }
@@ -482,9 +514,14 @@ pub(in crate::templates) mod harness {
             let r = obj.info.params["swept_radius_m"].as_f64().unwrap() as f32;
             (rlo, rhi) = (rlo.min(r), rhi.max(r));
             for t in [0.0f32, 0.5, 1.0] {
-                let q: Vec<f32> = obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
+                let q: Vec<f32> =
+                    obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
                 let state = obj.at_state(&q).unwrap();
-                let n = state.part_meshes().iter().flat_map(|m| m.vertices.iter().map(|v| v.length())).fold(0.0f32, f32::max);
+                let n = state
+                    .part_meshes()
+                    .iter()
+                    .flat_map(|m| m.vertices.iter().map(|v| v.length()))
+                    .fold(0.0f32, f32::max);
                 (nlo, nhi) = (nlo.min(n), nhi.max(n));
             }
         }
@@ -507,7 +544,8 @@ pub(in crate::templates) mod harness {
             let obj = instance(build, seed);
             let scale = obj.info.scale;
             for (si, t) in [0.0f32, 0.5, 1.0].iter().enumerate() {
-                let q: Vec<f32> = obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
+                let q: Vec<f32> =
+                    obj.tree().joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect();
                 let state = obj.at_state(&q).unwrap();
                 let meshes = state.part_meshes();
                 for (vi, (az, el)) in views.iter().enumerate() {
@@ -525,7 +563,8 @@ pub(in crate::templates) mod harness {
                     };
                     for (k, m) in meshes.iter().enumerate() {
                         for f in &m.faces {
-                            let [a, b, c] = [m.vertices[f[0] as usize], m.vertices[f[1] as usize], m.vertices[f[2] as usize]];
+                            let [a, b, c] =
+                                [m.vertices[f[0] as usize], m.vertices[f[1] as usize], m.vertices[f[2] as usize]];
                             let n = (b - a).cross(c - a).normalize_or_zero();
                             let shade = 0.25 + 0.75 * n.dot(light).abs();
                             let (pa, pb, pc) = (px(a), px(b), px(c));
@@ -562,7 +601,11 @@ pub(in crate::templates) mod harness {
                             // Unit-sphere outline for reference.
                             let (dx, dy) = (x as f32 - 0.5 * w as f32, y as f32 - 0.5 * h as f32);
                             let r = (dx * dx + dy * dy).sqrt() / (0.5 * zoom * w as f32);
-                            let c = if zbuf[y * w + x].is_infinite() && (r - 1.0).abs() < 0.006 { [0, 0, 0] } else { col[y * w + x] };
+                            let c = if zbuf[y * w + x].is_infinite() && (r - 1.0).abs() < 0.006 {
+                                [0, 0, 0]
+                            } else {
+                                col[y * w + x]
+                            };
                             img.put_pixel((ox + x) as u32, (row * h + y) as u32, image::Rgb(c));
                         }
                     }
@@ -580,7 +623,14 @@ mod tests {
 
     #[test]
     fn templates_convex_hull_drops_inner_and_collinear_points() {
-        let pts = [Vec2::new(0.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(0.5, 0.0), Vec2::new(1.0, 1.0), Vec2::new(0.0, 1.0), Vec2::new(0.5, 0.5)];
+        let pts = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(0.5, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+            Vec2::new(0.5, 0.5),
+        ];
         let h = convex_hull(&pts);
         assert_eq!(h.len(), 4);
         assert!(Primitive::Prism { polygon: h, half_height: 0.1 }.validate().is_ok());
@@ -588,7 +638,10 @@ mod tests {
 
     #[test]
     fn templates_enclosing_centre_of_symmetric_points() {
-        let pts: Vec<Vec3> = [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, Vec3::splat(0.1)].iter().map(|p| *p + Vec3::new(0.3, -0.2, 0.5)).collect();
+        let pts: Vec<Vec3> = [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, Vec3::splat(0.1)]
+            .iter()
+            .map(|p| *p + Vec3::new(0.3, -0.2, 0.5))
+            .collect();
         let c = enclosing_centre(&pts, false);
         assert!((c - Vec3::new(0.3, -0.2, 0.5)).length() < 1e-3, "{c}");
     }
@@ -597,10 +650,17 @@ mod tests {
     #[ignore = "slow: swept radius over 3000 instances per category"]
     fn templates_radius_tails() {
         for cat in Category::ALL {
-            let r: Vec<f32> = (0..3000).map(|s| cat.instance(s).unwrap().info.params["swept_radius_m"].as_f64().unwrap() as f32).collect();
+            let r: Vec<f32> = (0..3000)
+                .map(|s| cat.instance(s).unwrap().info.params["swept_radius_m"].as_f64().unwrap() as f32)
+                .collect();
             let lo = r.iter().cloned().fold(f32::INFINITY, f32::min);
             let hi = r.iter().cloned().fold(0.0, f32::max);
-            println!("{cat}: {lo:.4} .. {hi:.4} m = {:.3} .. {:.3} x SCALE {}", lo / cat.scale(), hi / cat.scale(), cat.scale());
+            println!(
+                "{cat}: {lo:.4} .. {hi:.4} m = {:.3} .. {:.3} x SCALE {}",
+                lo / cat.scale(),
+                hi / cat.scale(),
+                cat.scale()
+            );
         }
     }
 }

@@ -9,7 +9,6 @@
 //! The lid turns about -x (so it rises up and back) from 0 (closed) to 150 degrees.
 //! Ranges: `docs/categories.md`.
 
-
 use super::kit::{Params, cylinder, finish, revolute, span};
 use crate::error::Result;
 use crate::object::ArticulatedObject;
@@ -183,7 +182,11 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     lid.push(bezel(bx - bs, bx, bz0 + bc - 2.0 * rb, bz1 - bt + 2.0 * rb));
     // The screen reaches under the bezel (no coincident faces).
     let se = 2.0 * rb + 0.0002;
-    lid.push(span(Vec3::new(-bx + bs - se, screen_recess, bz0 + bc - se), Vec3::new(bx - bs + se, step + ob, bz1 - bt + se), 0.0001));
+    lid.push(span(
+        Vec3::new(-bx + bs - se, screen_recess, bz0 + bc - se),
+        Vec3::new(bx - bs + se, step + ob, bz1 - bt + se),
+        0.0001,
+    ));
 
     let joint = revolute("lid_hinge", 0, 1, Vec3::ZERO, -Vec3::X, LID_MAX);
     finish("laptop", p, vec![("base", base), ("lid", lid)], vec![joint], SCALE, true)

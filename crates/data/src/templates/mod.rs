@@ -68,9 +68,11 @@ impl Category {
 
     /// Parses a category name, listing the valid ones on failure.
     pub fn parse(s: &str) -> Result<Category> {
-        Self::ALL.iter().copied().find(|c| c.name() == s.trim().to_lowercase()).ok_or_else(|| DataError::UnknownCategory {
-            given: s.to_string(),
-            valid: Self::ALL.iter().map(|c| c.name()).collect::<Vec<_>>().join(", "),
+        Self::ALL.iter().copied().find(|c| c.name() == s.trim().to_lowercase()).ok_or_else(|| {
+            DataError::UnknownCategory {
+                given: s.to_string(),
+                valid: Self::ALL.iter().map(|c| c.name()).collect::<Vec<_>>().join(", "),
+            }
         })
     }
 

@@ -140,7 +140,8 @@ mod tests {
         let obj = harness::instance(build, 11);
         let tips = |q: f32| {
             let m = &obj.at_state(&[q]).unwrap().part_meshes()[1];
-            let front = m.vertices.iter().cloned().fold(Vec3::splat(f32::NEG_INFINITY), |a, v| if v.z > a.z { v } else { a });
+            let front =
+                m.vertices.iter().cloned().fold(Vec3::splat(f32::NEG_INFINITY), |a, v| if v.z > a.z { v } else { a });
             let xmin = m.vertices.iter().map(|v| v.x).fold(f32::INFINITY, f32::min);
             (front.x, xmin)
         };

@@ -132,13 +132,25 @@ pub fn build(rng: &mut ChaCha8Rng) -> Result<ArticulatedObject> {
     arm.push(span(Vec3::new(-nw, y_bot - nd, z_n - nl), Vec3::new(nw, y_bot + 0.002, z_n), 0.001));
     if p.chance(rng, "rear_cap", 0.4) {
         let cap = p.uniform(rng, "rear_cap_length_m", 0.01, 0.025);
-        arm.push(span(Vec3::new(-0.5 * wa, axis.y + 0.25 * r_a, axis.z), Vec3::new(0.5 * wa, y_top, axis.z + cap), 0.3 * wa.min(ha)));
+        arm.push(span(
+            Vec3::new(-0.5 * wa, axis.y + 0.25 * r_a, axis.z),
+            Vec3::new(0.5 * wa, y_top, axis.z + cap),
+            0.3 * wa.min(ha),
+        ));
     }
     // Anvil plate under the nose.
     // It stays on the flat part of the base's top.
-    let front_limit = if round_nose { zc + ((0.5 * wb).powi(2) - (0.5 * aw).powi(2)).max(0.0).sqrt() - 0.0005 } else { z_front - r_base - 0.0005 };
+    let front_limit = if round_nose {
+        zc + ((0.5 * wb).powi(2) - (0.5 * aw).powi(2)).max(0.0).sqrt() - 0.0005
+    } else {
+        z_front - r_base - 0.0005
+    };
     let anvil_front = (z_n - 0.5 * nl + 0.5 * al).min(z_front - a_off + al).min(front_limit);
-    base.push(span(Vec3::new(-0.5 * aw, hb - 0.0006, anvil_front - al), Vec3::new(0.5 * aw, hb + at, anvil_front), 0.0003));
+    base.push(span(
+        Vec3::new(-0.5 * aw, hb - 0.0006, anvil_front - al),
+        Vec3::new(0.5 * aw, hb + at, anvil_front),
+        0.0003,
+    ));
 
     p.set("hinge_y_m", axis.y);
     p.set("hinge_z_m", axis.z);

@@ -1,0 +1,404 @@
+//! Evaluation of a trained KA-VAE on a dataset's test instances (`kinediff eval vae`).
+//!
+//! - Reconstruction: encode the complete surface cloud of (test instance, state s), decode at
+//!   s, mesh, compare with the ground-truth surface of s.
+//! - Generation: encode the instance at its first state outside the held-out bands, decode at
+//!   each held-out state (never seen in training, for any instance), compare with that state.
+//!
+//! Figures per shape: CD-w / CD-s / CD-m in both conventions (x1000, A-SDF's unit sphere of the
+//! ground truth, 30k area-weighted samples on the predicted mesh against the dataset's 30k
+//! ground-truth surface samples), segmentation accuracy of the head on the ground-truth surface
+//! samples, joint-state head error, joint axis and position errors of the joint-parameter head,
+//! and the time to encode, decode and mesh.
+
+use crate::error::{ModelError, Result};
+use crate::meshing::PartMeshes;
+use crate::trained_vae::TrainedVae;
+use glam::Vec3;
+use kinediff_data::ObjectInfo;
+use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
+use kinediff_data::files::{npz_array, open_npz, read_json};
+use kinediff_geom::chamfer::ChamferPair;
+use kinediff_geom::joint_error::{axis_angle_error_deg, line_distance};
+use kinediff_geom::part_chamfer::{LabelledPoints, part_chamfer};
+use kinediff_geom::sampling::sample_surface;
+use kinediff_geom::{JointKind, KinematicTree};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Where the decoder's part frames come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointSource {
+    /// The joint-parameter head's reading of Z (what generation from a latent alone uses).
+    Predicted,
+    /// The instance's true joint origins and axes.
+    GroundTruth,
+}
+
+/// Settings of an evaluation.
+#[derive(Clone, Debug)]
+pub struct EvalVaeOptions {
+    /// Dataset folder.
+    pub data: PathBuf,
+    /// Points sampled on each predicted mesh for the Chamfer distances.
+    pub samples: usize,
+    /// Seed of the mesh sampling and the encoder's input resampling.
+    pub seed: u64,
+    /// Joint origins and axes given to the decoder.
+    pub joints: JointSource,
+    /// Evaluate at most this many test instances (`None`: all).
+    pub max_instances: Option<usize>,
+}
+
+/// The two evaluation tasks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Task {
+    /// Decode at the encoded state.
+    Reconstruction,
+    /// Decode at a held-out state.
+    Generation,
+}
+
+/// A Chamfer pair x1000 (unit-sphere units).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Cd {
+    /// CD-L1 x1000 (the paper's text).
+    pub l1: f64,
+    /// CD-L2 x1000 (A-SDF's code).
+    pub l2: f64,
+}
+
+impl From<ChamferPair> for Cd {
+    fn from(c: ChamferPair) -> Self {
+        Self { l1: c.l1 * 1000.0, l2: c.l2 * 1000.0 }
+    }
+}
+
+/// The figures of one decoded shape.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeEval {
+    /// Reconstruction or generation.
+    pub task: Task,
+    /// Instance id.
+    pub instance: usize,
+    /// State index that was encoded.
+    pub encoded_state: usize,
+    /// State index that was decoded.
+    pub decoded_state: usize,
+    /// Decoded joint states (radians / metres).
+    pub q: Vec<f32>,
+    /// CD-w (`None`: the decoded mesh is empty).
+    pub cd_w: Option<Cd>,
+    /// CD-s (`None`: no predicted static surface).
+    pub cd_s: Option<Cd>,
+    /// CD-m (`None`: no predicted movable surface).
+    pub cd_m: Option<Cd>,
+    /// Share of ground-truth surface samples whose predicted part label is right.
+    pub seg_accuracy: f64,
+    /// |A_hat - A| per joint, in degrees (revolute) or metres (prismatic).
+    pub joint_state_error: Vec<f32>,
+    /// Axis angle error per joint (degrees).
+    pub joint_axis_error_deg: Vec<f32>,
+    /// Axis line distance per revolute joint (metres; `None` for prismatic joints).
+    pub joint_position_error_m: Vec<Option<f32>>,
+    /// Seconds to encode the cloud.
+    pub encode_s: f64,
+    /// Seconds in the decoder while meshing.
+    pub decode_s: f64,
+    /// Seconds iso-surfacing, labelling and splitting.
+    pub mesh_s: f64,
+    /// Faces of the object mesh.
+    pub faces: usize,
+}
+
+/// Means over the shapes of one task.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct TaskSummary {
+    /// Shapes evaluated.
+    pub shapes: usize,
+    /// Mean CD-w over the shapes with a non-empty mesh.
+    pub cd_w: Option<Cd>,
+    /// Shapes whose decoded mesh is empty (left out of every Chamfer mean).
+    pub empty_meshes: usize,
+    /// Mean CD-s over the shapes that have a predicted static surface.
+    pub cd_s: Option<Cd>,
+    /// Mean CD-m over the shapes that have a predicted movable surface.
+    pub cd_m: Option<Cd>,
+    /// Shapes without any predicted static surface (left out of CD-s).
+    pub missing_static: usize,
+    /// Shapes without any predicted movable surface (left out of CD-m).
+    pub missing_movable: usize,
+    /// Mean segmentation accuracy.
+    pub seg_accuracy: f64,
+    /// Mean joint-state error of revolute joints (degrees).
+    pub joint_state_error_deg: Option<f64>,
+    /// Mean joint-state error of prismatic joints (metres).
+    pub joint_state_error_m: Option<f64>,
+    /// Mean joint axis angle error (degrees).
+    pub joint_axis_error_deg: Option<f64>,
+    /// Mean joint position error of revolute joints (metres).
+    pub joint_position_error_m: Option<f64>,
+    /// Mean encode time per shape (ms).
+    pub encode_ms: f64,
+    /// Mean decoder time per shape while meshing (ms).
+    pub decode_ms: f64,
+    /// Mean iso-surfacing time per shape (ms).
+    pub mesh_ms: f64,
+}
+
+/// The whole evaluation.
+#[derive(Clone, Debug, Serialize)]
+pub struct EvalVaeReport {
+    /// Category.
+    pub category: String,
+    /// Checkpoint folder evaluated.
+    pub checkpoint: PathBuf,
+    /// Its training step.
+    pub step: usize,
+    /// Dataset folder.
+    pub data: PathBuf,
+    /// Test instances evaluated.
+    pub test_instances: usize,
+    /// Joint origins and axes given to the decoder.
+    pub joints: JointSource,
+    /// Nodes per side of the fine meshing lattice.
+    pub mesh_nodes: u64,
+    /// Points sampled on each predicted mesh.
+    pub samples: usize,
+    /// Reconstruction figures.
+    pub reconstruction: TaskSummary,
+    /// Generation figures (`None` when the test instances have no held-out state).
+    pub generation: Option<TaskSummary>,
+    /// Every shape.
+    pub shapes: Vec<ShapeEval>,
+}
+
+/// Ground truth of one (instance, state).
+struct Truth {
+    points: Vec<Vec3>,
+    labels: Vec<u32>,
+}
+
+fn read_truth(dir: &Path, st: &StateEntry) -> Result<Truth> {
+    let path = dir.join(&st.surface);
+    let mut npz = open_npz(&path)?;
+    let pts = npz_array::<f32>(&mut npz, &path, "points")?;
+    let labels = npz_array::<u8>(&mut npz, &path, "labels")?;
+    let n = pts.shape()[0];
+    if pts.ndim() != 2 || pts.shape()[1] != 3 || labels.len() != n || n == 0 {
+        return Err(ModelError::Invalid(format!(
+            "{}: 'points' {:?} and 'labels' {:?} do not describe N > 0 labelled points",
+            path.display(),
+            pts.shape(),
+            labels.shape()
+        )));
+    }
+    let v: Vec<f32> = pts.iter().copied().collect();
+    Ok(Truth {
+        points: v.chunks_exact(3).map(Vec3::from_slice).collect(),
+        labels: labels.iter().map(|&l| l as u32).collect(),
+    })
+}
+
+/// Evaluates `vae` on the test instances of `opts.data`, ticking `progress` once per shape.
+pub fn eval_vae(vae: &TrainedVae, opts: &EvalVaeOptions, progress: &dyn Progress) -> Result<EvalVaeReport> {
+    let manifest = Manifest::load(&opts.data)?;
+    if manifest.category != vae.category() {
+        return Err(ModelError::Mismatch {
+            path: vae.info.dir.clone(),
+            field: "category".into(),
+            found: vae.category().into(),
+            expected: manifest.category.clone(),
+        });
+    }
+    if (manifest.scale - vae.scale()).abs() > 1e-6 * manifest.scale.abs().max(1.0) {
+        return Err(ModelError::Mismatch {
+            path: vae.info.dir.clone(),
+            field: "scale".into(),
+            found: vae.scale().to_string(),
+            expected: manifest.scale.to_string(),
+        });
+    }
+    if opts.samples == 0 {
+        return Err(ModelError::Invalid("eval: samples must be at least 1".into()));
+    }
+    let tests: Vec<&InstanceEntry> = manifest
+        .instances
+        .iter()
+        .filter(|i| i.split == Split::Test)
+        .take(opts.max_instances.unwrap_or(usize::MAX))
+        .collect();
+    if tests.is_empty() {
+        return Err(ModelError::Invalid(format!("{}: the dataset has no test instance", opts.data.display())));
+    }
+    // (instance, encoded state, decoded state, task)
+    let mut jobs: Vec<(&InstanceEntry, &StateEntry, &StateEntry, Task)> = Vec::new();
+    for inst in &tests {
+        let Some(first) = inst.states.iter().find(|s| !s.heldout) else { continue };
+        for st in inst.states.iter().filter(|s| !s.heldout) {
+            jobs.push((inst, st, st, Task::Reconstruction));
+        }
+        for st in inst.states.iter().filter(|s| s.heldout) {
+            jobs.push((inst, first, st, Task::Generation));
+        }
+    }
+    progress.start(jobs.len(), 0);
+    let mut shapes = Vec::with_capacity(jobs.len());
+    for (inst, s1, s2, task) in jobs {
+        let info: ObjectInfo = read_json(&opts.data.join(&inst.object))?;
+        vae.kinematics().check_same_structure(&info.tree, &format!("instance {}", inst.id))?;
+        let input = read_truth(&opts.data, s1)?;
+        let truth = if s1.index == s2.index { None } else { Some(read_truth(&opts.data, s2)?) };
+        let truth = truth.as_ref().unwrap_or(&input);
+        let seed = derive_seed(opts.seed, &[inst.id as u64, s1.index as u64, s2.index as u64]);
+        shapes.push(eval_shape(vae, opts, &info.tree, (inst.id, s1, s2, task), &input, truth, seed)?);
+        progress.tick();
+    }
+    let summarise = |t: Task| summarise(&shapes.iter().filter(|s| s.task == t).collect::<Vec<_>>(), vae);
+    let reconstruction = summarise(Task::Reconstruction);
+    let generation = shapes.iter().any(|s| s.task == Task::Generation).then(|| summarise(Task::Generation));
+    Ok(EvalVaeReport {
+        category: manifest.category.clone(),
+        checkpoint: vae.info.dir.clone(),
+        step: vae.info.header.step,
+        data: opts.data.clone(),
+        test_instances: tests.len(),
+        joints: opts.joints,
+        mesh_nodes: vae.mesh_config().fine_nodes(),
+        samples: opts.samples,
+        reconstruction,
+        generation,
+        shapes,
+    })
+}
+
+fn eval_shape(
+    vae: &TrainedVae,
+    opts: &EvalVaeOptions,
+    gt_tree: &KinematicTree,
+    (instance, s1, s2, task): (usize, &StateEntry, &StateEntry, Task),
+    input: &Truth,
+    truth: &Truth,
+    seed: u64,
+) -> Result<ShapeEval> {
+    let t = Instant::now();
+    let z = vae.encode(&input.points, seed)?;
+    let encode_s = t.elapsed().as_secs_f64();
+    let predicted = vae.joints_from_latent(&z)?;
+    let tree = match opts.joints {
+        JointSource::Predicted => &predicted,
+        JointSource::GroundTruth => gt_tree,
+    };
+    let field = vae.field(&z, &s2.q, tree)?;
+    let meshes = vae.mesh(&field)?;
+    let (pred_pts, pred_labels) = labelled_samples(&meshes, opts.samples, seed)?;
+    let (cd_w, cd_s, cd_m) = if pred_pts.is_empty() {
+        // An empty decode has no distance; it is counted (`empty_meshes`), not averaged.
+        (None, None, None)
+    } else {
+        let c = part_chamfer(
+            LabelledPoints { points: &pred_pts, labels: &pred_labels },
+            LabelledPoints { points: &truth.points, labels: &truth.labels },
+            |l| l == 0,
+        )
+        .map_err(|e| ModelError::Invalid(format!("instance {instance} state {}: {e}", s2.index)))?;
+        (Some(c.whole.into()), c.static_parts.map(Cd::from), c.movable_parts.map(Cd::from))
+    };
+    let labels = field.labels(&truth.points)?;
+    let seg_accuracy =
+        labels.iter().zip(&truth.labels).filter(|(a, b)| a == b).count() as f64 / truth.labels.len() as f64;
+    let q_hat = vae.predicted_state(&field)?;
+    let joint_state_error = gt_tree
+        .joints
+        .iter()
+        .zip(q_hat.iter().zip(&s2.q))
+        .map(|(j, (a, b))| match j.kind {
+            JointKind::Revolute => (a - b).abs().to_degrees(),
+            JointKind::Prismatic => (a - b).abs(),
+        })
+        .collect();
+    let joint_axis_error_deg =
+        gt_tree.joints.iter().zip(&predicted.joints).map(|(g, p)| axis_angle_error_deg(g.axis, p.axis)).collect();
+    let joint_position_error_m = gt_tree
+        .joints
+        .iter()
+        .zip(&predicted.joints)
+        .map(|(g, p)| (g.kind == JointKind::Revolute).then(|| line_distance(g.origin, g.axis, p.origin, p.axis)))
+        .collect();
+    Ok(ShapeEval {
+        task,
+        instance,
+        encoded_state: s1.index,
+        decoded_state: s2.index,
+        q: s2.q.clone(),
+        cd_w,
+        cd_s,
+        cd_m,
+        seg_accuracy,
+        joint_state_error,
+        joint_axis_error_deg,
+        joint_position_error_m,
+        encode_s,
+        decode_s: meshes.stats.decode_s,
+        mesh_s: meshes.stats.extract_s,
+        faces: meshes.object.faces.len(),
+    })
+}
+
+/// `n` area-weighted samples of the object mesh with their faces' part labels (empty for an
+/// empty mesh).
+pub fn labelled_samples(meshes: &PartMeshes, n: usize, seed: u64) -> Result<(Vec<Vec3>, Vec<u32>)> {
+    if meshes.object.is_empty() || meshes.object.area() <= 0.0 {
+        return Ok((Vec::new(), Vec::new()));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5A3]));
+    let s = sample_surface(&meshes.object, n, &mut rng)
+        .map_err(|e| ModelError::Invalid(format!("sampling the mesh: {e}")))?;
+    Ok(s.into_iter().map(|(p, f)| (p, meshes.face_labels[f as usize])).unzip())
+}
+
+fn mean(v: impl IntoIterator<Item = f64>) -> Option<f64> {
+    let (s, n) = v.into_iter().fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    (n > 0).then(|| s / n as f64)
+}
+
+fn mean_cd<'a>(v: impl Iterator<Item = &'a Cd> + Clone) -> Option<Cd> {
+    Some(Cd { l1: mean(v.clone().map(|c| c.l1))?, l2: mean(v.map(|c| c.l2))? })
+}
+
+fn summarise(shapes: &[&ShapeEval], vae: &TrainedVae) -> TaskSummary {
+    let kinds: Vec<JointKind> = vae.kinematics().joints.iter().map(|j| j.kind).collect();
+    let per_joint = |kind: JointKind, f: &dyn Fn(&ShapeEval, usize) -> Option<f32>| {
+        mean(
+            shapes
+                .iter()
+                .flat_map(|s| (0..kinds.len()).filter(|&j| kinds[j] == kind).filter_map(move |j| f(s, j)))
+                .map(|x| x as f64),
+        )
+    };
+    let axis = mean(shapes.iter().flat_map(|s| s.joint_axis_error_deg.iter().map(|&x| x as f64)));
+    TaskSummary {
+        shapes: shapes.len(),
+        cd_w: mean_cd(shapes.iter().filter_map(|s| s.cd_w.as_ref())),
+        empty_meshes: shapes.iter().filter(|s| s.cd_w.is_none()).count(),
+        cd_s: mean_cd(shapes.iter().filter_map(|s| s.cd_s.as_ref())),
+        cd_m: mean_cd(shapes.iter().filter_map(|s| s.cd_m.as_ref())),
+        missing_static: shapes.iter().filter(|s| s.cd_s.is_none()).count(),
+        missing_movable: shapes.iter().filter(|s| s.cd_m.is_none()).count(),
+        seg_accuracy: mean(shapes.iter().map(|s| s.seg_accuracy)).unwrap_or(0.0),
+        joint_state_error_deg: per_joint(JointKind::Revolute, &|s, j| s.joint_state_error.get(j).copied()),
+        joint_state_error_m: per_joint(JointKind::Prismatic, &|s, j| s.joint_state_error.get(j).copied()),
+        joint_axis_error_deg: axis,
+        joint_position_error_m: per_joint(JointKind::Revolute, &|s, j| {
+            s.joint_position_error_m.get(j).copied().flatten()
+        }),
+        encode_ms: mean(shapes.iter().map(|s| s.encode_s * 1e3)).unwrap_or(0.0),
+        decode_ms: mean(shapes.iter().map(|s| s.decode_s * 1e3)).unwrap_or(0.0),
+        mesh_ms: mean(shapes.iter().map(|s| s.mesh_s * 1e3)).unwrap_or(0.0),
+    }
+}

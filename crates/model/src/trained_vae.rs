@@ -1,0 +1,219 @@
+//! A trained KA-VAE loaded for inference: encode a complete cloud into Z, read the joints from
+//! Z, and decode part SDFs, labels and joint states at any joint state (generation).
+//!
+//! Inputs and outputs of this API are in canonical metres (the dataset's canonical frame); the
+//! normalisation by the category scale happens inside.
+
+use crate::checkpoint::{CheckpointInfo, latest_checkpoint, load_model};
+use crate::config::{DeviceChoice, MeshConfig};
+use crate::device::inference_device;
+use crate::error::{ModelError, Result};
+use crate::ka_vae::KaVae;
+use crate::kinematics::Kinematics;
+use crate::meshing::{PartField, PartMeshes, mesh_parts};
+use crate::part_frames::JointParams;
+use burn::prelude::*;
+use glam::Vec3;
+use kinediff_data::dataset::derive_seed;
+use kinediff_geom::{Joint, KinematicTree};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::path::Path;
+
+/// A KA-VAE checkpoint on the inference device.
+#[derive(Debug)]
+pub struct TrainedVae {
+    model: KaVae,
+    /// The checkpoint's header and config.
+    pub info: CheckpointInfo,
+    device: Device,
+}
+
+impl TrainedVae {
+    /// Loads a run folder's latest checkpoint, or the checkpoint folder `path` itself.
+    pub fn load(path: &Path) -> Result<Self> {
+        let dir = if path.join("header.json").exists() {
+            path.to_path_buf()
+        } else if !path.exists() {
+            return Err(ModelError::Invalid(format!("{}: no such run or checkpoint folder", path.display())));
+        } else {
+            latest_checkpoint(path)?.ok_or_else(|| {
+                ModelError::checkpoint(path, "holds no checkpoint (train one with `kinediff train vae`)")
+            })?
+        };
+        let probe = crate::checkpoint::read_checkpoint_info(&dir)?;
+        // A model trained on the GPU still runs on the CPU when this build has no GPU backend.
+        let device = inference_device(probe.config.train.device).or_else(|_| inference_device(DeviceChoice::Cpu))?;
+        let (model, info) = load_model(&dir, None, &device)?;
+        Ok(Self { model, info, device })
+    }
+
+    /// Category the model was trained on.
+    pub fn category(&self) -> &str {
+        &self.info.header.category
+    }
+
+    /// Category scale `s_cat` (metres per normalised unit).
+    pub fn scale(&self) -> f32 {
+        self.info.header.scale
+    }
+
+    /// The category's kinematic structure and joint limits.
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.info.header.kinematics
+    }
+
+    /// Part names (index = label).
+    pub fn part_names(&self) -> &[String] {
+        &self.info.header.part_names
+    }
+
+    /// Latent size D_z.
+    pub fn latent_dim(&self) -> usize {
+        self.model.latent_dim()
+    }
+
+    /// The meshing settings of the run config.
+    pub fn mesh_config(&self) -> &MeshConfig {
+        &self.info.config.mesh
+    }
+
+    /// The posterior mean Z of a complete surface cloud (canonical metres). The cloud is
+    /// resampled to the trained `points_per_cloud` with a generator seeded by `seed`.
+    pub fn encode(&self, cloud: &[Vec3], seed: u64) -> Result<Vec<f32>> {
+        if cloud.is_empty() {
+            return Err(ModelError::Invalid("encode: the input cloud is empty".into()));
+        }
+        if let Some(i) = cloud.iter().position(|p| !p.is_finite()) {
+            return Err(ModelError::Invalid(format!(
+                "encode: point {i} of the input cloud is not finite ({})",
+                cloud[i]
+            )));
+        }
+        let n = self.info.config.train.points_per_cloud;
+        let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0xE4C]));
+        let s = self.scale();
+        let mut v = Vec::with_capacity(3 * n);
+        for _ in 0..n {
+            // Uniform with replacement, as the training batches draw their clouds.
+            let p = cloud[rng.random_range(0..cloud.len())];
+            v.extend_from_slice(&(p / s).to_array());
+        }
+        let pts = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.device);
+        let (mu, _) = self.model.encode(pts);
+        host(mu)
+    }
+
+    fn latent(&self, z: &[f32]) -> Result<Tensor<2>> {
+        if z.len() != self.latent_dim() || z.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::Invalid(format!(
+                "latent has {} values (finite: {}), the model needs {} finite values",
+                z.len(),
+                z.iter().all(|v| v.is_finite()),
+                self.latent_dim()
+            )));
+        }
+        Ok(Tensor::from_data(TensorData::new(z.to_vec(), [1, z.len()]), &self.device))
+    }
+
+    /// The joints the joint-parameter head reads from Z, as a kinematic tree in canonical metres
+    /// with the category's limits.
+    pub fn joints_from_latent(&self, z: &[f32]) -> Result<KinematicTree> {
+        let (origin, axis) = self.model.omega().predict_joints(self.latent(z)?);
+        let (origin, axis) = (host(origin)?, host(axis)?);
+        let kin = self.kinematics();
+        let joints = kin
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(j, s)| Joint {
+                name: s.name.clone(),
+                kind: s.kind,
+                parent: s.parent,
+                child: s.child,
+                axis: Vec3::from_slice(&axis[3 * j..3 * j + 3]).normalize_or(Vec3::Y),
+                origin: Vec3::from_slice(&origin[3 * j..3 * j + 3]) * self.scale(),
+                limits: s.limits,
+            })
+            .collect();
+        KinematicTree::new(kin.n_parts, joints)
+            .map_err(|e| ModelError::Invalid(format!("the joints predicted from the latent are invalid: {e}")))
+    }
+
+    /// The decoded field of latent `z` at joint states `q` (radians / metres), the part frames
+    /// placed by `joints` (e.g. [`Self::joints_from_latent`] or ground truth).
+    pub fn field(&self, z: &[f32], q: &[f32], joints: &KinematicTree) -> Result<DecodedField<'_>> {
+        self.kinematics().check_same_structure(joints, "the joint tree")?;
+        if q.len() != joints.n_joints() || q.iter().any(|v| !v.is_finite()) {
+            return Err(ModelError::Invalid(format!(
+                "{} joint values {:?} given for {} joints",
+                q.len(),
+                q,
+                joints.n_joints()
+            )));
+        }
+        let a = self.kinematics().normalise_state(q);
+        let a = Tensor::<2>::from_data(TensorData::new(a, [1, q.len().max(1)]), &self.device);
+        let f_kg = self.model.fuse(self.latent(z)?, a);
+        let params = JointParams::from_trees(&[joints], &[q.to_vec()], self.scale(), &self.device)?;
+        Ok(DecodedField { vae: self, f_kg, params })
+    }
+
+    /// The joint-state head's reading of `z` at joint states `q` (radians / metres).
+    pub fn predicted_state(&self, field: &DecodedField<'_>) -> Result<Vec<f32>> {
+        let a = host(self.model.omega().predict_state(field.f_kg.clone()))?;
+        Ok(self.kinematics().denormalise_state(&a))
+    }
+
+    /// Meshes a decoded field (canonical metres) with the run's meshing settings.
+    pub fn mesh(&self, field: &DecodedField<'_>) -> Result<PartMeshes> {
+        mesh_parts(field, self.mesh_config(), self.scale())
+    }
+}
+
+/// A latent decoded at one joint state: part SDFs at any point.
+#[derive(Debug)]
+pub struct DecodedField<'a> {
+    vae: &'a TrainedVae,
+    f_kg: Tensor<2>,
+    params: JointParams,
+}
+
+impl DecodedField<'_> {
+    /// Part labels (the segmentation head's argmax) of points in canonical metres.
+    pub fn labels(&self, points: &[Vec3]) -> Result<Vec<u32>> {
+        let s = self.vae.scale();
+        let k = self.n_parts();
+        let norm: Vec<Vec3> = points.iter().map(|p| *p / s).collect();
+        let mut out = Vec::with_capacity(points.len());
+        for chunk in norm.chunks(self.vae.mesh_config().chunk) {
+            let sdf = self.part_sdf(chunk)?;
+            out.extend(sdf.chunks_exact(k).map(|r| {
+                r.iter().enumerate().fold((0u32, f32::INFINITY), |b, (i, &v)| if v < b.1 { (i as u32, v) } else { b }).0
+            }));
+        }
+        Ok(out)
+    }
+}
+
+impl PartField for DecodedField<'_> {
+    fn n_parts(&self) -> usize {
+        self.vae.kinematics().n_parts
+    }
+
+    fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
+        let n = points.len();
+        if n == 0 {
+            return Ok(Vec::new());
+        }
+        let v: Vec<f32> = points.iter().flat_map(|p| p.to_array()).collect();
+        let q = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.vae.device);
+        let d = self.vae.model.omega().decode_sdf(self.f_kg.clone(), q, &self.params);
+        // [1, K, N] -> [N, K]
+        host(d.part_sdf.reshape([self.n_parts(), n]).swap_dims(0, 1))
+    }
+}
+
+fn host<const D: usize>(t: Tensor<D>) -> Result<Vec<f32>> {
+    t.try_into_vec_as::<f32>().map_err(|e| ModelError::Invalid(format!("reading a tensor back failed: {e:?}")))
+}
