@@ -3,6 +3,9 @@
 
 mod data_cmd;
 mod demo;
+mod eval_cmd;
+mod generate_cmd;
+mod mesh_args;
 mod progress;
 mod train_cmd;
 
@@ -26,6 +29,12 @@ enum Command {
     /// Trains the learned models: `train vae` (KA-VAE shape prior).
     #[command(subcommand)]
     Train(train_cmd::TrainCommand),
+    /// Evaluates trained models on a dataset's test instances: `eval vae`.
+    #[command(subcommand)]
+    Eval(eval_cmd::EvalCommand),
+    /// Encodes a complete object with a KA-VAE and decodes it at any joint states (meshes per
+    /// part, GLB, preview strips), optionally interpolating towards a second object.
+    Generate(generate_cmd::GenerateArgs),
 }
 
 fn main() {
@@ -34,6 +43,8 @@ fn main() {
         Command::Data(cmd) => data_cmd::run(cmd),
         Command::Demo(args) => demo::run(args),
         Command::Train(cmd) => train_cmd::run(cmd),
+        Command::Eval(cmd) => eval_cmd::run(cmd),
+        Command::Generate(args) => generate_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

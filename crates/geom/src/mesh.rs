@@ -130,6 +130,52 @@ impl TriMesh {
         out
     }
 
+    /// Connected component of every face (faces sharing a vertex are connected), numbered
+    /// from 0, and the number of components.
+    pub fn face_components(&self) -> (Vec<u32>, usize) {
+        // Union-find over vertices; path halving keeps it near-linear.
+        let mut parent: Vec<u32> = (0..self.vertices.len() as u32).collect();
+        fn find(p: &mut [u32], mut x: u32) -> u32 {
+            while p[x as usize] != x {
+                p[x as usize] = p[p[x as usize] as usize];
+                x = p[x as usize];
+            }
+            x
+        }
+        for f in &self.faces {
+            let a = find(&mut parent, f[0]);
+            for &v in &f[1..] {
+                let b = find(&mut parent, v);
+                if a != b {
+                    parent[b as usize] = a;
+                }
+            }
+        }
+        let mut ids = std::collections::HashMap::new();
+        let comp = self
+            .faces
+            .iter()
+            .map(|f| {
+                let r = find(&mut parent, f[0]);
+                let n = ids.len() as u32;
+                *ids.entry(r).or_insert(n)
+            })
+            .collect();
+        (comp, ids.len())
+    }
+
+    /// Which faces belong to a component whose area is at least `min_fraction` of the largest
+    /// component's (small floating pieces fail).
+    pub fn large_component_faces(&self, min_fraction: f32) -> Vec<bool> {
+        let (comp, n) = self.face_components();
+        let mut area = vec![0.0f64; n];
+        for (i, &c) in comp.iter().enumerate() {
+            area[c as usize] += self.face_area(i) as f64;
+        }
+        let largest = area.iter().copied().fold(0.0, f64::max);
+        comp.iter().map(|&c| area[c as usize] >= min_fraction as f64 * largest).collect()
+    }
+
     /// Checks that every index is in range and every coordinate finite.
     pub fn validate(&self) -> Result<(), crate::GeomError> {
         let n = self.vertices.len() as u32;
@@ -140,5 +186,27 @@ impl TriMesh {
             return Err(crate::GeomError::Invalid("mesh has a NaN or infinite vertex".into()));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sampling::fixtures::{box_mesh, icosphere};
+
+    #[test]
+    fn small_floating_pieces_are_found_and_selection_keeps_closed_pieces_closed() {
+        let mut m = icosphere(Vec3::ZERO, 1.0, 2);
+        m.append(&box_mesh(Vec3::new(3.0, 0.0, 0.0), Vec3::splat(0.05)));
+        let (comp, n) = m.face_components();
+        assert_eq!(n, 2);
+        let keep = m.large_component_faces(0.02);
+        let kept = m.select_faces(|i| keep[i]);
+        assert_eq!(kept.faces.len(), m.faces.len() - 12, "the small box goes, the sphere stays");
+        assert!(kept.is_closed() && kept.vertices.iter().all(|v| v.x < 2.0));
+        assert_eq!(comp.iter().filter(|&&c| c == comp[comp.len() - 1]).count(), 12);
+        let mut open = kept.clone();
+        open.faces.pop();
+        assert!(!open.is_closed());
     }
 }

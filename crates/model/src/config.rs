@@ -126,11 +126,14 @@ pub struct MeshConfig {
     pub bound: f32,
     /// Query points per decoder call (bounds memory).
     pub chunk: usize,
+    /// Pieces of the mesh smaller than this fraction of the largest piece's area are dropped
+    /// (floating blobs of a learned SDF); 0 keeps everything.
+    pub min_component: f32,
 }
 
 impl Default for MeshConfig {
     fn default() -> Self {
-        Self { coarse: 32, levels: 2, bound: 1.05, chunk: 16384 }
+        Self { coarse: 32, levels: 2, bound: 1.05, chunk: 16384, min_component: 0.02 }
     }
 }
 
@@ -157,6 +160,9 @@ impl MeshConfig {
         }
         if self.chunk == 0 {
             return Err("mesh.chunk must be at least 1".into());
+        }
+        if !(0.0..=1.0).contains(&self.min_component) {
+            return Err(format!("mesh.min_component = {} must be in [0, 1]", self.min_component));
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! Meshing of a decoded shape (paper: "the SDF is decoded coarse to fine and iso-surfaced"):
 //! the object SDF (minimum over parts) is decoded on a coarse-to-fine lattice, iso-surfaced into
-//! one closed mesh, its vertices labelled by the segmentation head (the argmin part) and its
+//! one closed mesh (pieces far smaller than the largest dropped), its vertices labelled by the segmentation head (the argmin part) and its
 //! faces split into part meshes, which are then mapped out of the normalised canonical frame
 //! (multiplied by the category scale: canonical metres).
 
@@ -9,11 +9,12 @@ use crate::error::{ModelError, Result};
 use glam::Vec3;
 use kinediff_geom::TriMesh;
 use kinediff_geom::isosurface::extract_isosurface_adaptive;
+use rayon::prelude::*;
 use std::cell::RefCell;
 use std::time::{Duration, Instant};
 
 /// A field of per-part signed distances in the normalised canonical frame.
-pub trait PartField {
+pub trait PartField: Sync {
     /// Number of parts K.
     fn n_parts(&self) -> usize;
     /// Every part's SDF at `points`, row-major `[N, K]`.
@@ -61,8 +62,11 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     let eval = |pts: &[Vec3]| -> Vec<Vec<f32>> {
         let t = Instant::now();
         let mut out = Vec::with_capacity(pts.len() * k);
-        for chunk in pts.chunks(cfg.chunk) {
-            match field.part_sdf(chunk) {
+        // The decoder runs on one core per call: chunks go to every core.
+        let size = cfg.chunk.min(pts.len().div_ceil(rayon::current_num_threads()).max(256));
+        let results: Vec<Result<Vec<f32>>> = pts.par_chunks(size).map(|c| field.part_sdf(c)).collect();
+        for (chunk, res) in pts.chunks(size).zip(results) {
+            match res {
                 Ok(v) if v.len() == chunk.len() * k => out.extend(v),
                 Ok(v) => {
                     failure.borrow_mut().get_or_insert(ModelError::Invalid(format!(
@@ -87,6 +91,12 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     let b = Vec3::splat(cfg.bound);
     let (mesh, iso) = extract_isosurface_adaptive(&object_sdf, -b, b, cfg.coarse, cfg.levels)
         .map_err(|e| ModelError::Invalid(format!("meshing: {e}")))?;
+    let mesh = if cfg.min_component > 0.0 {
+        let keep = mesh.large_component_faces(cfg.min_component);
+        mesh.select_faces(|i| keep[i])
+    } else {
+        mesh
+    };
     let vertex_sdf = eval(&mesh.vertices);
     if let Some(e) = failure.into_inner() {
         return Err(e);

@@ -78,6 +78,13 @@ impl TrainedVae {
         &self.info.config.mesh
     }
 
+    /// Replaces the meshing settings (e.g. a finer lattice), refusing invalid ones.
+    pub fn set_mesh_config(&mut self, cfg: MeshConfig) -> Result<()> {
+        cfg.validate().map_err(|what| ModelError::config("<mesh settings>", what))?;
+        self.info.config.mesh = cfg;
+        Ok(())
+    }
+
     /// The posterior mean Z of a complete surface cloud (canonical metres). The cloud is
     /// resampled to the trained `points_per_cloud` with a generator seeded by `seed`.
     pub fn encode(&self, cloud: &[Vec3], seed: u64) -> Result<Vec<f32>> {

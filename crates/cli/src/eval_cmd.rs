@@ -1,0 +1,141 @@
+//! `kinediff eval ...`: evaluation of trained models on a dataset's test instances.
+
+use crate::progress::Bar;
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use kinediff_model::TrainedVae;
+use kinediff_model::eval_vae::{Cd, EvalVaeOptions, JointSource, TaskSummary, eval_vae};
+use std::path::PathBuf;
+
+/// Evaluation commands.
+#[derive(Subcommand)]
+pub enum EvalCommand {
+    /// KA-VAE reconstruction (complete test cloud in, same state out) and generation (decode at
+    /// joint states held out from training): CD-w/s/m in both conventions, segmentation
+    /// accuracy, joint-head errors, time per shape.
+    Vae(VaeArgs),
+}
+
+/// Joint origins and axes given to the decoder.
+#[derive(Clone, Copy, ValueEnum)]
+enum Joints {
+    /// Read from the latent by the joint-parameter head.
+    Predicted,
+    /// The instance's true joints.
+    Gt,
+}
+
+/// Arguments of `eval vae`.
+#[derive(Args)]
+pub struct VaeArgs {
+    /// Run folder (its latest checkpoint) or one checkpoint folder.
+    #[arg(long)]
+    model: PathBuf,
+    /// Dataset folder; its test instances are evaluated.
+    #[arg(long)]
+    data: PathBuf,
+    /// Print the figures as one JSON object on stdout (nothing else goes to stdout).
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON report (with every shape) to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Points sampled on each predicted mesh.
+    #[arg(long, default_value_t = 30_000)]
+    samples: usize,
+    /// Seed of the mesh sampling and the encoder's input resampling.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Joint origins and axes the decoder places the parts with.
+    #[arg(long, value_enum, default_value = "predicted")]
+    joints: Joints,
+    /// Evaluate at most this many test instances.
+    #[arg(long)]
+    instances: Option<usize>,
+    #[command(flatten)]
+    mesh: crate::mesh_args::MeshArgs,
+}
+
+/// Runs an evaluation command.
+pub fn run(cmd: EvalCommand) -> Result<()> {
+    match cmd {
+        EvalCommand::Vae(a) => run_vae(a),
+    }
+}
+
+fn run_vae(a: VaeArgs) -> Result<()> {
+    let mut vae = TrainedVae::load(&a.model).with_context(|| format!("loading the KA-VAE {}", a.model.display()))?;
+    a.mesh.apply(&mut vae)?;
+    let opts = EvalVaeOptions {
+        data: a.data.clone(),
+        samples: a.samples,
+        seed: a.seed,
+        joints: match a.joints {
+            Joints::Predicted => JointSource::Predicted,
+            Joints::Gt => JointSource::GroundTruth,
+        },
+        max_instances: a.instances,
+    };
+    let bar = Bar::new(&format!("evaluating the {} KA-VAE", vae.category()));
+    let report = eval_vae(&vae, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
+    drop(bar);
+    if let Some(path) = &a.report {
+        kinediff_data::files::write_json(path, &report)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    println!(
+        "KA-VAE {} (step {}) on {} test instances of {} ({} joints, mesh {}^3 coarse to fine, {} samples; x1000, unit sphere)",
+        report.category,
+        report.step,
+        report.test_instances,
+        report.data.display(),
+        match report.joints {
+            JointSource::Predicted => "predicted",
+            JointSource::GroundTruth => "ground-truth",
+        },
+        report.mesh_nodes,
+        report.samples
+    );
+    print_task("reconstruction", &report.reconstruction);
+    match &report.generation {
+        Some(g) => print_task("generation", g),
+        None => println!("generation: the test instances have no held-out joint state"),
+    }
+    if let Some(path) = &a.report {
+        println!("report: {}", path.display());
+    }
+    Ok(())
+}
+
+fn cd(c: &Option<Cd>) -> String {
+    c.map(|c| format!("{:.3} / {:.3}", c.l1, c.l2)).unwrap_or_else(|| "-".into())
+}
+
+fn opt(v: Option<f64>, unit: &str) -> String {
+    v.map(|v| format!("{v:.3} {unit}")).unwrap_or_else(|| "-".into())
+}
+
+fn print_task(name: &str, s: &TaskSummary) {
+    println!("{name}: {} shapes", s.shapes);
+    println!("  CD-w  L1 / L2   {}", cd(&s.cd_w));
+    println!("  CD-s  L1 / L2   {}", cd(&s.cd_s));
+    println!("  CD-m  L1 / L2   {}", cd(&s.cd_m));
+    if s.empty_meshes + s.missing_static + s.missing_movable > 0 {
+        println!(
+            "  left out: {} empty meshes, {} without a static part, {} without a movable part",
+            s.empty_meshes, s.missing_static, s.missing_movable
+        );
+    }
+    println!("  segmentation accuracy {:.2} %", s.seg_accuracy * 100.0);
+    println!(
+        "  joint state error {} {}, axis error {}, position error {}",
+        opt(s.joint_state_error_deg, "deg"),
+        opt(s.joint_state_error_m, "m"),
+        opt(s.joint_axis_error_deg, "deg"),
+        opt(s.joint_position_error_m, "m")
+    );
+    println!("  time per shape: encode {:.1} ms, decode {:.0} ms, mesh {:.0} ms", s.encode_ms, s.decode_ms, s.mesh_ms);
+}

@@ -1,0 +1,331 @@
+//! `kinediff generate`: encode a complete object once with the KA-VAE and decode it at any joint
+//! states (generation), plus an optional latent interpolation towards a second object.
+//!
+//! Output folder:
+//! ```text
+//! config.json                  the resolved arguments, checkpoint and category
+//! result.json                  latent, joints read from it, every frame's states and timings
+//! sweep/frame_KK/<part>.ply    one PLY per part (canonical metres, coloured by part)
+//! sweep/frame_KK/object.glb    the parts as nodes of the kinematic tree
+//! sweep.png                    the frames side by side (fixed three-quarter camera)
+//! interpolation/frame_KK/...   with --interpolate: latents from the first object to the second
+//! interpolation.png
+//! ```
+//! Everything is written into a sibling folder and renamed into place at the end, so an
+//! interrupted run leaves no half-written output.
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use glam::Vec3;
+use kinediff_data::camera::Intrinsics;
+use kinediff_data::cloud_io::read_point_cloud;
+use kinediff_data::files::{encode_png, write_json};
+use kinediff_data::preview::{framing, hstack, part_color, three_quarter_parts};
+use kinediff_geom::articulated_glb::articulated_glb_nodes;
+use kinediff_geom::mesh_io::{write_glb, write_ply};
+use kinediff_geom::{KinematicTree, TriMesh};
+use kinediff_model::TrainedVae;
+use kinediff_model::meshing::MeshStats;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Arguments of `generate`.
+#[derive(Args, Serialize)]
+pub struct GenerateArgs {
+    /// KA-VAE run folder (its latest checkpoint) or one checkpoint folder.
+    #[arg(long)]
+    model: PathBuf,
+    /// Complete point cloud of the object in the canonical frame, metres: a dataset surface file
+    /// (samples/iNNNN_sMM.surface.npz) or a .ply / .npy / .xyz cloud.
+    #[arg(long)]
+    from: PathBuf,
+    /// Joint states to decode, in radians (revolute) or metres (prismatic): one state's joints
+    /// separated by commas, several states by ';' (e.g. "0.3;1.2;2.0", or "0.2,0.4" for two
+    /// joints). Default: a sweep over the category's limits.
+    #[arg(long, allow_hyphen_values = true)]
+    joints: Option<String>,
+    /// Number of evenly spaced states from the lower to the upper limits (every joint at once),
+    /// used when --joints is not given.
+    #[arg(long, default_value_t = 5)]
+    sweep: usize,
+    /// A second complete cloud: also decode latents interpolated from --from to it.
+    #[arg(long)]
+    interpolate: Option<PathBuf>,
+    /// Latent interpolation frames, both ends included.
+    #[arg(long, default_value_t = 5)]
+    steps: usize,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Replace a non-empty output folder.
+    #[arg(long)]
+    force: bool,
+    /// Seed of the encoder's input resampling.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    mesh: crate::mesh_args::MeshArgs,
+}
+
+/// One decoded frame in result.json.
+#[derive(Serialize)]
+struct Frame {
+    /// Joint states (radians / metres).
+    q: Vec<f32>,
+    /// The joint-state head's reading of the decoded shape.
+    q_head: Vec<f32>,
+    /// Interpolation weight towards the second object (0 for the sweep).
+    t: f32,
+    /// Faces per part.
+    faces: Vec<usize>,
+    /// Meshing cost.
+    stats: MeshStats,
+    /// Folder of the frame's files, relative to the output folder.
+    files: String,
+}
+
+#[derive(Serialize)]
+struct JointOut {
+    name: String,
+    kind: kinediff_geom::JointKind,
+    origin_m: [f32; 3],
+    axis: [f32; 3],
+    limits: [f32; 2],
+}
+
+#[derive(Serialize)]
+struct GenerateResult {
+    category: String,
+    checkpoint: PathBuf,
+    latent: Vec<f32>,
+    joints: Vec<JointOut>,
+    encode_ms: f64,
+    sweep: Vec<Frame>,
+    interpolation: Vec<Frame>,
+}
+
+/// Runs `generate`.
+pub fn run(a: GenerateArgs) -> Result<()> {
+    let mut vae = TrainedVae::load(&a.model).with_context(|| format!("loading the KA-VAE {}", a.model.display()))?;
+    a.mesh.apply(&mut vae)?;
+    let kin = vae.kinematics().clone();
+    let states = match &a.joints {
+        Some(text) => parse_states(text, kin.n_joints())?,
+        None => {
+            if a.sweep == 0 {
+                bail!("--sweep must be at least 1");
+            }
+            (0..a.sweep)
+                .map(|i| {
+                    let t = if a.sweep == 1 { 0.5 } else { i as f32 / (a.sweep - 1) as f32 };
+                    kin.joints.iter().map(|j| j.limits[0] + t * (j.limits[1] - j.limits[0])).collect()
+                })
+                .collect()
+        }
+    };
+    if a.interpolate.is_some() && a.steps < 2 {
+        bail!("--steps must be at least 2 (both ends of the interpolation)");
+    }
+    let cloud = read_point_cloud(&a.from).context("reading --from")?;
+    let other = a.interpolate.as_deref().map(read_point_cloud).transpose().context("reading --interpolate")?;
+    prepare_out(&a.out, a.force)?;
+    let tmp = sibling(&a.out, "partial");
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).with_context(|| format!("removing {}", tmp.display()))?;
+    }
+    std::fs::create_dir_all(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+    let res = write_all(&vae, &a, &states, &cloud, other.as_deref(), &tmp);
+    if let Err(e) = res {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
+    if a.out.exists() {
+        std::fs::remove_dir_all(&a.out).with_context(|| format!("replacing {}", a.out.display()))?;
+    }
+    std::fs::rename(&tmp, &a.out).with_context(|| format!("moving the output to {}", a.out.display()))?;
+    println!("sweep strip: {}", a.out.join("sweep.png").display());
+    if a.interpolate.is_some() {
+        println!("interpolation strip: {}", a.out.join("interpolation.png").display());
+    }
+    println!("meshes (PLY per part, GLB): {}/sweep/frame_*/", a.out.display());
+    Ok(())
+}
+
+fn write_all(
+    vae: &TrainedVae,
+    a: &GenerateArgs,
+    states: &[Vec<f32>],
+    cloud: &[Vec3],
+    other: Option<&[Vec3]>,
+    out: &Path,
+) -> Result<()> {
+    write_json(
+        &out.join("config.json"),
+        &serde_json::json!({
+            "command": "generate",
+            "args": a,
+            "checkpoint": vae.info.dir,
+            "category": vae.category(),
+            "mesh": vae.mesh_config(),
+            "generator": concat!("kinediff ", env!("CARGO_PKG_VERSION")),
+        }),
+    )?;
+    let t = Instant::now();
+    let z = vae.encode(cloud, a.seed)?;
+    let encode_ms = t.elapsed().as_secs_f64() * 1e3;
+    let tree = vae.joints_from_latent(&z)?;
+    let frames: Vec<(Vec<f32>, Vec<f32>, f32)> = states.iter().map(|q| (z.clone(), q.clone(), 0.0)).collect();
+    let sweep = decode_frames(vae, &frames, &out.join("sweep"), "sweep", &out.join("sweep.png"))?;
+    let mut interpolation = Vec::new();
+    if let Some(other) = other {
+        let z2 = vae.encode(other, a.seed)?;
+        let q = states[0].clone();
+        let frames: Vec<(Vec<f32>, Vec<f32>, f32)> = (0..a.steps)
+            .map(|i| {
+                let t = i as f32 / (a.steps - 1) as f32;
+                (z.iter().zip(&z2).map(|(x, y)| x + t * (y - x)).collect(), q.clone(), t)
+            })
+            .collect();
+        interpolation =
+            decode_frames(vae, &frames, &out.join("interpolation"), "interpolation", &out.join("interpolation.png"))?;
+    }
+    let joints = tree
+        .joints
+        .iter()
+        .map(|j| JointOut {
+            name: j.name.clone(),
+            kind: j.kind,
+            origin_m: j.origin.to_array(),
+            axis: j.axis.to_array(),
+            limits: j.limits,
+        })
+        .collect();
+    let result = GenerateResult {
+        category: vae.category().into(),
+        checkpoint: vae.info.dir.clone(),
+        latent: z,
+        joints,
+        encode_ms,
+        sweep,
+        interpolation,
+    };
+    write_json(&out.join("result.json"), &result)?;
+    Ok(())
+}
+
+/// Decodes (latent, state) frames, writes each frame's meshes and the strip image.
+fn decode_frames(
+    vae: &TrainedVae,
+    frames: &[(Vec<f32>, Vec<f32>, f32)],
+    dir: &Path,
+    rel: &str,
+    strip: &Path,
+) -> Result<Vec<Frame>> {
+    let names = vae.part_names().to_vec();
+    let colors: Vec<[f32; 4]> = (0..names.len())
+        .map(|k| {
+            let c = part_color(k);
+            [c[0] as f32 / 255.0, c[1] as f32 / 255.0, c[2] as f32 / 255.0, 1.0]
+        })
+        .collect();
+    let bar = crate::progress::Bar::new(&format!("decoding the {rel}"));
+    kinediff_data::dataset::Progress::start(&bar, frames.len(), 0);
+    let mut meshes: Vec<Vec<TriMesh>> = Vec::new();
+    let mut out = Vec::new();
+    for (i, (z, q, t)) in frames.iter().enumerate() {
+        let tree: KinematicTree = vae.joints_from_latent(z)?;
+        let field = vae.field(z, q, &tree)?;
+        let m = vae.mesh(&field)?;
+        let q_head = vae.predicted_state(&field)?;
+        let fdir = dir.join(format!("frame_{i:02}"));
+        std::fs::create_dir_all(&fdir).with_context(|| format!("creating {}", fdir.display()))?;
+        for (k, part) in m.parts.iter().enumerate() {
+            let colours = vec![part_color(k); part.vertices.len()];
+            write_ply(fdir.join(format!("{}.ply", file_stem(&names[k]))), part, Some(&colours))?;
+        }
+        write_glb(fdir.join("object.glb"), &articulated_glb_nodes(&m.parts, &names, &colors, &tree, q)?)?;
+        out.push(Frame {
+            q: q.clone(),
+            q_head,
+            t: *t,
+            faces: m.parts.iter().map(|p| p.faces.len()).collect(),
+            stats: m.stats,
+            files: format!("{rel}/frame_{i:02}"),
+        });
+        meshes.push(m.parts);
+        kinediff_data::dataset::Progress::tick(&bar);
+    }
+    drop(bar);
+    let all: Vec<TriMesh> = meshes.iter().flatten().cloned().collect();
+    let frame = framing(&all);
+    let intr = Intrinsics { width: 320, height: 240, fx: 300.0, fy: 300.0, cx: 159.5, cy: 119.5 };
+    let images: Vec<_> = meshes.iter().map(|parts| three_quarter_parts(parts, &intr, frame)).collect();
+    encode_png(strip, &image::DynamicImage::ImageRgb8(hstack(&images)))?;
+    Ok(out)
+}
+
+/// `"0.3;1.2"` -> `[[0.3], [1.2]]` for one joint; every state must give `n` values.
+fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
+    let mut states = Vec::new();
+    for (i, s) in text.split(';').map(str::trim).filter(|s| !s.is_empty()).enumerate() {
+        let vals: Vec<f32> = s
+            .split(',')
+            .map(|v| v.trim().parse::<f32>().ok().filter(|x| x.is_finite()))
+            .collect::<Option<_>>()
+            .with_context(|| format!("--joints: state {} '{s}' is not a list of numbers", i + 1))?;
+        if vals.len() != n {
+            bail!(
+                "--joints: state {} '{s}' has {} values but the model has {n} joints (one state's joints are separated by ',', several states by ';')",
+                i + 1,
+                vals.len()
+            );
+        }
+        states.push(vals);
+    }
+    if states.is_empty() {
+        bail!("--joints: no joint state given");
+    }
+    Ok(states)
+}
+
+fn file_stem(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
+}
+
+fn sibling(path: &Path, tag: &str) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
+    path.with_file_name(format!(".{name}.{tag}"))
+}
+
+/// Refuses a non-empty output folder unless `force`.
+fn prepare_out(out: &Path, force: bool) -> Result<()> {
+    if out.exists() {
+        if !out.is_dir() {
+            bail!("--out {} exists and is not a folder", out.display());
+        }
+        let non_empty = std::fs::read_dir(out)?.next().is_some();
+        if non_empty && !force {
+            bail!("--out {} is not empty; pass --force to replace it", out.display());
+        }
+    }
+    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).with_context(|| format!("creating {}", parent.display()))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn joint_lists_parse_per_state_and_wrong_counts_explain_the_syntax() {
+        assert_eq!(parse_states("0.3; 1.2", 1).unwrap(), vec![vec![0.3], vec![1.2]]);
+        assert_eq!(parse_states("0.2,0.4", 2).unwrap(), vec![vec![0.2, 0.4]]);
+        assert!(parse_states("0.3,1.2", 1).unwrap_err().to_string().contains("separated by ';'"));
+        assert!(parse_states("a", 1).is_err());
+        assert!(parse_states("nan", 1).is_err());
+        assert!(parse_states(" ; ", 1).is_err());
+    }
+}

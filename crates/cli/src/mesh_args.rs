@@ -1,0 +1,26 @@
+//! Command-line overrides of the meshing settings, shared by `generate` and `eval vae`.
+
+/// Overrides of the run's meshing settings.
+#[derive(clap::Args, Clone, Copy, Debug, serde::Serialize)]
+pub struct MeshArgs {
+    /// Cells per side of the coarsest meshing grid (default: the run config's `mesh.coarse`).
+    #[arg(long)]
+    pub mesh_coarse: Option<u32>,
+    /// Coarse-to-fine halvings near the surface (default: the run config's `mesh.levels`).
+    #[arg(long)]
+    pub mesh_levels: Option<u32>,
+}
+
+impl MeshArgs {
+    /// Applies the overrides to a loaded model.
+    pub fn apply(&self, vae: &mut kinediff_model::TrainedVae) -> anyhow::Result<()> {
+        let mut cfg = vae.mesh_config().clone();
+        if let Some(c) = self.mesh_coarse {
+            cfg.coarse = c;
+        }
+        if let Some(l) = self.mesh_levels {
+            cfg.levels = l;
+        }
+        Ok(vae.set_mesh_config(cfg)?)
+    }
+}
