@@ -1,0 +1,192 @@
+//! `kinediff eval vae` and `kinediff generate` as a user runs them, on a tiny trained KA-VAE.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn kinediff(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).output().expect("binary runs")
+}
+
+fn ok(o: &std::process::Output) -> String {
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
+
+fn dataset(dir: &Path, category: &str, seed: &str) -> PathBuf {
+    let data = dir.join(format!("ds-{category}"));
+    ok(&kinediff(&[
+        "data",
+        "generate",
+        "--category",
+        category,
+        "--instances",
+        "4",
+        "--states",
+        "4",
+        "--views",
+        "1",
+        "--seed",
+        seed,
+        "--sdf-samples",
+        "3000",
+        "--surface-samples",
+        "3000",
+        "--out",
+        data.to_str().unwrap(),
+    ]));
+    data
+}
+
+#[test]
+fn eval_and_generate_a_tiny_model_and_refuse_bad_requests() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = dataset(tmp.path(), "laptop", "5");
+    let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
+    let run = tmp.path().join("run");
+    ok(&kinediff(&[
+        "train",
+        "vae",
+        "--data",
+        data.to_str().unwrap(),
+        "--config",
+        tiny.to_str().unwrap(),
+        "--out",
+        run.to_str().unwrap(),
+    ]));
+
+    // eval --json: one JSON object on stdout with both tasks.
+    let report = tmp.path().join("report.json");
+    let out = ok(&kinediff(&[
+        "eval",
+        "vae",
+        "--model",
+        run.to_str().unwrap(),
+        "--data",
+        data.to_str().unwrap(),
+        "--json",
+        "--samples",
+        "2000",
+        "--report",
+        report.to_str().unwrap(),
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&out).expect("stdout is one JSON object");
+    assert_eq!(v["category"], "laptop");
+    assert_eq!(v["test_instances"], 1);
+    let rec = &v["reconstruction"];
+    assert_eq!(rec["shapes"], 3, "3 states outside the held-out band: {rec}");
+    assert_eq!(v["generation"]["shapes"], 1, "one held-out state");
+    let acc = rec["seg_accuracy"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&acc));
+    assert!(rec["joint_axis_error_deg"].as_f64().unwrap().is_finite());
+    assert_eq!(v["shapes"].as_array().unwrap().len(), 4);
+    assert_eq!(serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&report).unwrap()).unwrap(), v);
+    // The human-readable table.
+    let text = ok(&kinediff(&[
+        "eval",
+        "vae",
+        "--model",
+        run.to_str().unwrap(),
+        "--data",
+        data.to_str().unwrap(),
+        "--samples",
+        "500",
+    ]));
+    assert!(
+        text.contains("reconstruction: 3 shapes") && text.contains("CD-w") && text.contains("generation: 1 shapes"),
+        "{text}"
+    );
+
+    // generate: two states and an interpolation towards another instance.
+    let gen_dir = tmp.path().join("gen");
+    let from = data.join("samples/i0000_s00.surface.npz");
+    let other = data.join("samples/i0001_s00.surface.npz");
+    let args = [
+        "generate",
+        "--model",
+        run.to_str().unwrap(),
+        "--from",
+        from.to_str().unwrap(),
+        "--joints",
+        "0.3;1.2",
+        "--interpolate",
+        other.to_str().unwrap(),
+        "--steps",
+        "3",
+        "--out",
+        gen_dir.to_str().unwrap(),
+    ];
+    ok(&kinediff(&args));
+    for f in [
+        "config.json",
+        "result.json",
+        "sweep.png",
+        "interpolation.png",
+        "sweep/frame_01/object.glb",
+        "interpolation/frame_02/object.glb",
+    ] {
+        assert!(gen_dir.join(f).exists(), "{f} missing");
+    }
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(gen_dir.join("result.json")).unwrap()).unwrap();
+    assert_eq!(result["sweep"].as_array().unwrap().len(), 2);
+    assert_eq!(result["interpolation"].as_array().unwrap().len(), 3);
+    assert!((result["sweep"][1]["q"][0].as_f64().unwrap() - 1.2).abs() < 1e-6);
+    let frame = gen_dir.join("sweep/frame_00");
+    let plys: Vec<_> = std::fs::read_dir(&frame)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().extension().is_some_and(|x| x == "ply"))
+        .collect();
+    assert_eq!(plys.len(), 2, "one PLY per part");
+    for p in plys {
+        kinediff_geom::mesh_io::read_ply(p.path()).expect("part PLY reads back");
+    }
+    let strip = image::open(gen_dir.join("sweep.png")).unwrap();
+    assert!(strip.width() > 2 * 320 && strip.height() == 240);
+
+    // Refusals, with nothing written.
+    let o = kinediff(&args);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--force"));
+    let fresh = tmp.path().join("gen2");
+    let o = kinediff(&[
+        "generate",
+        "--model",
+        run.to_str().unwrap(),
+        "--from",
+        from.to_str().unwrap(),
+        "--joints",
+        "0.3,1.2",
+        "--out",
+        fresh.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("1 joints") && err.contains("';'"), "{err}");
+    assert!(!fresh.exists(), "a refused run writes nothing");
+    let nan = tmp.path().join("nan.xyz");
+    std::fs::write(&nan, "0 0 0\nnan 1 2\n").unwrap();
+    let o = kinediff(&[
+        "generate",
+        "--model",
+        run.to_str().unwrap(),
+        "--from",
+        nan.to_str().unwrap(),
+        "--out",
+        fresh.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("not finite"));
+    assert!(!fresh.exists());
+    let glasses = dataset(tmp.path(), "eyeglasses", "6");
+    let o = kinediff(&["eval", "vae", "--model", run.to_str().unwrap(), "--data", glasses.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && err.contains("category"), "{err}");
+    let o = kinediff(&[
+        "eval",
+        "vae",
+        "--model",
+        tmp.path().join("nope").to_str().unwrap(),
+        "--data",
+        data.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("no such run"));
+}
