@@ -3,6 +3,7 @@
 use crate::progress::Bar;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
+use kinediff_data::dataset::Split;
 use kinediff_model::TrainedVae;
 use kinediff_model::eval_vae::{Cd, EvalVaeOptions, JointSource, TaskSummary, eval_vae};
 use std::path::PathBuf;
@@ -49,9 +50,12 @@ pub struct VaeArgs {
     /// Joint origins and axes the decoder places the parts with.
     #[arg(long, value_enum, default_value = "predicted")]
     joints: Joints,
-    /// Evaluate at most this many test instances.
+    /// Evaluate at most this many instances.
     #[arg(long)]
     instances: Option<usize>,
+    /// Evaluate the train instances instead of the test ones (under-fitting or generalisation?).
+    #[arg(long)]
+    train_split: bool,
     #[command(flatten)]
     mesh: crate::mesh_args::MeshArgs,
 }
@@ -75,6 +79,7 @@ fn run_vae(a: VaeArgs) -> Result<()> {
             Joints::Gt => JointSource::GroundTruth,
         },
         max_instances: a.instances,
+        split: if a.train_split { Split::Train } else { Split::Test },
     };
     let bar = Bar::new(&format!("evaluating the {} KA-VAE", vae.category()));
     let report = eval_vae(&vae, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
@@ -87,10 +92,11 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         return Ok(());
     }
     println!(
-        "KA-VAE {} (step {}) on {} test instances of {} ({} joints, mesh {}^3 coarse to fine, {} samples; x1000, unit sphere)",
+        "KA-VAE {} (step {}) on {} {} instances of {} ({} joints, mesh {}^3 coarse to fine, {} samples; x1000, unit sphere)",
         report.category,
         report.step,
         report.test_instances,
+        if a.train_split { "train" } else { "test" },
         report.data.display(),
         match report.joints {
             JointSource::Predicted => "predicted",
@@ -130,6 +136,10 @@ fn print_task(name: &str, s: &TaskSummary) {
         );
     }
     println!("  segmentation accuracy {:.2} %", s.seg_accuracy * 100.0);
+    println!(
+        "  predicted SDF on the true surface: mean {:+.2} mm (negative: inflated), mean |.| {:.2} mm",
+        s.surface_sdf_bias_mm, s.surface_sdf_mae_mm
+    );
     println!(
         "  joint state error {} {}, axis error {}, position error {}",
         opt(s.joint_state_error_deg, "deg"),

@@ -323,7 +323,7 @@ mod tests {
     fn joint_lists_parse_per_state_and_wrong_counts_explain_the_syntax() {
         assert_eq!(parse_states("0.3; 1.2", 1).unwrap(), vec![vec![0.3], vec![1.2]]);
         assert_eq!(parse_states("0.2,0.4", 2).unwrap(), vec![vec![0.2, 0.4]]);
-        assert!(parse_states("0.3,1.2", 1).unwrap_err().to_string().contains("separated by ';'"));
+        assert!(parse_states("0.3,1.2", 1).unwrap_err().to_string().contains("several states by ';'"));
         assert!(parse_states("a", 1).is_err());
         assert!(parse_states("nan", 1).is_err());
         assert!(parse_states(" ; ", 1).is_err());

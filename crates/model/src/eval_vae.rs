@@ -50,8 +50,11 @@ pub struct EvalVaeOptions {
     pub seed: u64,
     /// Joint origins and axes given to the decoder.
     pub joints: JointSource,
-    /// Evaluate at most this many test instances (`None`: all).
+    /// Evaluate at most this many instances (`None`: all).
     pub max_instances: Option<usize>,
+    /// Which instances: the test split (the figures to report) or the train split (to tell
+    /// under-fitting from poor generalisation).
+    pub split: Split,
 }
 
 /// The two evaluation tasks.
@@ -100,6 +103,11 @@ pub struct ShapeEval {
     pub cd_m: Option<Cd>,
     /// Share of ground-truth surface samples whose predicted part label is right.
     pub seg_accuracy: f64,
+    /// Mean predicted object SDF at the ground-truth surface samples (mm; negative: the
+    /// prediction is inflated, positive: shrunk).
+    pub surface_sdf_bias_mm: f64,
+    /// Mean |predicted object SDF| at the ground-truth surface samples (mm).
+    pub surface_sdf_mae_mm: f64,
     /// |A_hat - A| per joint, in degrees (revolute) or metres (prismatic).
     pub joint_state_error: Vec<f32>,
     /// Axis angle error per joint (degrees).
@@ -135,6 +143,10 @@ pub struct TaskSummary {
     pub missing_movable: usize,
     /// Mean segmentation accuracy.
     pub seg_accuracy: f64,
+    /// Mean predicted SDF at the ground-truth surface (mm; negative: inflated).
+    pub surface_sdf_bias_mm: f64,
+    /// Mean |predicted SDF| at the ground-truth surface (mm).
+    pub surface_sdf_mae_mm: f64,
     /// Mean joint-state error of revolute joints (degrees).
     pub joint_state_error_deg: Option<f64>,
     /// Mean joint-state error of prismatic joints (metres).
@@ -162,7 +174,9 @@ pub struct EvalVaeReport {
     pub step: usize,
     /// Dataset folder.
     pub data: PathBuf,
-    /// Test instances evaluated.
+    /// The split evaluated.
+    pub split: Split,
+    /// Instances evaluated.
     pub test_instances: usize,
     /// Joint origins and axes given to the decoder.
     pub joints: JointSource,
@@ -230,11 +244,15 @@ pub fn eval_vae(vae: &TrainedVae, opts: &EvalVaeOptions, progress: &dyn Progress
     let tests: Vec<&InstanceEntry> = manifest
         .instances
         .iter()
-        .filter(|i| i.split == Split::Test)
+        .filter(|i| i.split == opts.split)
         .take(opts.max_instances.unwrap_or(usize::MAX))
         .collect();
     if tests.is_empty() {
-        return Err(ModelError::Invalid(format!("{}: the dataset has no test instance", opts.data.display())));
+        return Err(ModelError::Invalid(format!(
+            "{}: the dataset has no {:?} instance",
+            opts.data.display(),
+            opts.split
+        )));
     }
     // (instance, encoded state, decoded state, task)
     let mut jobs: Vec<(&InstanceEntry, &StateEntry, &StateEntry, Task)> = Vec::new();
@@ -267,6 +285,7 @@ pub fn eval_vae(vae: &TrainedVae, opts: &EvalVaeOptions, progress: &dyn Progress
         checkpoint: vae.info.dir.clone(),
         step: vae.info.header.step,
         data: opts.data.clone(),
+        split: opts.split,
         test_instances: tests.len(),
         joints: opts.joints,
         mesh_nodes: vae.mesh_config().fine_nodes(),
@@ -309,7 +328,10 @@ fn eval_shape(
         .map_err(|e| ModelError::Invalid(format!("instance {instance} state {}: {e}", s2.index)))?;
         (Some(c.whole.into()), c.static_parts.map(Cd::from), c.movable_parts.map(Cd::from))
     };
-    let labels = field.labels(&truth.points)?;
+    let (sdf, labels) = field.sdf_and_labels(&truth.points)?;
+    let n = sdf.len().max(1) as f64;
+    let surface_sdf_bias_mm = sdf.iter().map(|&v| v as f64).sum::<f64>() / n * 1e3;
+    let surface_sdf_mae_mm = sdf.iter().map(|&v| v.abs() as f64).sum::<f64>() / n * 1e3;
     let seg_accuracy =
         labels.iter().zip(&truth.labels).filter(|(a, b)| a == b).count() as f64 / truth.labels.len() as f64;
     let q_hat = vae.predicted_state(&field)?;
@@ -340,6 +362,8 @@ fn eval_shape(
         cd_s,
         cd_m,
         seg_accuracy,
+        surface_sdf_bias_mm,
+        surface_sdf_mae_mm,
         joint_state_error,
         joint_axis_error_deg,
         joint_position_error_m,
@@ -391,6 +415,8 @@ fn summarise(shapes: &[&ShapeEval], vae: &TrainedVae) -> TaskSummary {
         missing_static: shapes.iter().filter(|s| s.cd_s.is_none()).count(),
         missing_movable: shapes.iter().filter(|s| s.cd_m.is_none()).count(),
         seg_accuracy: mean(shapes.iter().map(|s| s.seg_accuracy)).unwrap_or(0.0),
+        surface_sdf_bias_mm: mean(shapes.iter().map(|s| s.surface_sdf_bias_mm)).unwrap_or(0.0),
+        surface_sdf_mae_mm: mean(shapes.iter().map(|s| s.surface_sdf_mae_mm)).unwrap_or(0.0),
         joint_state_error_deg: per_joint(JointKind::Revolute, &|s, j| s.joint_state_error.get(j).copied()),
         joint_state_error_m: per_joint(JointKind::Prismatic, &|s, j| s.joint_state_error.get(j).copied()),
         joint_axis_error_deg: axis,

@@ -187,19 +187,24 @@ pub struct DecodedField<'a> {
 }
 
 impl DecodedField<'_> {
-    /// Part labels (the segmentation head's argmax) of points in canonical metres.
-    pub fn labels(&self, points: &[Vec3]) -> Result<Vec<u32>> {
+    /// Object SDF (metres) and part label (the segmentation head's argmax) of points in
+    /// canonical metres.
+    pub fn sdf_and_labels(&self, points: &[Vec3]) -> Result<(Vec<f32>, Vec<u32>)> {
         let s = self.vae.scale();
         let k = self.n_parts();
         let norm: Vec<Vec3> = points.iter().map(|p| *p / s).collect();
-        let mut out = Vec::with_capacity(points.len());
+        let (mut sdf, mut labels) = (Vec::with_capacity(points.len()), Vec::with_capacity(points.len()));
         for chunk in norm.chunks(self.vae.mesh_config().chunk) {
-            let sdf = self.part_sdf(chunk)?;
-            out.extend(sdf.chunks_exact(k).map(|r| {
-                r.iter().enumerate().fold((0u32, f32::INFINITY), |b, (i, &v)| if v < b.1 { (i as u32, v) } else { b }).0
-            }));
+            for r in self.part_sdf(chunk)?.chunks_exact(k) {
+                let (i, v) = r
+                    .iter()
+                    .enumerate()
+                    .fold((0u32, f32::INFINITY), |b, (i, &v)| if v < b.1 { (i as u32, v) } else { b });
+                labels.push(i);
+                sdf.push(v * s);
+            }
         }
-        Ok(out)
+        Ok((sdf, labels))
     }
 }
 
