@@ -95,7 +95,7 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         "KA-VAE {} (step {}) on {} {} instances of {} ({} joints, mesh {}^3 coarse to fine, {} samples; x1000, unit sphere)",
         report.category,
         report.step,
-        report.test_instances,
+        report.instances,
         if a.train_split { "train" } else { "test" },
         report.data.display(),
         match report.joints {

@@ -72,7 +72,7 @@ fn eval_and_generate_a_tiny_model_and_refuse_bad_requests() {
     ]));
     let v: serde_json::Value = serde_json::from_str(&out).expect("stdout is one JSON object");
     assert_eq!(v["category"], "laptop");
-    assert_eq!(v["test_instances"], 1);
+    assert_eq!(v["instances"], 1);
     let rec = &v["reconstruction"];
     assert_eq!(rec["shapes"], 3, "3 states outside the held-out band: {rec}");
     assert_eq!(v["generation"]["shapes"], 1, "one held-out state");

@@ -177,7 +177,7 @@ pub struct EvalVaeReport {
     /// The split evaluated.
     pub split: Split,
     /// Instances evaluated.
-    pub test_instances: usize,
+    pub instances: usize,
     /// Joint origins and axes given to the decoder.
     pub joints: JointSource,
     /// Nodes per side of the fine meshing lattice.
@@ -286,7 +286,7 @@ pub fn eval_vae(vae: &TrainedVae, opts: &EvalVaeOptions, progress: &dyn Progress
         step: vae.info.header.step,
         data: opts.data.clone(),
         split: opts.split,
-        test_instances: tests.len(),
+        instances: tests.len(),
         joints: opts.joints,
         mesh_nodes: vae.mesh_config().fine_nodes(),
         samples: opts.samples,
