@@ -122,7 +122,8 @@ pub struct MeshConfig {
     pub coarse: u32,
     /// Halvings of the cells near the surface (only their new nodes are decoded).
     pub levels: u32,
-    /// Half extent of the meshing box; shapes fill the unit sphere, so a little over 1.
+    /// Half extent of the meshing box and radius of the ball the mesh is clipped to; shapes
+    /// fill the unit sphere, so a little over 1.
     pub bound: f32,
     /// Query points per decoder call (bounds memory).
     pub chunk: usize,

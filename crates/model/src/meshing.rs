@@ -1,6 +1,7 @@
 //! Meshing of a decoded shape (paper: "the SDF is decoded coarse to fine and iso-surfaced"):
-//! the object SDF (minimum over parts) is decoded on a coarse-to-fine lattice, iso-surfaced into
-//! one closed mesh (pieces far smaller than the largest dropped), its vertices labelled by the segmentation head (the argmin part) and its
+//! the object SDF (minimum over parts, within the ball the training shapes fill) is decoded on
+//! a coarse-to-fine lattice, iso-surfaced into one closed mesh (pieces far smaller than the
+//! largest dropped), its vertices labelled by the segmentation head (the argmin part) and its
 //! faces split into part meshes, which are then mapped out of the normalised canonical frame
 //! (multiplied by the category scale: canonical metres).
 
@@ -85,8 +86,14 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
         *decode_time.borrow_mut() += t.elapsed();
         out.chunks_exact(k).map(|r| r.to_vec()).collect()
     };
+    // Intersected with the ball of radius `bound`: every training shape lies in the unit
+    // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
     let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
-        eval(pts).iter().map(|r| r.iter().copied().fold(f32::INFINITY, f32::min)).collect()
+        eval(pts)
+            .iter()
+            .zip(pts)
+            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.bound))
+            .collect()
     };
     let b = Vec3::splat(cfg.bound);
     let (mesh, iso) = extract_isosurface_adaptive(&object_sdf, -b, b, cfg.coarse, cfg.levels)
