@@ -122,9 +122,12 @@ pub struct MeshConfig {
     pub coarse: u32,
     /// Halvings of the cells near the surface (only their new nodes are decoded).
     pub levels: u32,
-    /// Half extent of the meshing box and radius of the ball the mesh is clipped to; shapes
-    /// fill the unit sphere, so a little over 1.
+    /// Half extent of the meshing box (a little over `clip_radius`, so the clipped surface
+    /// stays inside the lattice).
     pub bound: f32,
+    /// Radius of the ball the field is intersected with: every training shape lies in the unit
+    /// sphere and no SDF sample supervises the space outside it.
+    pub clip_radius: f32,
     /// Query points per decoder call (bounds memory).
     pub chunk: usize,
     /// Pieces of the mesh smaller than this fraction of the largest piece's area are dropped
@@ -134,7 +137,7 @@ pub struct MeshConfig {
 
 impl Default for MeshConfig {
     fn default() -> Self {
-        Self { coarse: 32, levels: 2, bound: 1.05, chunk: 16384, min_component: 0.02 }
+        Self { coarse: 32, levels: 2, bound: 1.05, clip_radius: 1.0, chunk: 16384, min_component: 0.02 }
     }
 }
 
@@ -158,6 +161,9 @@ impl MeshConfig {
         }
         if !(self.bound > 0.0 && self.bound.is_finite()) {
             return Err(format!("mesh.bound = {} must be a positive number", self.bound));
+        }
+        if !(self.clip_radius > 0.0 && self.clip_radius.is_finite()) {
+            return Err(format!("mesh.clip_radius = {} must be a positive number", self.clip_radius));
         }
         if self.chunk == 0 {
             return Err("mesh.chunk must be at least 1".into());

@@ -86,13 +86,13 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
         *decode_time.borrow_mut() += t.elapsed();
         out.chunks_exact(k).map(|r| r.to_vec()).collect()
     };
-    // Intersected with the ball of radius `bound`: every training shape lies in the unit
+    // Intersected with the ball of radius `clip_radius`: every training shape lies in the unit
     // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
     let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
         eval(pts)
             .iter()
             .zip(pts)
-            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.bound))
+            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.clip_radius))
             .collect()
     };
     let b = Vec3::splat(cfg.bound);
