@@ -49,7 +49,8 @@ pub struct GenerateArgs {
     /// used when --joints is not given.
     #[arg(long, default_value_t = 5)]
     sweep: usize,
-    /// A second complete cloud: also decode latents interpolated from --from to it.
+    /// A second complete cloud: also decode latents interpolated from --from to it, at the
+    /// middle one of the requested joint states.
     #[arg(long)]
     interpolate: Option<PathBuf>,
     /// Latent interpolation frames, both ends included.
@@ -180,7 +181,7 @@ fn write_all(
     let mut interpolation = Vec::new();
     if let Some(other) = other {
         let z2 = vae.encode(other, a.seed)?;
-        let q = states[0].clone();
+        let q = states[states.len() / 2].clone();
         let frames: Vec<(Vec<f32>, Vec<f32>, f32)> = (0..a.steps)
             .map(|i| {
                 let t = i as f32 / (a.steps - 1) as f32;
