@@ -9,6 +9,10 @@ pub struct MeshArgs {
     /// Coarse-to-fine halvings near the surface (default: the run config's `mesh.levels`).
     #[arg(long)]
     pub mesh_levels: Option<u32>,
+    /// Drop mesh pieces below this fraction of the largest piece's area (default: the run
+    /// config's `mesh.min_component`; 0 keeps every piece).
+    #[arg(long)]
+    pub mesh_min_component: Option<f32>,
 }
 
 impl MeshArgs {
@@ -20,6 +24,9 @@ impl MeshArgs {
         }
         if let Some(l) = self.mesh_levels {
             cfg.levels = l;
+        }
+        if let Some(m) = self.mesh_min_component {
+            cfg.min_component = m;
         }
         Ok(vae.set_mesh_config(cfg)?)
     }

@@ -110,9 +110,15 @@ impl TriMesh {
     }
 
     /// The faces whose index passes `keep`, with only the vertices they use (re-indexed in order).
-    pub fn select_faces(&self, mut keep: impl FnMut(usize) -> bool) -> TriMesh {
+    pub fn select_faces(&self, keep: impl FnMut(usize) -> bool) -> TriMesh {
+        self.select_faces_mapped(keep).0
+    }
+
+    /// [`TriMesh::select_faces`], also returning the old index of every kept vertex.
+    pub fn select_faces_mapped(&self, mut keep: impl FnMut(usize) -> bool) -> (TriMesh, Vec<u32>) {
         let mut remap = vec![u32::MAX; self.vertices.len()];
         let mut out = TriMesh::default();
+        let mut old = Vec::new();
         for (i, f) in self.faces.iter().enumerate() {
             if !keep(i) {
                 continue;
@@ -122,12 +128,13 @@ impl TriMesh {
                 if *r == u32::MAX {
                     *r = out.vertices.len() as u32;
                     out.vertices.push(self.vertices[v as usize]);
+                    old.push(v);
                 }
                 *r
             });
             out.faces.push(face);
         }
-        out
+        (out, old)
     }
 
     /// Connected component of every face (faces sharing a vertex are connected), numbered
@@ -165,15 +172,38 @@ impl TriMesh {
     }
 
     /// Which faces belong to a component whose area is at least `min_fraction` of the largest
-    /// component's (small floating pieces fail).
-    pub fn large_component_faces(&self, min_fraction: f32) -> Vec<bool> {
+    /// component of the same group (small floating pieces fail). A component's group is the
+    /// `face_groups` value (e.g. a part label) covering most of its area; pass one group for all
+    /// faces to compare every piece with the largest.
+    pub fn large_component_faces(&self, min_fraction: f32, face_groups: &[u32]) -> Vec<bool> {
         let (comp, n) = self.face_components();
-        let mut area = vec![0.0f64; n];
+        let mut area: Vec<std::collections::HashMap<u32, f64>> = vec![Default::default(); n];
         for (i, &c) in comp.iter().enumerate() {
-            area[c as usize] += self.face_area(i) as f64;
+            let g = face_groups.get(i).copied().unwrap_or(0);
+            *area[c as usize].entry(g).or_default() += self.face_area(i) as f64;
         }
-        let largest = area.iter().copied().fold(0.0, f64::max);
-        comp.iter().map(|&c| area[c as usize] >= min_fraction as f64 * largest).collect()
+        // (group, total area) of every component.
+        let summary: Vec<(u32, f64)> = area
+            .iter()
+            .map(|m| {
+                let group = m
+                    .iter()
+                    .fold((0u32, -1.0f64), |b, (g, a)| if *a > b.1 || (*a == b.1 && *g < b.0) { (*g, *a) } else { b })
+                    .0;
+                (group, m.values().sum())
+            })
+            .collect();
+        let mut largest: std::collections::HashMap<u32, f64> = Default::default();
+        for &(g, a) in &summary {
+            let e = largest.entry(g).or_default();
+            *e = e.max(a);
+        }
+        comp.iter()
+            .map(|&c| {
+                let (g, a) = summary[c as usize];
+                a >= min_fraction as f64 * largest[&g]
+            })
+            .collect()
     }
 
     /// Checks that every index is in range and every coordinate finite.
@@ -200,9 +230,16 @@ mod tests {
         m.append(&box_mesh(Vec3::new(3.0, 0.0, 0.0), Vec3::splat(0.05)));
         let (comp, n) = m.face_components();
         assert_eq!(n, 2);
-        let keep = m.large_component_faces(0.02);
+        let one_group = vec![0; m.faces.len()];
+        let keep = m.large_component_faces(0.02, &one_group);
         let kept = m.select_faces(|i| keep[i]);
         assert_eq!(kept.faces.len(), m.faces.len() - 12, "the small box goes, the sphere stays");
+        // In a group of its own (another part), the small box is the largest of its group: kept.
+        let groups: Vec<u32> = (0..m.faces.len()).map(|i| (i >= m.faces.len() - 12) as u32).collect();
+        assert!(m.large_component_faces(0.02, &groups).iter().all(|&k| k));
+        let (_, old) = m.select_faces_mapped(|i| i >= m.faces.len() - 12);
+        assert_eq!(old.len(), 8);
+        assert!(old.iter().all(|&v| m.vertices[v as usize].x > 2.0));
         assert!(kept.is_closed() && kept.vertices.iter().all(|v| v.x < 2.0));
         assert_eq!(comp.iter().filter(|&&c| c == comp[comp.len() - 1]).count(), 12);
         let mut open = kept.clone();

@@ -130,8 +130,8 @@ pub struct MeshConfig {
     pub clip_radius: f32,
     /// Query points per decoder call (bounds memory).
     pub chunk: usize,
-    /// Pieces of the mesh smaller than this fraction of the largest piece's area are dropped
-    /// (floating blobs of a learned SDF); 0 keeps everything.
+    /// Pieces of the mesh smaller than this fraction of the area of the largest piece of the
+    /// same part are dropped (floating blobs of a learned SDF); 0 keeps everything.
     pub min_component: f32,
 }
 

@@ -1,7 +1,7 @@
 //! Meshing of a decoded shape (paper: "the SDF is decoded coarse to fine and iso-surfaced"):
 //! the object SDF (minimum over parts, within the ball the training shapes fill) is decoded on
 //! a coarse-to-fine lattice, iso-surfaced into one closed mesh (pieces far smaller than the
-//! largest dropped), its vertices labelled by the segmentation head (the argmin part) and its
+//! largest of their part dropped), its vertices labelled by the segmentation head (the argmin part) and its
 //! faces split into part meshes, which are then mapped out of the normalised canonical frame
 //! (multiplied by the category scale: canonical metres).
 
@@ -98,18 +98,22 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     let b = Vec3::splat(cfg.bound);
     let (mesh, iso) = extract_isosurface_adaptive(&object_sdf, -b, b, cfg.coarse, cfg.levels)
         .map_err(|e| ModelError::Invalid(format!("meshing: {e}")))?;
-    let mesh = if cfg.min_component > 0.0 {
-        let keep = mesh.large_component_faces(cfg.min_component);
-        mesh.select_faces(|i| keep[i])
-    } else {
-        mesh
-    };
     let vertex_sdf = eval(&mesh.vertices);
     if let Some(e) = failure.into_inner() {
         return Err(e);
     }
     let vertex_labels: Vec<u32> = vertex_sdf.iter().map(|r| argmin(r) as u32).collect();
     let face_labels: Vec<u32> = mesh.faces.iter().map(|f| majority(f.map(|v| vertex_labels[v as usize]))).collect();
+    // Floating pieces are judged against the largest piece of the same part, so that a thin
+    // part broken into pieces (eyeglasses temples) is not dropped beside a big base.
+    let (mesh, vertex_labels, face_labels) = if cfg.min_component > 0.0 {
+        let keep = mesh.large_component_faces(cfg.min_component, &face_labels);
+        let (kept, old) = mesh.select_faces_mapped(|i| keep[i]);
+        let fl = face_labels.iter().zip(&keep).filter(|(_, k)| **k).map(|(l, _)| *l).collect();
+        (kept, old.iter().map(|&v| vertex_labels[v as usize]).collect(), fl)
+    } else {
+        (mesh, vertex_labels, face_labels)
+    };
     let mut object = mesh;
     for v in &mut object.vertices {
         *v *= scale;
