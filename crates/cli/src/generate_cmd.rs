@@ -87,20 +87,12 @@ struct Frame {
 }
 
 #[derive(Serialize)]
-struct JointOut {
-    name: String,
-    kind: kinediff_geom::JointKind,
-    origin_m: [f32; 3],
-    axis: [f32; 3],
-    limits: [f32; 2],
-}
-
-#[derive(Serialize)]
 struct GenerateResult {
     category: String,
     checkpoint: PathBuf,
     latent: Vec<f32>,
-    joints: Vec<JointOut>,
+    /// The joints read from the latent (canonical metres).
+    joints: Vec<kinediff_geom::Joint>,
     encode_ms: f64,
     sweep: Vec<Frame>,
     interpolation: Vec<Frame>,
@@ -191,17 +183,7 @@ fn write_all(
         interpolation =
             decode_frames(vae, &frames, &out.join("interpolation"), "interpolation", &out.join("interpolation.png"))?;
     }
-    let joints = tree
-        .joints
-        .iter()
-        .map(|j| JointOut {
-            name: j.name.clone(),
-            kind: j.kind,
-            origin_m: j.origin.to_array(),
-            axis: j.axis.to_array(),
-            limits: j.limits,
-        })
-        .collect();
+    let joints = tree.joints;
     let result = GenerateResult {
         category: vae.category().into(),
         checkpoint: vae.info.dir.clone(),

@@ -60,7 +60,8 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     let start = Instant::now();
     let decode_time = RefCell::new(Duration::ZERO);
     let failure: RefCell<Option<ModelError>> = RefCell::new(None);
-    let eval = |pts: &[Vec3]| -> Vec<Vec<f32>> {
+    // Part SDFs of `pts`, row-major [N, K].
+    let eval = |pts: &[Vec3]| -> Vec<f32> {
         let t = Instant::now();
         let mut out = Vec::with_capacity(pts.len() * k);
         // The decoder runs on one core per call: chunks go to every core.
@@ -84,13 +85,13 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
             }
         }
         *decode_time.borrow_mut() += t.elapsed();
-        out.chunks_exact(k).map(|r| r.to_vec()).collect()
+        out
     };
     // Intersected with the ball of radius `clip_radius`: every training shape lies in the unit
     // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
     let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
         eval(pts)
-            .iter()
+            .chunks_exact(k)
             .zip(pts)
             .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.clip_radius))
             .collect()
@@ -102,7 +103,7 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     if let Some(e) = failure.into_inner() {
         return Err(e);
     }
-    let vertex_labels: Vec<u32> = vertex_sdf.iter().map(|r| argmin(r) as u32).collect();
+    let vertex_labels: Vec<u32> = vertex_sdf.chunks_exact(k).map(|r| argmin(r) as u32).collect();
     let face_labels: Vec<u32> = mesh.faces.iter().map(|f| majority(f.map(|v| vertex_labels[v as usize]))).collect();
     // Floating pieces are judged against the largest piece of the same part, so that a thin
     // part broken into pieces (eyeglasses temples) is not dropped beside a big base.
@@ -129,7 +130,8 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
 }
 
-fn argmin(row: &[f32]) -> usize {
+/// Index of the smallest value (the first on ties).
+pub(crate) fn argmin(row: &[f32]) -> usize {
     row.iter().enumerate().fold((0, f32::INFINITY), |(bi, bv), (i, &v)| if v < bv { (i, v) } else { (bi, bv) }).0
 }
 

@@ -196,12 +196,9 @@ impl DecodedField<'_> {
         let (mut sdf, mut labels) = (Vec::with_capacity(points.len()), Vec::with_capacity(points.len()));
         for chunk in norm.chunks(self.vae.mesh_config().chunk) {
             for r in self.part_sdf(chunk)?.chunks_exact(k) {
-                let (i, v) = r
-                    .iter()
-                    .enumerate()
-                    .fold((0u32, f32::INFINITY), |b, (i, &v)| if v < b.1 { (i as u32, v) } else { b });
-                labels.push(i);
-                sdf.push(v * s);
+                let i = crate::meshing::argmin(r);
+                labels.push(i as u32);
+                sdf.push(r[i] * s);
             }
         }
         Ok((sdf, labels))
