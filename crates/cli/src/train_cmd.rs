@@ -1,7 +1,9 @@
-//! `kinediff train ...`: training of the learned models (the KA-VAE shape prior for now).
+//! `kinediff train ...`: training of the learned models (the KA-VAE shape prior, the pose and
+//! joint score model and its regression baseline).
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -11,6 +13,38 @@ use std::path::PathBuf;
 pub enum TrainCommand {
     /// Trains the KA-VAE shape prior of one category on a dataset folder.
     Vae(VaeArgs),
+    /// Trains the pose and joint estimator of one category on a dataset folder's single views:
+    /// the VE-SDE score model (default) or the direct-regression baseline.
+    Pose(PoseArgs),
+}
+
+/// Which pose estimator to train.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum MethodArg {
+    /// VE-SDE score network, sampled by the probability-flow ODE (GenPose-style).
+    Score,
+    /// Direct regression with the same encoder (the baseline).
+    Regression,
+}
+
+/// Arguments of `train pose`.
+#[derive(Args)]
+pub struct PoseArgs {
+    /// Dataset folder (written by `kinediff data generate`; its single views are used).
+    #[arg(long)]
+    data: PathBuf,
+    /// Run config (TOML) with a [pose] section, e.g. configs/cpu.toml.
+    #[arg(long, default_value = "configs/cpu.toml")]
+    config: PathBuf,
+    /// Run folder: config, loss log and curve, checkpoints.
+    #[arg(long)]
+    out: PathBuf,
+    /// Estimator to train.
+    #[arg(long, value_enum, default_value = "score")]
+    method: MethodArg,
+    /// Continue the run in --out from its last checkpoint.
+    #[arg(long)]
+    resume: bool,
 }
 
 /// Arguments of `train vae`.
@@ -57,6 +91,41 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.last.joint_params,
                 s.last.kl,
                 s.last.mu_std,
+                s.median_step_s * 1e3
+            );
+            if let Some(c) = s.checkpoint {
+                println!("checkpoint: {}", c.display());
+            }
+            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            Ok(())
+        }
+        TrainCommand::Pose(a) => {
+            let config = RunConfig::load(&a.config)?;
+            let method = match a.method {
+                MethodArg::Score => PoseMethod::Score,
+                MethodArg::Regression => PoseMethod::Regression,
+            };
+            let opts = PoseTrainOptions {
+                data: a.data.clone(),
+                out: a.out.clone(),
+                config,
+                method,
+                resume: a.resume,
+                progress: std::io::stderr().is_terminal(),
+                stop_after: None,
+            };
+            let s = train_pose(&opts).with_context(|| format!("training the pose model on {}", a.data.display()))?;
+            println!(
+                "trained pose {} steps {}..{} on {} views of {} instances: loss {:.5} (rotation {:.5}, translation {:.5}, joints {:.5}); median step {:.1} ms",
+                method.kind(),
+                s.start_step,
+                s.end_step,
+                s.n_views,
+                s.n_instances,
+                s.last.total,
+                s.last.rotation,
+                s.last.translation,
+                s.last.joints,
                 s.median_step_s * 1e3
             );
             if let Some(c) = s.checkpoint {

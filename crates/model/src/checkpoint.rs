@@ -27,6 +27,22 @@ use std::path::{Path, PathBuf};
 pub const CHECKPOINT_FORMAT: u32 = 1;
 /// The model kind recorded in KA-VAE headers.
 pub const KA_VAE_KIND: &str = "ka-vae";
+/// The model kind of the pose and joint score network.
+pub const POSE_SCORE_KIND: &str = "pose-score";
+/// The model kind of the pose and joint direct-regression baseline.
+pub const POSE_REGRESSION_KIND: &str = "pose-regression";
+
+/// The config fingerprint a checkpoint of `kind` carries: the KA-VAE's sections, or the
+/// `[pose]` section with the kind (a score run never resumes as a baseline).
+pub fn config_hash_for(kind: &str, config: &RunConfig) -> String {
+    match kind {
+        POSE_SCORE_KIND | POSE_REGRESSION_KIND => match &config.pose {
+            Some(p) => format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", p.identity_hash()).as_bytes())),
+            None => "no-pose-section".into(),
+        },
+        _ => config.identity_hash(),
+    }
+}
 
 /// `header.json` of a checkpoint.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -115,12 +131,12 @@ pub fn checkpoint_dir(run_dir: &Path, step: usize) -> PathBuf {
 
 /// Writes a checkpoint atomically and returns its folder; an older checkpoint of the same step
 /// is replaced.
-pub fn write_checkpoint(
+pub fn write_checkpoint<M: Module>(
     run_dir: &Path,
     header: &CheckpointHeader,
     config: &RunConfig,
     metrics: &impl Serialize,
-    model: &KaVae,
+    model: &M,
     optim: Option<&ModuleOptimizer>,
 ) -> Result<PathBuf> {
     let final_dir = checkpoint_dir(run_dir, header.step);
@@ -190,8 +206,27 @@ pub fn latest_checkpoint(run_dir: &Path) -> Result<Option<PathBuf>> {
     Ok(best.map(|(_, p)| p))
 }
 
-/// Reads a checkpoint's header and config (no tensors), refusing unknown layouts and models.
+/// The checkpoint folder `path` itself, or the latest checkpoint of the run folder `path`;
+/// `train` names the command that makes one (for the message).
+pub fn resolve_checkpoint(path: &Path, train: &str) -> Result<PathBuf> {
+    if path.join("header.json").exists() {
+        Ok(path.to_path_buf())
+    } else if !path.exists() {
+        Err(ModelError::Invalid(format!("{}: no such run or checkpoint folder", path.display())))
+    } else {
+        latest_checkpoint(path)?
+            .ok_or_else(|| ModelError::checkpoint(path, format!("holds no checkpoint (train one with `{train}`)")))
+    }
+}
+
+/// Reads a KA-VAE checkpoint's header and config (no tensors), refusing unknown layouts and
+/// other models.
 pub fn read_checkpoint_info(dir: &Path) -> Result<CheckpointInfo> {
+    read_checkpoint_info_of(dir, &[KA_VAE_KIND])
+}
+
+/// Reads the header and config of a checkpoint holding one of the model `kinds`.
+pub fn read_checkpoint_info_of(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo> {
     let hp = dir.join("header.json");
     if !hp.exists() {
         return Err(ModelError::checkpoint(dir, "no header.json: not a kinediff checkpoint folder"));
@@ -205,11 +240,14 @@ pub fn read_checkpoint_info(dir: &Path) -> Result<CheckpointInfo> {
             format!("format_version {} is not the supported {CHECKPOINT_FORMAT}", header.format_version),
         ));
     }
-    if header.model != KA_VAE_KIND {
-        return Err(ModelError::checkpoint(&hp, format!("holds a '{}' model, not a {KA_VAE_KIND}", header.model)));
+    if !kinds.contains(&header.model.as_str()) {
+        return Err(ModelError::checkpoint(
+            &hp,
+            format!("holds a '{}' model, not a {}", header.model, kinds.join(" or ")),
+        ));
     }
     let config = RunConfig::load(&dir.join("config.toml"))?;
-    if config.identity_hash() != header.config_hash {
+    if config_hash_for(&header.model, &config) != header.config_hash {
         return Err(ModelError::checkpoint(
             dir,
             "config.toml does not match the header's config hash (edited by hand?)",
@@ -225,10 +263,14 @@ pub fn load_model(dir: &Path, expect: Option<&RunIdentity>, device: &Device) -> 
         e.check(&info.header, dir)?;
     }
     let fresh = KaVae::new(&info.config.model, &info.header.kinematics, info.config.train.seed, device);
+    Ok((load_weights(dir, fresh)?, info))
+}
+
+/// Loads the parameters saved in a checkpoint folder into a freshly built `model`.
+pub fn load_weights<M: Module>(dir: &Path, model: M) -> Result<M> {
     let p = dir.join("model.bpk");
     let record = ModuleRecord::load(&p).map_err(|e| ModelError::checkpoint(&p, e.to_string()))?;
-    let model = fresh.try_load_record(record).map_err(|e| ModelError::checkpoint(&p, e.to_string()))?;
-    Ok((model, info))
+    model.try_load_record(record).map_err(|e| ModelError::checkpoint(&p, e.to_string()))
 }
 
 /// Restores the optimiser state saved beside a checkpoint into `optim`.

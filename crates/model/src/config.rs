@@ -1,4 +1,5 @@
-//! Typed TOML run configuration of the KA-VAE: model sizes and training settings.
+//! Typed TOML run configuration: the KA-VAE's model sizes and training settings, its meshing,
+//! and the pose module's optional `[pose]` section ([`crate::pose_config`]).
 //!
 //! Files live in `configs/` (`tiny.toml` for tests, `cpu.toml` the default, `gpu.toml`). Every
 //! field must be present and known (typos are refused with the field's name); [`RunConfig::validate`]
@@ -111,6 +112,9 @@ pub struct RunConfig {
     /// Meshing of decoded shapes (optional section; not part of the identity hash).
     #[serde(default)]
     pub mesh: MeshConfig,
+    /// The pose and joint module (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose: Option<crate::pose_config::PoseConfig>,
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -197,6 +201,9 @@ impl RunConfig {
     /// Checks every range; the message names the field at fault.
     pub fn validate(&self) -> std::result::Result<(), String> {
         self.mesh.validate()?;
+        if let Some(p) = &self.pose {
+            p.validate()?;
+        }
         let m = &self.model;
         let t = &self.train;
         if m.pointnet_widths.is_empty() {

@@ -19,12 +19,28 @@ fn register_font() {
     });
 }
 
-/// Draws the loss terms against the step (log scale) into `path` (PNG, 960 x 540).
+/// Draws the KA-VAE's loss terms against the step (log scale) into `path` (PNG, 960 x 540).
 pub fn plot_loss_curve(path: &Path, title: &str, log: &[(usize, LossTerms)]) -> Result<()> {
+    let terms: [(&str, fn(&LossTerms) -> f32); 6] = [
+        ("total", |t| t.total),
+        ("sdf L1", |t| t.sdf),
+        ("seg CE", |t| t.seg),
+        ("joint state L1", |t| t.joint_state),
+        ("joint params L1", |t| t.joint_params),
+        ("KL", |t| t.kl),
+    ];
+    let series: Vec<(&str, Vec<(usize, f32)>)> =
+        terms.iter().map(|(name, f)| (*name, log.iter().map(|(s, t)| (*s, f(t))).collect())).collect();
+    plot_series(path, title, &series)
+}
+
+/// Draws named series of (step, value) against the step (log scale) into `path` (PNG,
+/// 960 x 540); non-positive and non-finite values are left out.
+pub fn plot_series(path: &Path, title: &str, series: &[(&str, Vec<(usize, f32)>)]) -> Result<()> {
     register_font();
     let (w, h) = (960u32, 540u32);
     let mut buf = vec![255u8; (w * h * 3) as usize];
-    draw(&mut buf, (w, h), title, log)
+    draw(&mut buf, (w, h), title, series)
         .map_err(|e| ModelError::Invalid(format!("{}: drawing the loss curve: {e}", path.display())))?;
     let img =
         image::RgbImage::from_raw(w, h, buf).ok_or_else(|| ModelError::Invalid("loss-curve buffer size".into()))?;
@@ -38,29 +54,27 @@ pub fn plot_loss_curve(path: &Path, title: &str, log: &[(usize, LossTerms)]) -> 
     })
 }
 
-type Series = (&'static str, RGBColor, fn(&LossTerms) -> f32);
+const PALETTE: [RGBColor; 6] = [
+    BLACK,
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+];
 
 fn draw(
     buf: &mut [u8],
     size: (u32, u32),
     title: &str,
-    log: &[(usize, LossTerms)],
+    series: &[(&str, Vec<(usize, f32)>)],
 ) -> std::result::Result<(), Box<dyn std::error::Error>> {
-    let series: [Series; 6] = [
-        ("total", BLACK, |t| t.total),
-        ("sdf L1", RGBColor(31, 119, 180), |t| t.sdf),
-        ("seg CE", RGBColor(255, 127, 14), |t| t.seg),
-        ("joint state L1", RGBColor(44, 160, 44), |t| t.joint_state),
-        ("joint params L1", RGBColor(214, 39, 40), |t| t.joint_params),
-        ("KL", RGBColor(148, 103, 189), |t| t.kl),
-    ];
     let root = BitMapBackend::with_buffer(buf, size).into_drawing_area();
     root.fill(&WHITE)?;
-    let values =
-        log.iter().flat_map(|(_, t)| series.iter().map(move |s| (s.2)(t))).filter(|v| v.is_finite() && *v > 0.0);
+    let values = series.iter().flat_map(|(_, pts)| pts.iter().map(|p| p.1)).filter(|v| v.is_finite() && *v > 0.0);
     let (lo, hi) = values.fold((f32::INFINITY, 0.0f32), |(lo, hi), v| (lo.min(v), hi.max(v)));
     let (lo, hi) = if lo.is_finite() && hi > lo { (lo * 0.8, hi * 1.25) } else { (1e-4, 1.0) };
-    let last = log.last().map_or(1, |(s, _)| (*s).max(1));
+    let last = series.iter().filter_map(|(_, pts)| pts.last().map(|p| p.0)).max().unwrap_or(1).max(1);
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 22))
         .margin(12)
@@ -68,15 +82,15 @@ fn draw(
         .y_label_area_size(64)
         .build_cartesian_2d(0usize..last, (lo..hi).log_scale())?;
     chart.configure_mesh().x_desc("step").y_desc("loss").label_style(("sans-serif", 14)).draw()?;
-    for (name, color, f) in series {
-        let pts: Vec<(usize, f32)> =
-            log.iter().map(|(s, t)| (*s, f(t))).filter(|(_, v)| v.is_finite() && *v > 0.0).collect();
+    for (i, (name, pts)) in series.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        let pts: Vec<(usize, f32)> = pts.iter().copied().filter(|(_, v)| v.is_finite() && *v > 0.0).collect();
         if pts.is_empty() {
             continue;
         }
         chart
             .draw_series(LineSeries::new(pts, color.stroke_width(2)))?
-            .label(name)
+            .label(*name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
     }
     chart

@@ -8,8 +8,7 @@
 //! uninterrupted one would (same machine and backend).
 
 use crate::checkpoint::{
-    CHECKPOINT_FORMAT, CheckpointHeader, KA_VAE_KIND, RunIdentity, latest_checkpoint, load_model, load_optimizer,
-    write_checkpoint,
+    CHECKPOINT_FORMAT, CheckpointHeader, KA_VAE_KIND, RunIdentity, load_model, load_optimizer, write_checkpoint,
 };
 use crate::config::RunConfig;
 use crate::device::training_device;
@@ -17,6 +16,7 @@ use crate::error::{ModelError, Result};
 use crate::ka_vae::KaVae;
 use crate::loss::{LossSettings, LossTerms, ka_vae_loss};
 use crate::loss_curve::plot_loss_curve;
+use crate::run_folder::{LogStep, median, prepare_run_folder, read_log, rewrite_log, write_text};
 use crate::vae_data::{Selection, VaeDataset};
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::prelude::*;
@@ -27,7 +27,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// What `kinediff train vae` asks for.
@@ -60,6 +60,12 @@ pub struct LogLine {
     /// The loss terms.
     #[serde(flatten)]
     pub terms: LossTerms,
+}
+
+impl LogStep for LogLine {
+    fn step(&self) -> usize {
+        self.step
+    }
 }
 
 /// Metrics written beside each checkpoint.
@@ -129,7 +135,7 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
     let data = VaeDataset::load(&opts.data, Selection::Training)?;
     let identity = run_identity(&data, cfg);
     let device = training_device(cfg.train.device)?;
-    let resume_from = prepare_run_folder(opts, &identity)?;
+    let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, KA_VAE_KIND)?;
 
     let mut optim = AdamConfig::new().init();
     let (mut model, start_step, mut checkpoint) = match &resume_from {
@@ -143,7 +149,7 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
     let end_step = opts.stop_after.map_or(cfg.train.steps, |s| s.min(cfg.train.steps)).max(start_step);
     write_text(&opts.out.join("config.toml"), &cfg.to_toml()?)?;
     let log_path = opts.out.join("loss.jsonl");
-    let mut log = read_log(&log_path, start_step)?;
+    let mut log: Vec<LogLine> = read_log(&log_path, start_step)?;
     rewrite_log(&log_path, &log)?;
 
     let header = |step: usize| CheckpointHeader {
@@ -227,86 +233,4 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
         n_instances: data.n_instances(),
         n_states: data.n_states(),
     })
-}
-
-/// Checks the output folder: refuses a non-empty one without `resume`; with `resume`, returns
-/// the last checkpoint after checking it belongs to this run (nothing is written here).
-fn prepare_run_folder(opts: &TrainOptions, identity: &RunIdentity) -> Result<Option<PathBuf>> {
-    let out = &opts.out;
-    let non_empty = out.exists() && std::fs::read_dir(out).map_err(|e| ModelError::io(out, e))?.next().is_some();
-    if !opts.resume {
-        if non_empty {
-            return Err(ModelError::Invalid(format!(
-                "{} is not empty; pass --resume to continue the run in it, or choose another --out",
-                out.display()
-            )));
-        }
-        std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
-        return Ok(None);
-    }
-    if !non_empty {
-        std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
-        return Ok(None);
-    }
-    match latest_checkpoint(out)? {
-        Some(dir) => {
-            let info = crate::checkpoint::read_checkpoint_info(&dir)?;
-            identity.check(&info.header, &dir)?;
-            Ok(Some(dir))
-        }
-        None => {
-            // A run that stopped before its first checkpoint: start over, but only with the same config.
-            let saved = out.join("config.toml");
-            if saved.exists() {
-                let prev = RunConfig::load(&saved)?;
-                if Some(prev.identity_hash()) != identity.config_hash {
-                    return Err(ModelError::Mismatch {
-                        path: out.clone(),
-                        field: "config hash".into(),
-                        found: prev.identity_hash(),
-                        expected: identity.config_hash.clone().unwrap_or_default(),
-                    });
-                }
-            }
-            Ok(None)
-        }
-    }
-}
-
-/// The log lines of a run up to `max_step` (a torn last line is dropped).
-fn read_log(path: &Path, max_step: usize) -> Result<Vec<LogLine>> {
-    if !path.exists() {
-        return Ok(Vec::new());
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
-    Ok(text.lines().filter_map(|l| serde_json::from_str::<LogLine>(l).ok()).filter(|l| l.step <= max_step).collect())
-}
-
-fn rewrite_log(path: &Path, log: &[LogLine]) -> Result<()> {
-    let mut text = String::new();
-    for l in log {
-        text.push_str(&serde_json::to_string(l).map_err(|e| ModelError::Invalid(e.to_string()))?);
-        text.push('\n');
-    }
-    write_text(path, &text)
-}
-
-/// Writes a text file through a temporary sibling and a rename.
-fn write_text(path: &Path, text: &str) -> Result<()> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
-    std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        ModelError::io(path, e)
-    })
-}
-
-fn median(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let mut s = v.to_vec();
-    s.sort_by(|a, b| a.total_cmp(b));
-    let n = s.len();
-    if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
 }

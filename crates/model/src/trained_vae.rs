@@ -4,7 +4,7 @@
 //! Inputs and outputs of this API are in canonical metres (the dataset's canonical frame); the
 //! normalisation by the category scale happens inside.
 
-use crate::checkpoint::{CheckpointInfo, latest_checkpoint, load_model};
+use crate::checkpoint::{CheckpointInfo, load_model, resolve_checkpoint};
 use crate::config::{DeviceChoice, MeshConfig};
 use crate::device::inference_device;
 use crate::error::{ModelError, Result};
@@ -32,15 +32,7 @@ pub struct TrainedVae {
 impl TrainedVae {
     /// Loads a run folder's latest checkpoint, or the checkpoint folder `path` itself.
     pub fn load(path: &Path) -> Result<Self> {
-        let dir = if path.join("header.json").exists() {
-            path.to_path_buf()
-        } else if !path.exists() {
-            return Err(ModelError::Invalid(format!("{}: no such run or checkpoint folder", path.display())));
-        } else {
-            latest_checkpoint(path)?.ok_or_else(|| {
-                ModelError::checkpoint(path, "holds no checkpoint (train one with `kinediff train vae`)")
-            })?
-        };
+        let dir = resolve_checkpoint(path, "kinediff train vae")?;
         let probe = crate::checkpoint::read_checkpoint_info(&dir)?;
         // A model trained on the GPU still runs on the CPU when this build has no GPU backend.
         let device = inference_device(probe.config.train.device).or_else(|_| inference_device(DeviceChoice::Cpu))?;

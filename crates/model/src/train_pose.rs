@@ -1,0 +1,353 @@
+//! Training of the pose and joint module: the score network by denoising score matching on the
+//! VE SDE (GenPose), or the direct-regression baseline, with the run conventions of the KA-VAE
+//! trainer (progress bar, JSONL loss log, loss-curve PNG, atomic checkpoints, exact resume).
+//!
+//! Score matching, per cloud and noise draw: `t ~ U(eps, 1)`, `z ~ N(0, I)`,
+//! `x(t) = x(0) + sigma(t) z`, loss `|| sigma(t) s(x(t), t | O) + z ||^2` (the sigma^2-weighted
+//! DSM objective); several draws share one condition feature. The baseline regresses x(0) with
+//! a squared error. Every random draw is a function of (seed, step).
+
+use crate::checkpoint::{
+    CHECKPOINT_FORMAT, CheckpointHeader, POSE_REGRESSION_KIND, POSE_SCORE_KIND, RunIdentity, config_hash_for,
+    load_optimizer, load_weights, read_checkpoint_info_of, write_checkpoint,
+};
+use crate::config::RunConfig;
+use crate::device::training_device;
+use crate::error::{ModelError, Result};
+use crate::loss_curve::plot_series;
+use crate::pose_config::PoseConfig;
+use crate::pose_data::{PoseBatch, PoseDataset, PoseSelection};
+use crate::pose_net::{RegressionNet, ScoreNet};
+use crate::pose_state::{ROT_DIM, TRANS_DIM};
+use crate::run_folder::{LogStep, median, prepare_run_folder, read_log, rewrite_log, write_text};
+use crate::ve_sde::VeSde;
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::prelude::*;
+use indicatif::{ProgressBar, ProgressStyle};
+use kinediff_data::dataset::derive_seed;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Which estimator a pose run trains.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PoseMethod {
+    /// The VE-SDE score network sampled by the probability-flow ODE.
+    Score,
+    /// The direct-regression baseline (same encoder, no diffusion).
+    Regression,
+}
+
+impl PoseMethod {
+    /// The model kind written in checkpoint headers.
+    pub fn kind(self) -> &'static str {
+        match self {
+            PoseMethod::Score => POSE_SCORE_KIND,
+            PoseMethod::Regression => POSE_REGRESSION_KIND,
+        }
+    }
+
+    /// The method of a checkpoint's model kind.
+    pub fn from_kind(kind: &str) -> Option<Self> {
+        match kind {
+            POSE_SCORE_KIND => Some(PoseMethod::Score),
+            POSE_REGRESSION_KIND => Some(PoseMethod::Regression),
+            _ => None,
+        }
+    }
+}
+
+/// What `kinediff train pose` asks for.
+#[derive(Clone, Debug)]
+pub struct PoseTrainOptions {
+    /// Dataset folder.
+    pub data: PathBuf,
+    /// Run folder (created; must be empty unless resuming).
+    pub out: PathBuf,
+    /// The run config (its `[pose]` section is used).
+    pub config: RunConfig,
+    /// Score model or baseline.
+    pub method: PoseMethod,
+    /// Continue from the run folder's last checkpoint.
+    pub resume: bool,
+    /// Draw a progress bar on stderr.
+    pub progress: bool,
+    /// Stop after this many steps in total (`None`: `pose.train.steps`).
+    pub stop_after: Option<usize>,
+}
+
+/// Loss of one step, per block of x.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct PoseTerms {
+    /// Mean over every value of x.
+    pub total: f32,
+    /// Mean over the rotation block.
+    pub rotation: f32,
+    /// Mean over the translation block.
+    pub translation: f32,
+    /// Mean over the joint block.
+    pub joints: f32,
+}
+
+/// One line of a pose run's `loss.jsonl`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoseLogLine {
+    /// Steps done.
+    pub step: usize,
+    /// Learning rate of the step.
+    pub lr: f64,
+    /// Wall time of the step (seconds).
+    pub step_s: f64,
+    /// The loss terms.
+    #[serde(flatten)]
+    pub terms: PoseTerms,
+}
+
+impl LogStep for PoseLogLine {
+    fn step(&self) -> usize {
+        self.step
+    }
+}
+
+/// What a pose training call did.
+#[derive(Clone, Debug)]
+pub struct PoseTrainSummary {
+    /// Step the session started from.
+    pub start_step: usize,
+    /// Steps done at the end.
+    pub end_step: usize,
+    /// Loss of the last step run.
+    pub last: PoseTerms,
+    /// Median step time (seconds).
+    pub median_step_s: f64,
+    /// The last checkpoint written (or resumed from).
+    pub checkpoint: Option<PathBuf>,
+    /// Training views.
+    pub n_views: usize,
+    /// Training instances.
+    pub n_instances: usize,
+}
+
+/// The `[pose]` section of a config, or a message naming what is missing.
+pub fn pose_section(config: &RunConfig) -> Result<&PoseConfig> {
+    config.pose.as_ref().ok_or_else(|| {
+        ModelError::config("<config>", "has no [pose.model] / [pose.train] section (see configs/cpu.toml)")
+    })
+}
+
+/// The identity a pose run's checkpoints must carry.
+pub fn pose_identity(data: &PoseDataset, config: &RunConfig, method: PoseMethod) -> RunIdentity {
+    RunIdentity {
+        category: data.category.clone(),
+        n_parts: data.kinematics.n_parts,
+        n_joints: data.kinematics.n_joints(),
+        scale: data.scale,
+        config_hash: Some(config_hash_for(method.kind(), config)),
+    }
+}
+
+/// The learning rate at step `step` (0-based).
+fn lr_at(p: &PoseConfig, step: usize) -> f64 {
+    let t = &p.train;
+    match step.checked_div(t.lr_decay_every) {
+        Some(k) => t.lr * t.lr_decay.powi(k.min(i32::MAX as usize) as i32),
+        None => t.lr,
+    }
+}
+
+/// Trains (or resumes) a pose score model or baseline. Inputs, the output folder and any
+/// checkpoint are checked before anything is written.
+pub fn train_pose(opts: &PoseTrainOptions) -> Result<PoseTrainSummary> {
+    let cfg = &opts.config;
+    cfg.validate().map_err(|what| ModelError::config("<config>", what))?;
+    let p = pose_section(cfg)?;
+    let data = PoseDataset::load(&opts.data, PoseSelection::Training, p.train.min_points)?;
+    let identity = pose_identity(&data, cfg, opts.method);
+    let device = training_device(p.train.device)?;
+    let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, opts.method.kind())?;
+    let joint_dim = data.layout().joint_dim();
+    match opts.method {
+        PoseMethod::Score => {
+            let fresh = ScoreNet::new(&p.model, joint_dim, p.train.seed, &device);
+            let sde = VeSde::new(p.train.sigma_min as f64, p.train.sigma_max as f64);
+            run(opts, &data, resume_from, fresh, &device, |net, b, step| score_loss(net, b, p, sde, step, &device))
+        }
+        PoseMethod::Regression => {
+            let fresh = RegressionNet::new(&p.model, joint_dim, p.train.seed, &device);
+            run(opts, &data, resume_from, fresh, &device, |net, b, _| regression_loss(net, b, &device))
+        }
+    }
+}
+
+/// The training loop shared by both methods; `loss(model, batch, step)`.
+fn run<M: Module>(
+    opts: &PoseTrainOptions,
+    data: &PoseDataset,
+    resume_from: Option<PathBuf>,
+    fresh: M,
+    _device: &Device,
+    loss: impl Fn(&M, &PoseBatch, usize) -> (Tensor<1>, PoseTerms),
+) -> Result<PoseTrainSummary> {
+    let cfg = &opts.config;
+    let p = pose_section(cfg)?;
+    let t = &p.train;
+    let mut optim: ModuleOptimizer = AdamConfig::new().init();
+    let (mut model, start_step, mut checkpoint) = match &resume_from {
+        Some(dir) => {
+            let info = read_checkpoint_info_of(dir, &[opts.method.kind()])?;
+            optim = load_optimizer(dir, optim)?;
+            (load_weights(dir, fresh)?, info.header.step, Some(dir.clone()))
+        }
+        None => (fresh, 0, None),
+    };
+    let end_step = opts.stop_after.map_or(t.steps, |s| s.min(t.steps)).max(start_step);
+    write_text(&opts.out.join("config.toml"), &cfg.to_toml()?)?;
+    let log_path = opts.out.join("loss.jsonl");
+    let mut log: Vec<PoseLogLine> = read_log(&log_path, start_step)?;
+    rewrite_log(&log_path, &log)?;
+    let header = |step: usize| CheckpointHeader {
+        format_version: CHECKPOINT_FORMAT,
+        model: opts.method.kind().into(),
+        generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
+        category: data.category.clone(),
+        part_names: data.part_names.clone(),
+        n_parts: data.kinematics.n_parts,
+        n_joints: data.kinematics.n_joints(),
+        scale: data.scale,
+        kinematics: data.kinematics.clone(),
+        config_hash: config_hash_for(opts.method.kind(), cfg),
+        step,
+    };
+    let name = match opts.method {
+        PoseMethod::Score => "pose score",
+        PoseMethod::Regression => "pose regression",
+    };
+    let bar = if opts.progress { ProgressBar::new(t.steps as u64) } else { ProgressBar::hidden() };
+    bar.set_style(
+        ProgressStyle::with_template(&format!("train {name} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})"))
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    bar.set_position(start_step as u64);
+    let title = format!("{name} {} ({} views, {} instances)", data.category, data.samples.len(), data.n_instances());
+    let mut log_file = std::fs::OpenOptions::new()
+        .append(true)
+        .create(true)
+        .open(&log_path)
+        .map_err(|e| ModelError::io(&log_path, e))?;
+    let mut times = Vec::new();
+    let mut last = PoseTerms::default();
+    for step in start_step..end_step {
+        let t0 = Instant::now();
+        let batch = data.batch(t.seed, step as u64, t.batch_size, p.model.points);
+        let (l, terms) = loss(&model, &batch, step);
+        if !terms.total.is_finite() {
+            return Err(ModelError::Invalid(format!(
+                "the loss became non-finite at step {step} ({terms:?}); lower pose.train.lr (the last checkpoint is kept)"
+            )));
+        }
+        let grads = GradientsParams::from_grads(l.backward(), &model);
+        let lr = lr_at(p, step);
+        model = optim.step(lr, model, grads);
+        let done = step + 1;
+        let dt = t0.elapsed().as_secs_f64();
+        times.push(dt);
+        last = terms;
+        if done % t.log_every == 0 || done == end_step {
+            let line = PoseLogLine { step: done, lr, step_s: dt, terms };
+            let text = serde_json::to_string(&line).map_err(|e| ModelError::Invalid(e.to_string()))?;
+            writeln!(log_file, "{text}").and_then(|_| log_file.flush()).map_err(|e| ModelError::io(&log_path, e))?;
+            log.push(line);
+        }
+        bar.set_message(format!("loss {:.4} rot {:.4} trans {:.4} joints {:.4}", terms.total, terms.rotation, terms.translation, terms.joints));
+        bar.set_position(done as u64);
+        if done % t.checkpoint_every == 0 || done == end_step {
+            let metrics = serde_json::json!({ "step": done, "last": terms, "median_step_s": median(&times) });
+            checkpoint = Some(write_checkpoint(&opts.out, &header(done), cfg, &metrics, &model, Some(&optim))?);
+            let series: Vec<(&str, Vec<(usize, f32)>)> = [
+                ("total", (|t: &PoseTerms| t.total) as fn(&PoseTerms) -> f32),
+                ("rotation", |t| t.rotation),
+                ("translation", |t| t.translation),
+                ("joints", |t| t.joints),
+            ]
+            .iter()
+            .map(|(n, f)| (*n, log.iter().map(|l| (l.step, f(&l.terms))).collect()))
+            .collect();
+            plot_series(&opts.out.join("loss.png"), &title, &series)?;
+        }
+    }
+    bar.finish_and_clear();
+    Ok(PoseTrainSummary {
+        start_step,
+        end_step,
+        last,
+        median_step_s: median(&times),
+        checkpoint,
+        n_views: data.samples.len(),
+        n_instances: data.n_instances(),
+    })
+}
+
+fn upload(b: &PoseBatch, device: &Device) -> (Tensor<3>, Tensor<2>) {
+    let cloud = Tensor::<3>::from_data(TensorData::new(b.cloud.clone(), [b.batch, b.points, 3]), device);
+    let target = Tensor::<2>::from_data(TensorData::new(b.target.clone(), [b.batch, b.dim]), device);
+    (cloud, target)
+}
+
+/// Per-block means of a squared-error tensor `[M, dim]`, and the total as the loss.
+fn block_terms(err: Tensor<2>, dim: usize) -> (Tensor<1>, PoseTerms) {
+    let total = err.clone().mean();
+    let parts = Tensor::cat(
+        vec![
+            total.clone(),
+            err.clone().narrow(1, 0, ROT_DIM).mean(),
+            err.clone().narrow(1, ROT_DIM, TRANS_DIM).mean(),
+            err.narrow(1, ROT_DIM + TRANS_DIM, dim - ROT_DIM - TRANS_DIM).mean(),
+        ],
+        0,
+    )
+    .detach();
+    let v: Vec<f32> = parts.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 4]);
+    let at = |i: usize| v.get(i).copied().unwrap_or(f32::NAN);
+    (total, PoseTerms { total: at(0), rotation: at(1), translation: at(2), joints: at(3) })
+}
+
+/// Denoising score matching with `noise_draws` draws of (t, z) per cloud.
+pub fn score_loss(
+    net: &ScoreNet,
+    b: &PoseBatch,
+    p: &PoseConfig,
+    sde: VeSde,
+    step: usize,
+    device: &Device,
+) -> (Tensor<1>, PoseTerms) {
+    let (m, d) = (p.train.noise_draws, b.dim);
+    let n = b.batch * m;
+    let (cloud, x0) = upload(b, device);
+    let cond = net.condition(cloud);
+    let c = cond.dims()[1];
+    let cond = cond.unsqueeze_dim::<3>(1).expand([b.batch, m, c]).reshape([n, c]);
+    let x0 = x0.unsqueeze_dim::<3>(1).expand([b.batch, m, d]).reshape([n, d]);
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(p.train.seed, &[0x9055, step as u64]));
+    let eps = p.train.eps as f64;
+    let t: Vec<f32> = (0..n).map(|_| rng.random_range(eps..1.0) as f32).collect();
+    let sigma: Vec<f32> = t.iter().map(|&t| sde.sigma(t as f64) as f32).collect();
+    let z: Vec<f32> = (0..n * d).map(|_| rng.sample::<f32, _>(StandardNormal)).collect();
+    let t = Tensor::<2>::from_data(TensorData::new(t, [n, 1]), device);
+    let sigma = Tensor::<2>::from_data(TensorData::new(sigma, [n, 1]), device);
+    let z = Tensor::<2>::from_data(TensorData::new(z, [n, d]), device);
+    let xt = x0 + z.clone() * sigma.clone();
+    let out = net.scaled_score(cond, xt, t, sigma);
+    block_terms((out + z).powi_scalar(2), d)
+}
+
+/// Squared error of the baseline's direct estimate.
+pub fn regression_loss(net: &RegressionNet, b: &PoseBatch, device: &Device) -> (Tensor<1>, PoseTerms) {
+    let (cloud, x0) = upload(b, device);
+    block_terms((net.forward(cloud) - x0).powi_scalar(2), b.dim)
+}
