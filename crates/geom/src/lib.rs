@@ -12,6 +12,7 @@ pub mod mesh;
 pub mod mesh_io;
 pub mod mesh_sdf;
 pub mod part_chamfer;
+pub mod point_grouping;
 pub mod primitive;
 pub mod raycast;
 pub mod rotation6d;
