@@ -10,6 +10,7 @@
 pub mod articulation_decoder;
 pub mod checkpoint;
 pub mod config;
+pub mod ddpm;
 pub mod device;
 pub mod error;
 pub mod eval_pose;

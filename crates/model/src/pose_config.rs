@@ -26,6 +26,29 @@ pub struct PoseModelConfig {
     pub head_hidden: usize,
     /// Hidden layers of each head (at least 1).
     pub head_layers: usize,
+    /// How the network's output becomes the score (see [`Preconditioning`]).
+    #[serde(default, skip_serializing_if = "Preconditioning::is_epsilon")]
+    pub preconditioning: Preconditioning,
+}
+
+/// How the score network's output is turned into the score.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Preconditioning {
+    /// GenPose: the heads predict `sigma * score` (minus the unit noise); input `x / sqrt(1 + sigma^2)`.
+    #[default]
+    Epsilon,
+    /// Karras et al. 2022 (EDM): the heads predict `F` of the denoiser
+    /// `D = c_skip x + c_out F(c_in x)` with `sigma_data = 0.5`, and `score = (D - x) / sigma^2`;
+    /// the loss `|| F - (x0 - c_skip x) / c_out ||^2` has unit scale at every noise level.
+    Edm,
+}
+
+impl Preconditioning {
+    /// True for the default (left out of written configs, so older runs keep their hash).
+    pub fn is_epsilon(&self) -> bool {
+        *self == Preconditioning::Epsilon
+    }
 }
 
 /// Training settings of the score model and the baseline.

@@ -3,14 +3,15 @@
 //!
 //! Score network: condition feature `F = PointNet(O)` of the zero-centred, scale-normalised cloud;
 //! the noisy state through an MLP; Gaussian Fourier features of t through a linear layer;
-//! concatenation; one MLP head per block of x (rotation, translation, joints). The heads predict
-//! `sigma(t) * s`, i.e. minus the unit noise, and the score is that divided by sigma(t). The
-//! state enters divided by `sqrt(1 + sigma^2)` so that its scale stays of order one at every
-//! noise level (the input preconditioning of Karras et al. 2022; GenPose feeds it raw).
+//! concatenation; one MLP head per block of x (rotation, translation, joints). With the default
+//! (GenPose) parameterisation the heads predict `sigma(t) * s`, i.e. minus the unit noise, and
+//! the score is that divided by sigma(t); the state enters divided by `sqrt(1 + sigma^2)` so
+//! that its scale stays of order one at every noise level (GenPose feeds it raw). With `edm` the
+//! heads predict the denoiser's residual of Karras et al. 2022 ([`Preconditioning::Edm`]).
 
 use crate::mlp::Mlp;
 use crate::pointnet::PointNet;
-use crate::pose_config::PoseModelConfig;
+use crate::pose_config::{PoseModelConfig, Preconditioning};
 use crate::pose_state::{ROT_DIM, TRANS_DIM};
 use burn::prelude::*;
 use burn::tensor::activation::relu;
@@ -45,6 +46,9 @@ impl BlockHeads {
     }
 }
 
+/// Data standard deviation assumed by the EDM preconditioning (x's entries are of order 0.5).
+pub const SIGMA_DATA: f32 = 0.5;
+
 /// The score network of the VE SDE.
 #[derive(Module, Debug)]
 pub struct ScoreNet {
@@ -53,6 +57,8 @@ pub struct ScoreNet {
     time_freq: Tensor<2>,
     time: Mlp,
     heads: BlockHeads,
+    #[module(skip)]
+    precond: Preconditioning,
 }
 
 impl ScoreNet {
@@ -70,7 +76,12 @@ impl ScoreNet {
         let time = Mlp::new(&[cfg.time_features, cfg.state_hidden], &mut rng, device);
         let d_in = cond.out_dim() + 2 * cfg.state_hidden;
         let heads = BlockHeads::new(cfg, d_in, joint_dim, &mut rng, device);
-        Self { cond, state, time_freq, time, heads }
+        Self { cond, state, time_freq, time, heads, precond: cfg.preconditioning }
+    }
+
+    /// The output parameterisation.
+    pub fn preconditioning(&self) -> Preconditioning {
+        self.precond
     }
 
     /// Condition features of clouds `[B, N, 3]` -> `[B, C]` (computed once per cloud).
@@ -78,14 +89,34 @@ impl ScoreNet {
         self.cond.forward(cloud)
     }
 
-    /// `sigma(t) * score` at noisy states `x [M, dim]`, times `t [M, 1]` with noise levels
-    /// `sigma [M, 1]`, for condition features `cond [M, C]`.
-    pub fn scaled_score(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
-        let x_in = x / (sigma.powf_scalar(2.0) + 1.0).sqrt();
+    /// The raw head output at noisy states `x [M, dim]`, times `t [M, 1]` with noise levels
+    /// `sigma [M, 1]`, for condition features `cond [M, C]`: `sigma * score` (epsilon) or the
+    /// denoiser's `F` (EDM).
+    pub fn raw(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
+        let x_in = match self.precond {
+            Preconditioning::Epsilon => x / (sigma.powf_scalar(2.0) + 1.0).sqrt(),
+            Preconditioning::Edm => x / (sigma.powf_scalar(2.0) + SIGMA_DATA * SIGMA_DATA).sqrt(),
+        };
         let hx = relu(self.state.forward(x_in));
         let phase = t.matmul(self.time_freq.clone());
         let ht = relu(self.time.forward(Tensor::cat(vec![phase.clone().sin(), phase.cos()], 1)));
         self.heads.forward(Tensor::cat(vec![cond, hx, ht], 1))
+    }
+
+    /// The score `grad log p_t(x | O)` at `x [M, dim]` (same arguments as [`ScoreNet::raw`]).
+    pub fn score(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
+        let out = self.raw(cond, x.clone(), t, sigma.clone());
+        match self.precond {
+            Preconditioning::Epsilon => out / sigma,
+            Preconditioning::Edm => {
+                let s2 = sigma.clone().powf_scalar(2.0);
+                let d2 = SIGMA_DATA * SIGMA_DATA;
+                let c_skip = (s2.clone() + d2).recip().mul_scalar(d2);
+                let c_out = sigma.clone().mul_scalar(SIGMA_DATA) / (s2.clone() + d2).sqrt();
+                let denoised = x.clone() * c_skip + out * c_out;
+                (denoised - x) / s2
+            }
+        }
     }
 }
 

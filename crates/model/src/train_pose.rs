@@ -4,7 +4,8 @@
 //!
 //! Score matching, per cloud and noise draw: `t ~ U(eps, 1)`, `z ~ N(0, I)`,
 //! `x(t) = x(0) + sigma(t) z`, loss `|| sigma(t) s(x(t), t | O) + z ||^2` (the sigma^2-weighted
-//! DSM objective); several draws share one condition feature. The baseline regresses x(0) with
+//! DSM objective), or EDM's `|| F - (x0 - c_skip x(t)) / c_out ||^2` (the same objective under
+//! EDM's weighting); several draws share one condition feature. The baseline regresses x(0) with
 //! a squared error. Every random draw is a function of (seed, step).
 
 use crate::checkpoint::{
@@ -15,9 +16,9 @@ use crate::config::RunConfig;
 use crate::device::training_device;
 use crate::error::{ModelError, Result};
 use crate::loss_curve::plot_series;
-use crate::pose_config::PoseConfig;
+use crate::pose_config::{PoseConfig, Preconditioning};
 use crate::pose_data::{PoseBatch, PoseDataset, PoseSelection};
-use crate::pose_net::{RegressionNet, ScoreNet};
+use crate::pose_net::{RegressionNet, SIGMA_DATA, ScoreNet};
 use crate::pose_state::{ROT_DIM, TRANS_DIM};
 use crate::run_folder::{LogStep, median, prepare_run_folder, read_log, rewrite_log, write_text};
 use crate::ve_sde::VeSde;
@@ -341,9 +342,19 @@ pub fn score_loss(
     let t = Tensor::<2>::from_data(TensorData::new(t, [n, 1]), device);
     let sigma = Tensor::<2>::from_data(TensorData::new(sigma, [n, 1]), device);
     let z = Tensor::<2>::from_data(TensorData::new(z, [n, d]), device);
-    let xt = x0 + z.clone() * sigma.clone();
-    let out = net.scaled_score(cond, xt, t, sigma);
-    block_terms((out + z).powi_scalar(2), d)
+    let xt = x0.clone() + z.clone() * sigma.clone();
+    let out = net.raw(cond, xt.clone(), t, sigma.clone());
+    let err = match net.preconditioning() {
+        Preconditioning::Epsilon => out + z,
+        Preconditioning::Edm => {
+            let d2 = SIGMA_DATA * SIGMA_DATA;
+            let s2 = sigma.clone().powf_scalar(2.0);
+            let c_skip = (s2.clone() + d2).recip().mul_scalar(d2);
+            let c_out = sigma.mul_scalar(SIGMA_DATA) / (s2 + d2).sqrt();
+            out - (x0 - xt * c_skip) / c_out
+        }
+    };
+    block_terms(err.powi_scalar(2), d)
 }
 
 /// Squared error of the baseline's direct estimate.

@@ -169,7 +169,7 @@ impl TrainedPose {
             let xt = Tensor::<2>::from_data(TensorData::new(x.to_vec(), [h, d]), &self.device);
             let tt = Tensor::<2>::full([h, 1], t as f32, &self.device);
             let st = Tensor::<2>::full([h, 1], sigma, &self.device);
-            let out = net.scaled_score(cond.clone(), xt, tt, st).div_scalar(sigma);
+            let out = net.score(cond.clone(), xt, tt, st);
             out.try_into_vec_as().unwrap_or_else(|_| vec![0.0; h * d])
         };
         let opts = PfOdeOptions { rtol: s.rtol, atol: s.atol, t_end: s.t_end, max_steps: s.max_steps };
