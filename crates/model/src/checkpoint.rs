@@ -32,13 +32,29 @@ pub const POSE_SCORE_KIND: &str = "pose-score";
 /// The model kind of the pose and joint direct-regression baseline.
 pub const POSE_REGRESSION_KIND: &str = "pose-regression";
 
+/// The model kind of the latent diffusion denoiser.
+pub const LATENT_DIFFUSION_KIND: &str = "latent-diffusion";
+/// The model kind of the latent direct-regression baseline.
+pub const LATENT_REGRESSION_KIND: &str = "latent-regression";
+
 /// The config fingerprint a checkpoint of `kind` carries: the KA-VAE's sections, or the
 /// `[pose]` section with the kind (a score run never resumes as a baseline).
 pub fn config_hash_for(kind: &str, config: &RunConfig) -> String {
     match kind {
         POSE_SCORE_KIND | POSE_REGRESSION_KIND => match &config.pose {
-            Some(p) => format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", p.identity_hash()).as_bytes())),
+            Some(p) => {
+                let mut p = p.clone();
+                if kind == POSE_REGRESSION_KIND {
+                    // The baseline has no score to parameterise: the same weights either way.
+                    p.model.preconditioning = crate::pose_config::Preconditioning::Epsilon;
+                }
+                format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", p.identity_hash()).as_bytes()))
+            }
             None => "no-pose-section".into(),
+        },
+        LATENT_DIFFUSION_KIND | LATENT_REGRESSION_KIND => match &config.latent {
+            Some(l) => format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", l.identity_hash()).as_bytes())),
+            None => "no-latent-section".into(),
         },
         _ => config.identity_hash(),
     }
@@ -139,6 +155,20 @@ pub fn write_checkpoint<M: Module>(
     model: &M,
     optim: Option<&ModuleOptimizer>,
 ) -> Result<PathBuf> {
+    write_checkpoint_with(run_dir, header, config, metrics, model, optim, &[])
+}
+
+/// [`write_checkpoint`] with extra files `(name, bytes)` inside the checkpoint folder (written
+/// with the rest, so a checkpoint is never without them).
+pub fn write_checkpoint_with<M: Module>(
+    run_dir: &Path,
+    header: &CheckpointHeader,
+    config: &RunConfig,
+    metrics: &impl Serialize,
+    model: &M,
+    optim: Option<&ModuleOptimizer>,
+    extra: &[(&str, Vec<u8>)],
+) -> Result<PathBuf> {
     let final_dir = checkpoint_dir(run_dir, header.step);
     let parent = final_dir.parent().unwrap_or(run_dir).to_path_buf();
     std::fs::create_dir_all(&parent).map_err(|e| ModelError::io(&parent, e))?;
@@ -152,6 +182,9 @@ pub fn write_checkpoint<M: Module>(
         write_file(&tmp.join("header.json"), json(header)?.as_bytes())?;
         write_file(&tmp.join("config.toml"), config.to_toml()?.as_bytes())?;
         write_file(&tmp.join("metrics.json"), json(metrics)?.as_bytes())?;
+        for (name, bytes) in extra {
+            write_file(&tmp.join(name), bytes)?;
+        }
         let p = tmp.join("model.bpk");
         model.clone().into_record().save(&p).map_err(|e| ModelError::checkpoint(&p, e.to_string()))?;
         if let Some(o) = optim {

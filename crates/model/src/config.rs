@@ -115,6 +115,9 @@ pub struct RunConfig {
     /// The pose and joint module (optional section; its own identity hash).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pose: Option<crate::pose_config::PoseConfig>,
+    /// The latent diffusion module (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latent: Option<crate::latent_config::LatentConfig>,
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -203,6 +206,9 @@ impl RunConfig {
         self.mesh.validate()?;
         if let Some(p) = &self.pose {
             p.validate()?;
+        }
+        if let Some(l) = &self.latent {
+            l.validate()?;
         }
         let m = &self.model;
         let t = &self.train;

@@ -10,29 +10,24 @@
 
 use crate::checkpoint::{
     CHECKPOINT_FORMAT, CheckpointHeader, POSE_REGRESSION_KIND, POSE_SCORE_KIND, RunIdentity, config_hash_for,
-    load_optimizer, load_weights, read_checkpoint_info_of, write_checkpoint,
 };
 use crate::config::RunConfig;
 use crate::device::training_device;
 use crate::error::{ModelError, Result};
-use crate::loss_curve::plot_series;
 use crate::pose_config::{PoseConfig, Preconditioning};
 use crate::pose_data::{PoseBatch, PoseDataset, PoseSelection};
 use crate::pose_net::{RegressionNet, SIGMA_DATA, ScoreNet};
 use crate::pose_state::{ROT_DIM, TRANS_DIM};
-use crate::run_folder::{LogStep, median, prepare_run_folder, read_log, rewrite_log, write_text};
+use crate::run_folder::prepare_run_folder;
+use crate::train_loop::{LogLine, LoopSpec, LossTerms, run_loop};
 use crate::ve_sde::VeSde;
-use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::prelude::*;
-use indicatif::{ProgressBar, ProgressStyle};
 use kinediff_data::dataset::derive_seed;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::PathBuf;
-use std::time::Instant;
 
 /// Which estimator a pose run trains.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -95,25 +90,20 @@ pub struct PoseTerms {
     pub joints: f32,
 }
 
-/// One line of a pose run's `loss.jsonl`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PoseLogLine {
-    /// Steps done.
-    pub step: usize,
-    /// Learning rate of the step.
-    pub lr: f64,
-    /// Wall time of the step (seconds).
-    pub step_s: f64,
-    /// The loss terms.
-    #[serde(flatten)]
-    pub terms: PoseTerms,
-}
-
-impl LogStep for PoseLogLine {
-    fn step(&self) -> usize {
-        self.step
+impl LossTerms for PoseTerms {
+    fn total(&self) -> f32 {
+        self.total
+    }
+    fn series() -> Vec<(&'static str, fn(&Self) -> f32)> {
+        vec![("total", |t| t.total), ("rotation", |t| t.rotation), ("translation", |t| t.translation), ("joints", |t| t.joints)]
+    }
+    fn message(&self) -> String {
+        format!("loss {:.4} rot {:.4} trans {:.4} joints {:.4}", self.total, self.rotation, self.translation, self.joints)
     }
 }
+
+/// One line of a pose run's `loss.jsonl`.
+pub type PoseLogLine = LogLine<PoseTerms>;
 
 /// What a pose training call did.
 #[derive(Clone, Debug)]
@@ -152,15 +142,6 @@ pub fn pose_identity(data: &PoseDataset, config: &RunConfig, method: PoseMethod)
     }
 }
 
-/// The learning rate at step `step` (0-based).
-fn lr_at(p: &PoseConfig, step: usize) -> f64 {
-    let t = &p.train;
-    match step.checked_div(t.lr_decay_every) {
-        Some(k) => t.lr * t.lr_decay.powi(k.min(i32::MAX as usize) as i32),
-        None => t.lr,
-    }
-}
-
 /// Trains (or resumes) a pose score model or baseline. Inputs, the output folder and any
 /// checkpoint are checked before anything is written.
 pub fn train_pose(opts: &PoseTrainOptions) -> Result<PoseTrainSummary> {
@@ -172,127 +153,60 @@ pub fn train_pose(opts: &PoseTrainOptions) -> Result<PoseTrainSummary> {
     let device = training_device(p.train.device)?;
     let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, opts.method.kind())?;
     let joint_dim = data.layout().joint_dim();
-    match opts.method {
-        PoseMethod::Score => {
-            let fresh = ScoreNet::new(&p.model, joint_dim, p.train.seed, &device);
-            let sde = VeSde::new(p.train.sigma_min as f64, p.train.sigma_max as f64);
-            run(opts, &data, resume_from, fresh, &device, |net, b, step| score_loss(net, b, p, sde, step, &device))
-        }
-        PoseMethod::Regression => {
-            let fresh = RegressionNet::new(&p.model, joint_dim, p.train.seed, &device);
-            run(opts, &data, resume_from, fresh, &device, |net, b, _| regression_loss(net, b, &device))
-        }
-    }
-}
-
-/// The training loop shared by both methods; `loss(model, batch, step)`.
-fn run<M: Module>(
-    opts: &PoseTrainOptions,
-    data: &PoseDataset,
-    resume_from: Option<PathBuf>,
-    fresh: M,
-    _device: &Device,
-    loss: impl Fn(&M, &PoseBatch, usize) -> (Tensor<1>, PoseTerms),
-) -> Result<PoseTrainSummary> {
-    let cfg = &opts.config;
-    let p = pose_section(cfg)?;
     let t = &p.train;
-    let mut optim: ModuleOptimizer = AdamConfig::new().init();
-    let (mut model, start_step, mut checkpoint) = match &resume_from {
-        Some(dir) => {
-            let info = read_checkpoint_info_of(dir, &[opts.method.kind()])?;
-            optim = load_optimizer(dir, optim)?;
-            (load_weights(dir, fresh)?, info.header.step, Some(dir.clone()))
-        }
-        None => (fresh, 0, None),
-    };
-    let end_step = opts.stop_after.map_or(t.steps, |s| s.min(t.steps)).max(start_step);
-    write_text(&opts.out.join("config.toml"), &cfg.to_toml()?)?;
-    let log_path = opts.out.join("loss.jsonl");
-    let mut log: Vec<PoseLogLine> = read_log(&log_path, start_step)?;
-    rewrite_log(&log_path, &log)?;
-    let header = |step: usize| CheckpointHeader {
-        format_version: CHECKPOINT_FORMAT,
-        model: opts.method.kind().into(),
-        generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
-        category: data.category.clone(),
-        part_names: data.part_names.clone(),
-        n_parts: data.kinematics.n_parts,
-        n_joints: data.kinematics.n_joints(),
-        scale: data.scale,
-        kinematics: data.kinematics.clone(),
-        config_hash: config_hash_for(opts.method.kind(), cfg),
-        step,
-    };
     let name = match opts.method {
         PoseMethod::Score => "pose score",
         PoseMethod::Regression => "pose regression",
     };
-    let bar = if opts.progress { ProgressBar::new(t.steps as u64) } else { ProgressBar::hidden() };
-    bar.set_style(
-        ProgressStyle::with_template(&format!("train {name} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})"))
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar.set_position(start_step as u64);
-    let title = format!("{name} {} ({} views, {} instances)", data.category, data.samples.len(), data.n_instances());
-    let mut log_file = std::fs::OpenOptions::new()
-        .append(true)
-        .create(true)
-        .open(&log_path)
-        .map_err(|e| ModelError::io(&log_path, e))?;
-    let mut times = Vec::new();
-    let mut last = PoseTerms::default();
-    for step in start_step..end_step {
-        let t0 = Instant::now();
-        let batch = data.batch(t.seed, step as u64, t.batch_size, p.model.points);
-        let (l, terms) = loss(&model, &batch, step);
-        if !terms.total.is_finite() {
-            return Err(ModelError::Invalid(format!(
-                "the loss became non-finite at step {step} ({terms:?}); lower pose.train.lr (the last checkpoint is kept)"
-            )));
+    let spec = LoopSpec {
+        out: &opts.out,
+        config: cfg,
+        kind: opts.method.kind(),
+        header: CheckpointHeader {
+            format_version: CHECKPOINT_FORMAT,
+            model: opts.method.kind().into(),
+            generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
+            category: data.category.clone(),
+            part_names: data.part_names.clone(),
+            n_parts: data.kinematics.n_parts,
+            n_joints: data.kinematics.n_joints(),
+            scale: data.scale,
+            kinematics: data.kinematics.clone(),
+            config_hash: config_hash_for(opts.method.kind(), cfg),
+            step: 0,
+        },
+        steps: t.steps,
+        stop_after: opts.stop_after,
+        lr: (t.lr, t.lr_decay, t.lr_decay_every),
+        checkpoint_every: t.checkpoint_every,
+        log_every: t.log_every,
+        title: format!("{name} {} ({} views, {} instances)", data.category, data.samples.len(), data.n_instances()),
+        progress: opts.progress,
+        extra: Vec::new(),
+    };
+    let batch = |step: usize| data.batch(t.seed, step as u64, t.batch_size, p.model.points);
+    let s = match opts.method {
+        PoseMethod::Score => {
+            let fresh = ScoreNet::new(&p.model, joint_dim, t.seed, &device);
+            let sde = VeSde::new(t.sigma_min as f64, t.sigma_max as f64);
+            run_loop(spec, resume_from, fresh, |net, step| score_loss(net, &batch(step), p, sde, step, &device))?
         }
-        let grads = GradientsParams::from_grads(l.backward(), &model);
-        let lr = lr_at(p, step);
-        model = optim.step(lr, model, grads);
-        let done = step + 1;
-        let dt = t0.elapsed().as_secs_f64();
-        times.push(dt);
-        last = terms;
-        if done % t.log_every == 0 || done == end_step {
-            let line = PoseLogLine { step: done, lr, step_s: dt, terms };
-            let text = serde_json::to_string(&line).map_err(|e| ModelError::Invalid(e.to_string()))?;
-            writeln!(log_file, "{text}").and_then(|_| log_file.flush()).map_err(|e| ModelError::io(&log_path, e))?;
-            log.push(line);
+        PoseMethod::Regression => {
+            let fresh = RegressionNet::new(&p.model, joint_dim, t.seed, &device);
+            run_loop(spec, resume_from, fresh, |net, step| regression_loss(net, &batch(step), &device))?
         }
-        bar.set_message(format!("loss {:.4} rot {:.4} trans {:.4} joints {:.4}", terms.total, terms.rotation, terms.translation, terms.joints));
-        bar.set_position(done as u64);
-        if done % t.checkpoint_every == 0 || done == end_step {
-            let metrics = serde_json::json!({ "step": done, "last": terms, "median_step_s": median(&times) });
-            checkpoint = Some(write_checkpoint(&opts.out, &header(done), cfg, &metrics, &model, Some(&optim))?);
-            let series: Vec<(&str, Vec<(usize, f32)>)> = [
-                ("total", (|t: &PoseTerms| t.total) as fn(&PoseTerms) -> f32),
-                ("rotation", |t| t.rotation),
-                ("translation", |t| t.translation),
-                ("joints", |t| t.joints),
-            ]
-            .iter()
-            .map(|(n, f)| (*n, log.iter().map(|l| (l.step, f(&l.terms))).collect()))
-            .collect();
-            plot_series(&opts.out.join("loss.png"), &title, &series)?;
-        }
-    }
-    bar.finish_and_clear();
+    };
     Ok(PoseTrainSummary {
-        start_step,
-        end_step,
-        last,
-        median_step_s: median(&times),
-        checkpoint,
+        start_step: s.start_step,
+        end_step: s.end_step,
+        last: s.last,
+        median_step_s: s.median_step_s,
+        checkpoint: s.checkpoint,
         n_views: data.samples.len(),
         n_instances: data.n_instances(),
     })
 }
+
 
 fn upload(b: &PoseBatch, device: &Device) -> (Tensor<3>, Tensor<2>) {
     let cloud = Tensor::<3>::from_data(TensorData::new(b.cloud.clone(), [b.batch, b.points, 3]), device);
