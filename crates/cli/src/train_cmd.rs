@@ -3,6 +3,7 @@
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use std::io::IsTerminal;
@@ -16,6 +17,41 @@ pub enum TrainCommand {
     /// Trains the pose and joint estimator of one category on a dataset folder's single views:
     /// the VE-SDE score model (default) or the direct-regression baseline.
     Pose(PoseArgs),
+    /// Trains the latent diffusion model of one category (or its regression baseline): it
+    /// completes the KA-VAE latent from a partial view canonicalised with its pose.
+    Latent(LatentArgs),
+}
+
+/// Which latent estimator to train.
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum LatentMethodArg {
+    /// The Z0-predicting DDPM denoiser (the paper's).
+    Diffusion,
+    /// One-shot regression with the same PointNet++ encoder (the baseline).
+    Regression,
+}
+
+/// Arguments of `train latent`.
+#[derive(Args)]
+pub struct LatentArgs {
+    /// The trained KA-VAE run whose latents are the targets.
+    #[arg(long)]
+    vae: PathBuf,
+    /// Dataset folder with the KA-VAE's instances (its single views and surfaces are used).
+    #[arg(long)]
+    data: PathBuf,
+    /// Run config (TOML) with a [latent] section, e.g. configs/cpu.toml.
+    #[arg(long, default_value = "configs/cpu.toml")]
+    config: PathBuf,
+    /// Run folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Estimator to train.
+    #[arg(long, value_enum, default_value = "diffusion")]
+    method: LatentMethodArg,
+    /// Continue the run in --out from its last checkpoint.
+    #[arg(long)]
+    resume: bool,
 }
 
 /// Which pose estimator to train.
@@ -126,6 +162,39 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.last.rotation,
                 s.last.translation,
                 s.last.joints,
+                s.median_step_s * 1e3
+            );
+            if let Some(c) = s.checkpoint {
+                println!("checkpoint: {}", c.display());
+            }
+            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            Ok(())
+        }
+        TrainCommand::Latent(a) => {
+            let config = RunConfig::load(&a.config)?;
+            let method = match a.method {
+                LatentMethodArg::Diffusion => LatentMethod::Diffusion,
+                LatentMethodArg::Regression => LatentMethod::Regression,
+            };
+            let opts = LatentTrainOptions {
+                vae: a.vae.clone(),
+                data: a.data.clone(),
+                out: a.out.clone(),
+                config,
+                method,
+                resume: a.resume,
+                progress: std::io::stderr().is_terminal(),
+                stop_after: None,
+            };
+            let s = train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
+            println!(
+                "trained {} steps {}..{} on {} views of {} (instance, state) targets: loss {:.5}; median step {:.1} ms",
+                method.kind(),
+                s.start_step,
+                s.end_step,
+                s.n_views,
+                s.n_targets,
+                s.last.total,
                 s.median_step_s * 1e3
             );
             if let Some(c) = s.checkpoint {

@@ -192,13 +192,16 @@ pub struct EvalVaeReport {
     pub shapes: Vec<ShapeEval>,
 }
 
-/// Ground truth of one (instance, state).
-struct Truth {
-    points: Vec<Vec3>,
-    labels: Vec<u32>,
+/// Ground truth of one (instance, state): its surface samples (canonical metres) and labels.
+pub struct Truth {
+    /// Surface points, canonical metres.
+    pub points: Vec<Vec3>,
+    /// Part label of every point.
+    pub labels: Vec<u32>,
 }
 
-fn read_truth(dir: &Path, st: &StateEntry) -> Result<Truth> {
+/// Reads a state's `surface.npz`.
+pub fn read_truth(dir: &Path, st: &StateEntry) -> Result<Truth> {
     let path = dir.join(&st.surface);
     let mut npz = open_npz(&path)?;
     let pts = npz_array::<f32>(&mut npz, &path, "points")?;
@@ -315,19 +318,8 @@ fn eval_shape(
     };
     let field = vae.field(&z, &s2.q, tree)?;
     let meshes = vae.mesh(&field)?;
-    let (pred_pts, pred_labels) = labelled_samples(&meshes, opts.samples, seed)?;
-    let (cd_w, cd_s, cd_m) = if pred_pts.is_empty() {
-        // An empty decode has no distance; it is counted (`empty_meshes`), not averaged.
-        (None, None, None)
-    } else {
-        let c = part_chamfer(
-            LabelledPoints { points: &pred_pts, labels: &pred_labels },
-            LabelledPoints { points: &truth.points, labels: &truth.labels },
-            |l| l == 0,
-        )
+    let (cd_w, cd_s, cd_m) = compare_mesh(&meshes, truth, opts.samples, seed)
         .map_err(|e| ModelError::Invalid(format!("instance {instance} state {}: {e}", s2.index)))?;
-        (Some(c.whole.into()), c.static_parts.map(Cd::from), c.movable_parts.map(Cd::from))
-    };
     let (sdf, labels) = field.sdf_and_labels(&truth.points)?;
     let n = sdf.len().max(1) as f64;
     let surface_sdf_bias_mm = sdf.iter().map(|&v| v as f64).sum::<f64>() / n * 1e3;
@@ -374,6 +366,23 @@ fn eval_shape(
     })
 }
 
+/// CD-w, CD-s and CD-m (x1000, unit sphere of the truth) of a decoded mesh against the ground
+/// truth, from `samples` area-weighted mesh samples; all `None` for an empty mesh (counted by
+/// the callers, never given a value).
+pub fn compare_mesh(meshes: &PartMeshes, truth: &Truth, samples: usize, seed: u64) -> Result<(Option<Cd>, Option<Cd>, Option<Cd>)> {
+    let (pred_pts, pred_labels) = labelled_samples(meshes, samples, seed)?;
+    if pred_pts.is_empty() {
+        return Ok((None, None, None));
+    }
+    let c = part_chamfer(
+        LabelledPoints { points: &pred_pts, labels: &pred_labels },
+        LabelledPoints { points: &truth.points, labels: &truth.labels },
+        |l| l == 0,
+    )
+    .map_err(|e| ModelError::Invalid(e.to_string()))?;
+    Ok((Some(c.whole.into()), c.static_parts.map(Cd::from), c.movable_parts.map(Cd::from)))
+}
+
 /// `n` area-weighted samples of the object mesh with their faces' part labels (empty for an
 /// empty mesh).
 pub fn labelled_samples(meshes: &PartMeshes, n: usize, seed: u64) -> Result<(Vec<Vec3>, Vec<u32>)> {
@@ -386,12 +395,14 @@ pub fn labelled_samples(meshes: &PartMeshes, n: usize, seed: u64) -> Result<(Vec
     Ok(s.into_iter().map(|(p, f)| (p, meshes.face_labels[f as usize])).unzip())
 }
 
-fn mean(v: impl IntoIterator<Item = f64>) -> Option<f64> {
+/// Mean of the values (`None` when there are none).
+pub fn mean(v: impl IntoIterator<Item = f64>) -> Option<f64> {
     let (s, n) = v.into_iter().fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
     (n > 0).then(|| s / n as f64)
 }
 
-fn mean_cd<'a>(v: impl Iterator<Item = &'a Cd> + Clone) -> Option<Cd> {
+/// Mean of Chamfer pairs (`None` when there are none).
+pub fn mean_cd<'a>(v: impl Iterator<Item = &'a Cd> + Clone) -> Option<Cd> {
     Some(Cd { l1: mean(v.clone().map(|c| c.l1))?, l2: mean(v.map(|c| c.l2))? })
 }
 

@@ -37,6 +37,8 @@ pub struct PoseSample {
     pub id: String,
     /// Instance id.
     pub instance: usize,
+    /// State index within the instance.
+    pub state: usize,
     /// Whether the state lies in a held-out band.
     pub heldout: bool,
     /// Observed points, camera frame (metres), at most [`KEEP_POINTS`].
@@ -155,6 +157,7 @@ impl PoseDataset {
                     samples.push(PoseSample {
                         id: v.id.clone(),
                         instance: inst.id,
+                        state: st.index,
                         heldout: st.heldout,
                         points,
                         n_points,
