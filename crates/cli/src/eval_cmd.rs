@@ -6,7 +6,9 @@ use clap::{Args, Subcommand, ValueEnum};
 use kinediff_data::dataset::Split;
 use kinediff_model::TrainedVae;
 use kinediff_model::eval_vae::{Cd, EvalVaeOptions, JointSource, TaskSummary, eval_vae};
+use kinediff_model::eval_latent::{BucketSummary, EvalLatentOptions, eval_latent};
 use kinediff_model::eval_pose::{EvalPoseOptions, EvalPoseReport, Stat, eval_pose};
+use kinediff_model::trained_latent::TrainedLatent;
 use kinediff_model::pose_data::PoseSelection;
 use kinediff_model::trained_pose::TrainedPose;
 use std::path::PathBuf;
@@ -22,6 +24,50 @@ pub enum EvalCommand {
     /// translation error, joint state, axis and position errors, time and NFE per cloud, one
     /// row per model (pass --model several times to compare the score model and the baseline).
     Pose(PoseArgs),
+    /// Latent completion from partial views with ground-truth pose: CD-w/s/m (both
+    /// conventions) by visible-ratio bucket, for the KA-VAE bound (complete clouds), the
+    /// diffusion model (full and strided sampling) and the regression baseline, with times.
+    Latent(LatentArgs),
+}
+
+/// Arguments of `eval latent`.
+#[derive(Args)]
+pub struct LatentArgs {
+    /// The KA-VAE run the latent models were trained against.
+    #[arg(long)]
+    vae: PathBuf,
+    /// Latent run folder(s): the diffusion model and/or the regression baseline.
+    #[arg(long, required = true)]
+    latent: Vec<PathBuf>,
+    /// Dataset folder; its test views are evaluated.
+    #[arg(long)]
+    data: PathBuf,
+    /// Print the figures as one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON report (with every view) to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Evaluate at most this many views (spread evenly).
+    #[arg(long)]
+    views: Option<usize>,
+    /// Samples per view of the diffusion model (default: the run config's).
+    #[arg(long)]
+    samples: Option<usize>,
+    /// Steps of the strided sampler (default: the run config's; 0 skips it).
+    #[arg(long)]
+    strided_steps: Option<usize>,
+    /// Skip the full ancestral sampler.
+    #[arg(long)]
+    no_full: bool,
+    /// Points sampled on each mesh.
+    #[arg(long, default_value_t = 30_000)]
+    mesh_samples: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    mesh: crate::mesh_args::MeshArgs,
 }
 
 /// Arguments of `eval pose`.
@@ -112,6 +158,7 @@ pub fn run(cmd: EvalCommand) -> Result<()> {
     match cmd {
         EvalCommand::Vae(a) => run_vae(a),
         EvalCommand::Pose(a) => run_pose(a),
+        EvalCommand::Latent(a) => run_latent(a),
     }
 }
 
@@ -280,6 +327,74 @@ fn run_pose(a: PoseArgs) -> Result<()> {
                 f.mean * 100.0,
                 sp.median
             );
+        }
+    }
+    if let Some(path) = &a.report {
+        println!("report: {}", path.display());
+    }
+    Ok(())
+}
+
+fn run_latent(a: LatentArgs) -> Result<()> {
+    let mut vae = TrainedVae::load(&a.vae).with_context(|| format!("loading the KA-VAE {}", a.vae.display()))?;
+    a.mesh.apply(&mut vae)?;
+    let models = a
+        .latent
+        .iter()
+        .map(|p| TrainedLatent::load(p).with_context(|| format!("loading the latent model {}", p.display())))
+        .collect::<Result<Vec<_>>>()?;
+    let cfg = models[0].config().sample.clone();
+    let strided = a.strided_steps.unwrap_or(cfg.strided_steps);
+    let opts = EvalLatentOptions {
+        data: a.data.clone(),
+        max_views: a.views,
+        samples: a.samples.unwrap_or(cfg.samples).max(1),
+        strided_steps: (strided > 0).then_some(strided),
+        full: !a.no_full,
+        mesh_samples: a.mesh_samples,
+        seed: a.seed,
+    };
+    let refs: Vec<&TrainedLatent> = models.iter().collect();
+    let bar = Bar::new(&format!("evaluating the {} latent models", vae.category()));
+    let report = eval_latent(&vae, &refs, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
+    drop(bar);
+    if let Some(path) = &a.report {
+        kinediff_data::files::write_json(path, &report)?;
+    }
+    if a.json {
+        let mut brief = serde_json::to_value(&report)?;
+        if let Some(rows) = brief.get_mut("rows").and_then(|r| r.as_array_mut()) {
+            for r in rows {
+                if let Some(o) = r.as_object_mut() {
+                    o.remove("per_view");
+                }
+            }
+        }
+        println!("{}", serde_json::to_string_pretty(&brief)?);
+        return Ok(());
+    }
+    println!(
+        "latent completion, {} {} test views of {} (ground-truth pose; mesh {}^3; CD x1000, unit sphere, L1 / L2)",
+        report.views,
+        report.category,
+        report.data.display(),
+        report.mesh_nodes
+    );
+    let b = |s: &BucketSummary| {
+        format!(
+            "{:>3} views  CD-w {}  CD-s {}  CD-m {}{}",
+            s.views,
+            cd(&s.cd_w),
+            cd(&s.cd_s),
+            cd(&s.cd_m),
+            if s.empty > 0 { format!("  ({} empty)", s.empty) } else { String::new() }
+        )
+    };
+    for r in &report.rows {
+        println!("{}: latent {:.0} ms ({:.0} denoiser calls), decode + mesh {:.0} ms", r.method, r.latent_ms, r.nfe, r.mesh_ms);
+        println!("  all        {}", b(&r.all));
+        for s in &r.buckets {
+            println!("  {:>3}-{:<3} %  {}", (s.range[0] * 100.0) as u32, (s.range[1] * 100.0) as u32, b(s));
         }
     }
     if let Some(path) = &a.report {

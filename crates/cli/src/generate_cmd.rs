@@ -71,7 +71,7 @@ pub struct GenerateArgs {
 
 /// One decoded frame in result.json.
 #[derive(Serialize)]
-struct Frame {
+pub(crate) struct Frame {
     /// Joint states (radians / metres).
     q: Vec<f32>,
     /// The joint-state head's reading of the decoded shape.
@@ -198,7 +198,7 @@ fn write_all(
 }
 
 /// Decodes (latent, state) frames, writes each frame's meshes and the strip image.
-fn decode_frames(
+pub(crate) fn decode_frames(
     vae: &TrainedVae,
     frames: &[(Vec<f32>, Vec<f32>, f32)],
     dir: &Path,
@@ -249,7 +249,7 @@ fn decode_frames(
 }
 
 /// `"0.3;1.2"` -> `[[0.3], [1.2]]` for one joint; every state must give `n` values.
-fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
+pub(crate) fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
     let mut states = Vec::new();
     for (i, s) in text.split(';').map(str::trim).filter(|s| !s.is_empty()).enumerate() {
         let vals: Vec<f32> = s
@@ -276,13 +276,13 @@ fn file_stem(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
-fn sibling(path: &Path, tag: &str) -> PathBuf {
+pub(crate) fn sibling(path: &Path, tag: &str) -> PathBuf {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
     path.with_file_name(format!(".{name}.{tag}"))
 }
 
 /// Refuses a non-empty output folder unless `force`.
-fn prepare_out(out: &Path, force: bool) -> Result<()> {
+pub(crate) fn prepare_out(out: &Path, force: bool) -> Result<()> {
     if out.exists() {
         if !out.is_dir() {
             bail!("--out {} exists and is not a folder", out.display());

@@ -7,6 +7,7 @@ mod eval_cmd;
 mod generate_cmd;
 mod mesh_args;
 mod progress;
+mod reconstruct_canonical_cmd;
 mod train_cmd;
 
 use clap::{Parser, Subcommand};
@@ -26,15 +27,20 @@ enum Command {
     Data(data_cmd::DataCommand),
     /// Runs the built-in demonstration (no download, no training).
     Demo(demo::DemoArgs),
-    /// Trains the learned models: `train vae` (KA-VAE shape prior).
+    /// Trains the learned models: `train vae` (KA-VAE shape prior), `train pose` (pose and
+    /// joint score model or baseline), `train latent` (latent diffusion or baseline).
     #[command(subcommand)]
     Train(train_cmd::TrainCommand),
-    /// Evaluates trained models on a dataset's test instances: `eval vae`.
+    /// Evaluates trained models on a dataset's test instances: `eval vae`, `eval pose`,
+    /// `eval latent`.
     #[command(subcommand)]
     Eval(eval_cmd::EvalCommand),
     /// Encodes a complete object with a KA-VAE and decodes it at any joint states (meshes per
     /// part, GLB, preview strips), optionally interpolating towards a second object.
     Generate(generate_cmd::GenerateArgs),
+    /// Completes a dataset view, canonicalised with its ground-truth pose, into a KA-VAE latent
+    /// with the latent model, and writes the decoded part meshes (PLY, GLB) and a preview.
+    ReconstructCanonical(reconstruct_canonical_cmd::ReconstructCanonicalArgs),
 }
 
 fn main() {
@@ -45,6 +51,7 @@ fn main() {
         Command::Train(cmd) => train_cmd::run(cmd),
         Command::Eval(cmd) => eval_cmd::run(cmd),
         Command::Generate(args) => generate_cmd::run(args),
+        Command::ReconstructCanonical(args) => reconstruct_canonical_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

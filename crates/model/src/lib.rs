@@ -13,6 +13,7 @@ pub mod config;
 pub mod ddpm;
 pub mod device;
 pub mod error;
+pub mod eval_latent;
 pub mod eval_pose;
 pub mod eval_vae;
 pub mod ka_vae;
