@@ -280,15 +280,7 @@ fn run_pose(a: PoseArgs) -> Result<()> {
         kinediff_data::files::write_json(path, &all)?;
     }
     if a.json {
-        let mut brief = serde_json::to_value(&all)?;
-        if let Some(ms) = brief.get_mut("models").and_then(|m| m.as_array_mut()) {
-            for m in ms {
-                if let Some(o) = m.as_object_mut() {
-                    o.remove("per_view");
-                }
-            }
-        }
-        println!("{}", serde_json::to_string_pretty(&brief)?);
+        println!("{}", serde_json::to_string_pretty(&without_per_view(serde_json::to_value(&all)?, "models"))?);
         return Ok(());
     }
     let first = &all.models[0];
@@ -362,15 +354,7 @@ fn run_latent(a: LatentArgs) -> Result<()> {
         kinediff_data::files::write_json(path, &report)?;
     }
     if a.json {
-        let mut brief = serde_json::to_value(&report)?;
-        if let Some(rows) = brief.get_mut("rows").and_then(|r| r.as_array_mut()) {
-            for r in rows {
-                if let Some(o) = r.as_object_mut() {
-                    o.remove("per_view");
-                }
-            }
-        }
-        println!("{}", serde_json::to_string_pretty(&brief)?);
+        println!("{}", serde_json::to_string_pretty(&without_per_view(serde_json::to_value(&report)?, "rows"))?);
         return Ok(());
     }
     println!(
@@ -401,4 +385,17 @@ fn run_latent(a: LatentArgs) -> Result<()> {
         println!("report: {}", path.display());
     }
     Ok(())
+}
+
+/// The JSON report without the per-view records of each entry of `list` (what `--json` prints;
+/// `--report` keeps them).
+fn without_per_view(mut v: serde_json::Value, list: &str) -> serde_json::Value {
+    if let Some(items) = v.get_mut(list).and_then(|m| m.as_array_mut()) {
+        for item in items {
+            if let Some(o) = item.as_object_mut() {
+                o.remove("per_view");
+            }
+        }
+    }
+    v
 }

@@ -129,10 +129,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.last.mu_std,
                 s.median_step_s * 1e3
             );
-            if let Some(c) = s.checkpoint {
-                println!("checkpoint: {}", c.display());
-            }
-            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            print_outputs(s.checkpoint.as_deref(), &a.out);
             Ok(())
         }
         TrainCommand::Pose(a) => {
@@ -164,10 +161,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.last.joints,
                 s.median_step_s * 1e3
             );
-            if let Some(c) = s.checkpoint {
-                println!("checkpoint: {}", c.display());
-            }
-            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            print_outputs(s.checkpoint.as_deref(), &a.out);
             Ok(())
         }
         TrainCommand::Latent(a) => {
@@ -197,11 +191,16 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.last.total,
                 s.median_step_s * 1e3
             );
-            if let Some(c) = s.checkpoint {
-                println!("checkpoint: {}", c.display());
-            }
-            println!("loss log: {}", a.out.join("loss.jsonl").display());
+            print_outputs(s.checkpoint.as_deref(), &a.out);
             Ok(())
         }
     }
+}
+
+/// Where a training run left its last checkpoint and its loss log.
+fn print_outputs(checkpoint: Option<&std::path::Path>, out: &std::path::Path) {
+    if let Some(c) = checkpoint {
+        println!("checkpoint: {}", c.display());
+    }
+    println!("loss log: {}", out.join("loss.jsonl").display());
 }

@@ -1,10 +1,7 @@
 //! The `kinediff` binary as a user runs it.
 
-use std::process::Command;
-
-fn kinediff(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).output().expect("binary runs")
-}
+mod common;
+use common::*;
 
 #[test]
 fn generate_inspect_preview_round_trip() {

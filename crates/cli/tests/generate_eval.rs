@@ -1,17 +1,9 @@
 //! `kinediff eval vae` and `kinediff generate` as a user runs them, on a tiny trained KA-VAE.
 
+mod common;
+use common::*;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn kinediff(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).output().expect("binary runs")
-}
-
-fn ok(o: &std::process::Output) -> String {
-    let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
-    out
-}
 
 fn dataset(dir: &Path, category: &str, seed: &str) -> PathBuf {
     let data = dir.join(format!("ds-{category}"));

@@ -1,23 +1,10 @@
 //! `kinediff train latent`, `eval latent` and `reconstruct-canonical` as a user runs them, on a
 //! tiny KA-VAE and dataset.
 
+mod common;
+use common::*;
+
 use std::path::Path;
-use std::process::Command;
-
-fn kinediff(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).output().expect("binary runs")
-}
-
-fn ok(o: &std::process::Output) -> String {
-    let out = String::from_utf8_lossy(&o.stdout).into_owned();
-    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
-    out
-}
-
-fn err(o: &std::process::Output) -> String {
-    assert!(!o.status.success(), "expected a refusal: {}", String::from_utf8_lossy(&o.stdout));
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 #[test]
 fn train_eval_and_reconstruct_with_both_latent_methods() {

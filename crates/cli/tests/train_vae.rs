@@ -1,11 +1,9 @@
 //! `kinediff train vae` as a user runs it: a tiny dataset, the tiny config, resume, refusals.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
+use common::*;
 
-fn kinediff(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).output().expect("binary runs")
-}
+use std::path::Path;
 
 #[test]
 fn train_vae_tiny_then_resume_and_refuse() {

@@ -87,6 +87,25 @@ pub struct CheckpointHeader {
     pub step: usize,
 }
 
+impl CheckpointHeader {
+    /// The header of a `kind` run's checkpoints (step 0; the loop sets it per checkpoint).
+    pub fn for_run(kind: &str, category: &str, part_names: &[String], kinematics: &Kinematics, scale: f32, config: &RunConfig) -> Self {
+        Self {
+            format_version: CHECKPOINT_FORMAT,
+            model: kind.into(),
+            generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
+            category: category.into(),
+            part_names: part_names.to_vec(),
+            n_parts: kinematics.n_parts,
+            n_joints: kinematics.n_joints(),
+            scale,
+            kinematics: kinematics.clone(),
+            config_hash: config_hash_for(kind, config),
+            step: 0,
+        }
+    }
+}
+
 /// What a run or a caller expects of a checkpoint.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunIdentity {

@@ -73,13 +73,7 @@ pub fn aggregate(hyps: &[ArticulatedPose], mode_angle_deg: f32) -> (ArticulatedP
 
 /// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
 pub fn median(v: &[f32]) -> f32 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let mut s = v.to_vec();
-    s.sort_by(|a, b| a.total_cmp(b));
-    let n = s.len();
-    if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
+    crate::run_folder::median(&v.iter().map(|x| *x as f64).collect::<Vec<_>>()) as f32
 }
 
 fn median_vec3(it: impl Iterator<Item = Vec3>) -> Vec3 {

@@ -88,7 +88,7 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
     })
 }
 
-/// Median of step times (0 when empty).
+/// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
 pub fn median(v: &[f64]) -> f64 {
     if v.is_empty() {
         return 0.0;

@@ -5,7 +5,7 @@
 //! checkpoint carries `z_stats.json` (the standardisation) and `vae.json` (which KA-VAE).
 
 use crate::checkpoint::{
-    CHECKPOINT_FORMAT, CheckpointHeader, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, RunIdentity, config_hash_for,
+    CheckpointHeader, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, RunIdentity, config_hash_for,
 };
 use crate::config::RunConfig;
 use crate::device::training_device;
@@ -153,19 +153,7 @@ pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
         out: &opts.out,
         config: cfg,
         kind,
-        header: CheckpointHeader {
-            format_version: CHECKPOINT_FORMAT,
-            model: kind.into(),
-            generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
-            category: data.views.category.clone(),
-            part_names: data.views.part_names.clone(),
-            n_parts: data.views.kinematics.n_parts,
-            n_joints: data.views.kinematics.n_joints(),
-            scale: data.views.scale,
-            kinematics: data.views.kinematics.clone(),
-            config_hash: config_hash_for(kind, cfg),
-            step: 0,
-        },
+        header: CheckpointHeader::for_run(kind, &data.views.category, &data.views.part_names, &data.views.kinematics, data.views.scale, cfg),
         steps: t.steps,
         stop_after: opts.stop_after,
         lr: (t.lr, t.lr_decay, t.lr_decay_every),

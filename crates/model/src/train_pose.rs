@@ -9,7 +9,7 @@
 //! a squared error. Every random draw is a function of (seed, step).
 
 use crate::checkpoint::{
-    CHECKPOINT_FORMAT, CheckpointHeader, POSE_REGRESSION_KIND, POSE_SCORE_KIND, RunIdentity, config_hash_for,
+    CheckpointHeader, POSE_REGRESSION_KIND, POSE_SCORE_KIND, RunIdentity, config_hash_for,
 };
 use crate::config::RunConfig;
 use crate::device::training_device;
@@ -162,19 +162,7 @@ pub fn train_pose(opts: &PoseTrainOptions) -> Result<PoseTrainSummary> {
         out: &opts.out,
         config: cfg,
         kind: opts.method.kind(),
-        header: CheckpointHeader {
-            format_version: CHECKPOINT_FORMAT,
-            model: opts.method.kind().into(),
-            generator: format!("kinediff-model {}", env!("CARGO_PKG_VERSION")),
-            category: data.category.clone(),
-            part_names: data.part_names.clone(),
-            n_parts: data.kinematics.n_parts,
-            n_joints: data.kinematics.n_joints(),
-            scale: data.scale,
-            kinematics: data.kinematics.clone(),
-            config_hash: config_hash_for(opts.method.kind(), cfg),
-            step: 0,
-        },
+        header: CheckpointHeader::for_run(opts.method.kind(), &data.category, &data.part_names, &data.kinematics, data.scale, cfg),
         steps: t.steps,
         stop_after: opts.stop_after,
         lr: (t.lr, t.lr_decay, t.lr_decay_every),

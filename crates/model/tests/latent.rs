@@ -1,28 +1,16 @@
 //! Latent module: a tiny run's loss falls for both methods, and resuming continues exactly.
 
-use kinediff_data::dataset::{Existing, GenerateConfig, Silent, generate};
+mod common;
+use common::*;
 use kinediff_model::train_latent::{LatentLogLine, LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use std::path::Path;
-
-fn tiny_config() -> RunConfig {
-    RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).expect("tiny config")
-}
 
 /// A tiny laptop dataset and a tiny KA-VAE trained on it.
 fn setup() -> (tempfile::TempDir, std::path::PathBuf, std::path::PathBuf) {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("ds");
-    let mut cfg = GenerateConfig::new("laptop", 4, 3, 3, 8);
-    cfg.sdf.count = 2000;
-    cfg.surface_samples = 1000;
-    cfg.view.intrinsics.width = 160;
-    cfg.view.intrinsics.height = 120;
-    cfg.view.intrinsics.fx = 150.0;
-    cfg.view.intrinsics.fy = 150.0;
-    cfg.view.intrinsics.cx = 80.0;
-    cfg.view.intrinsics.cy = 60.0;
-    generate(&cfg, &data, Existing::Refuse, &Silent).unwrap();
+    small_dataset(&data, "laptop", (4, 3, 3, 8), 2000, 1000);
     let vae = tmp.path().join("vae");
     let opts = TrainOptions { data: data.clone(), out: vae.clone(), config: tiny_config(), resume: false, progress: false, stop_after: None };
     train_vae(&opts).unwrap();

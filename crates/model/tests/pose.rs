@@ -1,7 +1,9 @@
 //! Pose and joint module: the tiny run's loss falls, resumption is exact, kinematic chaining
 //! reproduces the generator's part poses, and bad clouds and foreign checkpoints are refused.
 
-use kinediff_data::dataset::{Existing, GenerateConfig, Silent, generate};
+mod common;
+use common::*;
+use kinediff_data::dataset::Silent;
 use kinediff_geom::Vec3;
 use kinediff_model::RunConfig;
 use kinediff_model::eval_pose::{EvalPoseOptions, eval_pose};
@@ -10,23 +12,10 @@ use kinediff_model::train_pose::{PoseLogLine, PoseMethod, PoseTrainOptions, trai
 use kinediff_model::trained_pose::TrainedPose;
 use std::path::Path;
 
-fn tiny_config() -> RunConfig {
-    RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).expect("tiny config")
-}
-
 /// A 4-instance, 3-state, 3-view dataset of `category` (small images; well under a second).
 fn dataset(category: &str) -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let mut cfg = GenerateConfig::new(category, 4, 3, 3, 5);
-    cfg.sdf.count = 500;
-    cfg.surface_samples = 500;
-    cfg.view.intrinsics.width = 160;
-    cfg.view.intrinsics.height = 120;
-    cfg.view.intrinsics.fx = 150.0;
-    cfg.view.intrinsics.fy = 150.0;
-    cfg.view.intrinsics.cx = 80.0;
-    cfg.view.intrinsics.cy = 60.0;
-    generate(&cfg, dir.path(), Existing::Refuse, &Silent).expect("tiny dataset");
+    small_dataset(dir.path(), category, (4, 3, 3, 5), 500, 500);
     dir
 }
 
