@@ -62,7 +62,9 @@ pub struct ReconstructCanonicalArgs {
     mesh: crate::mesh_args::MeshArgs,
 }
 
-/// Runs the command; everything is written to a sibling folder renamed at the end.
+/// Runs the command; everything is written to a sibling folder renamed at the end:
+/// `frames/frame_KK/` (the mean latent at each requested state), `samples/frame_KK/` (each
+/// sample at the first state), `reconstruction.png`, `samples.png`, `result.json`, `config.json`.
 pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
     let mut vae = TrainedVae::load(&a.vae).with_context(|| format!("loading the KA-VAE {}", a.vae.display()))?;
     a.mesh.apply(&mut vae)?;
@@ -111,6 +113,9 @@ pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
     std::fs::rename(&tmp, &a.out).with_context(|| format!("moving the output to {}", a.out.display()))?;
     println!("reconstruction of {} ({} samples): {}", a.input.display(), samples, a.out.display());
     println!("preview: {}", a.out.join("reconstruction.png").display());
+    if samples > 1 {
+        println!("each sample: {}", a.out.join("samples.png").display());
+    }
     println!("meshes (PLY per part, GLB): {}/frames/frame_*/", a.out.display());
     Ok(())
 }
@@ -143,6 +148,14 @@ fn write_all(
     let z = latent.complete(&canonical, sampler, samples, a.seed)?;
     let frames: Vec<(Vec<f32>, Vec<f32>, f32)> = states.iter().map(|q| (z.mean.clone(), q.clone(), 0.0)).collect();
     let decoded = decode_frames(vae, &frames, &out.join("frames"), "frames", &out.join("reconstruction.png"))?;
+    // Every sample on its own, at the first state: how much the completion varies.
+    let each: Vec<(Vec<f32>, Vec<f32>, f32)> =
+        z.samples.iter().enumerate().map(|(i, zi)| (zi.clone(), states[0].clone(), i as f32)).collect();
+    let per_sample = if each.len() > 1 {
+        decode_frames(vae, &each, &out.join("samples"), "samples", &out.join("samples.png"))?
+    } else {
+        Vec::new()
+    };
     write_json(
         &out.join("result.json"),
         &serde_json::json!({
@@ -154,6 +167,7 @@ fn write_all(
             "latent_ms": z.ms,
             "nfe": z.nfe,
             "frames": decoded,
+            "per_sample": per_sample,
         }),
     )?;
     Ok(())

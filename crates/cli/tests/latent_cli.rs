@@ -56,7 +56,7 @@ fn train_eval_and_reconstruct_with_both_latent_methods() {
         "reconstruct-canonical", "--vae", v, "--latent", diff.to_str().unwrap(), "--input", view.to_str().unwrap(), "--out",
         rc.to_str().unwrap(),
     ]));
-    for f in ["config.json", "result.json", "reconstruction.png", "frames/frame_00/object.glb", "frames/frame_00/base.ply"] {
+    for f in ["config.json", "result.json", "reconstruction.png", "samples.png", "frames/frame_00/object.glb", "frames/frame_00/base.ply", "samples/frame_01/lid.ply"] {
         assert!(rc.join(f).exists(), "{f}");
     }
 
