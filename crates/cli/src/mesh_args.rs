@@ -1,4 +1,4 @@
-//! Command-line overrides of the meshing settings, shared by `generate` and `eval vae`.
+//! Command-line overrides of the meshing settings, shared by `generate`, `eval vae`, `eval latent` and `reconstruct-canonical`.
 
 /// Overrides of the run's meshing settings.
 #[derive(clap::Args, Clone, Copy, Debug, serde::Serialize)]
@@ -13,6 +13,10 @@ pub struct MeshArgs {
     /// config's `mesh.min_component`; 0 keeps every piece).
     #[arg(long)]
     pub mesh_min_component: Option<f32>,
+    /// Lipschitz bound used to skip parts that cannot be the nearest (default: the run
+    /// config's `mesh.lipschitz`; 0 decodes every part everywhere).
+    #[arg(long)]
+    pub mesh_lipschitz: Option<f32>,
 }
 
 impl MeshArgs {
@@ -27,6 +31,9 @@ impl MeshArgs {
         }
         if let Some(m) = self.mesh_min_component {
             cfg.min_component = m;
+        }
+        if let Some(l) = self.mesh_lipschitz {
+            cfg.lipschitz = l;
         }
         Ok(vae.set_mesh_config(cfg)?)
     }

@@ -93,25 +93,44 @@ impl ArticulationDecoder {
         let k = self.kin.n_parts;
         let device = queries.device();
         let x = Tensor::stack::<4>(part_frames(queries, params, &self.kin), 1); // [B, K, Q, 3]
-        let feat = if self.n_freq > 0 {
-            let proj = x.clone().reshape([b * k * q, 3]).matmul(self.fourier.clone()).reshape([b, k, q, self.n_freq]);
-            Tensor::cat(vec![x, proj.clone().sin(), proj.cos()], 3)
-        } else {
-            x
-        };
         let part_code = Tensor::<2>::eye(k, &device).unsqueeze_dim::<3>(0).expand([b, k, k]);
-        let [_, f] = f_kg.dims();
-        let lat = Tensor::cat(vec![f_kg.unsqueeze_dim::<3>(1).expand([b, k, f]), part_code], 2);
-        let lat = self.latent_in.forward(lat).reshape([b, k, 1, self.hidden_dim]).expand([b, k, q, self.hidden_dim]);
-        let mut h = relu(self.query_in.forward(feat) + lat);
-        for l in &self.hidden {
-            h = relu(l.forward(h));
-        }
-        let part_sdf = self.out.forward(h).reshape([b, k, q]);
+        let part_sdf = self.part_mlp(f_kg, x, part_code);
         let inv_temp = self.log_inv_temp.val().exp().reshape([1, 1, 1]).expand([b, q, k]);
         let seg_logits = part_sdf.clone().swap_dims(1, 2).neg() * inv_temp;
         let sdf = part_sdf.clone().min_dim(1).reshape([b, q]);
         Decoded { part_sdf, sdf, seg_logits }
+    }
+
+    /// Part `part`'s own SDF alone at `queries [B, Q, 3]` -> `[B, Q]` (what meshing asks for
+    /// where the other parts cannot be the nearest).
+    pub fn decode_part_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams, part: usize) -> Tensor<2> {
+        let [b, q, _] = queries.dims();
+        let k = self.kin.n_parts;
+        let device = queries.device();
+        let frames = part_frames(queries, params, &self.kin);
+        let x = frames[part.min(k - 1)].clone().unsqueeze_dim::<4>(1); // [B, 1, Q, 3]
+        let code = Tensor::<2>::eye(k, &device).narrow(0, part.min(k - 1), 1).unsqueeze_dim::<3>(0).expand([b, 1, k]);
+        self.part_mlp(f_kg, x, code).reshape([b, q])
+    }
+
+    /// The shared SDF MLP on rest-frame points `x [B, P, Q, 3]` of the parts with one-hot codes
+    /// `codes [B, P, K]` -> `[B, P, Q]`.
+    fn part_mlp(&self, f_kg: Tensor<2>, x: Tensor<4>, codes: Tensor<3>) -> Tensor<3> {
+        let [b, p, q, _] = x.dims();
+        let feat = if self.n_freq > 0 {
+            let proj = x.clone().reshape([b * p * q, 3]).matmul(self.fourier.clone()).reshape([b, p, q, self.n_freq]);
+            Tensor::cat(vec![x, proj.clone().sin(), proj.cos()], 3)
+        } else {
+            x
+        };
+        let [_, f] = f_kg.dims();
+        let lat = Tensor::cat(vec![f_kg.unsqueeze_dim::<3>(1).expand([b, p, f]), codes], 2);
+        let lat = self.latent_in.forward(lat).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
+        let mut h = relu(self.query_in.forward(feat) + lat);
+        for l in &self.hidden {
+            h = relu(l.forward(h));
+        }
+        self.out.forward(h).reshape([b, p, q])
     }
 
     /// The joint-state head: `F_kg [B, F]` -> normalised joint states `A_hat [B, J]`.

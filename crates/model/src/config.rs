@@ -140,11 +140,15 @@ pub struct MeshConfig {
     /// Pieces of the mesh smaller than this fraction of the area of the largest piece of the
     /// same part are dropped (floating blobs of a learned SDF); 0 keeps everything.
     pub min_component: f32,
+    /// Assumed Lipschitz constant of each part's SDF: from the coarse lattice's per-part values
+    /// it bounds every part in each cell, and a part that cannot be the nearest is not decoded
+    /// there (the mesh is unchanged while the bound holds); 0 decodes every part everywhere.
+    pub lipschitz: f32,
 }
 
 impl Default for MeshConfig {
     fn default() -> Self {
-        Self { coarse: 32, levels: 2, bound: 1.05, clip_radius: 1.0, chunk: 16384, min_component: 0.02 }
+        Self { coarse: 32, levels: 2, bound: 1.05, clip_radius: 1.0, chunk: 16384, min_component: 0.02, lipschitz: 2.0 }
     }
 }
 
@@ -174,6 +178,9 @@ impl MeshConfig {
         }
         if self.chunk == 0 {
             return Err("mesh.chunk must be at least 1".into());
+        }
+        if !(self.lipschitz >= 0.0 && self.lipschitz.is_finite()) {
+            return Err(format!("mesh.lipschitz = {} must be a non-negative number", self.lipschitz));
         }
         if !(0.0..=1.0).contains(&self.min_component) {
             return Err(format!("mesh.min_component = {} must be in [0, 1]", self.min_component));

@@ -20,6 +20,58 @@ pub trait PartField: Sync {
     fn n_parts(&self) -> usize;
     /// Every part's SDF at `points`, row-major `[N, K]`.
     fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>>;
+    /// Part `part`'s SDF alone at `points` (default: every part's, one column kept).
+    fn part_sdf_one(&self, points: &[Vec3], part: usize) -> Result<Vec<f32>> {
+        let k = self.n_parts();
+        Ok(self.part_sdf(points)?.chunks_exact(k).map(|r| r[part]).collect())
+    }
+}
+
+/// Per-part values on the coarse lattice, and the bounds they give inside each coarse cell.
+///
+/// With a field `L`-Lipschitz in each part, part k's value at p lies within `L |p - c|` of its
+/// value at every corner c of p's cell: `LB_k(p) = max_c (G_k(c) - L |p - c|)` and
+/// `UB_k(p) = min_c (G_k(c) + L |p - c|)`. A part whose lower bound exceeds another part's upper
+/// bound cannot be the minimum (nor the argmin) at p, so it is not decoded there; its lower
+/// bound stands in for it. The minimum over parts, hence the mesh and its labels, are unchanged.
+struct CoarseBounds {
+    k: usize,
+    n: usize,
+    h: f32,
+    lo: f32,
+    lipschitz: f32,
+    /// `[node][part]`, nodes x-fastest.
+    values: Vec<f32>,
+}
+
+impl CoarseBounds {
+    fn node(&self, i: [usize; 3]) -> usize {
+        (i[2] * (self.n + 1) + i[1]) * (self.n + 1) + i[0]
+    }
+
+    /// `(lower, upper)` bounds of every part at `p`, or the exact values when p is a node.
+    fn bounds(&self, p: Vec3, lower: &mut [f32], upper: &mut [f32]) -> bool {
+        let g = (p - Vec3::splat(self.lo)) / self.h;
+        let cell = g.to_array().map(|v| (v.floor().max(0.0) as usize).min(self.n - 1));
+        lower.fill(f32::NEG_INFINITY);
+        upper.fill(f32::INFINITY);
+        for corner in 0..8 {
+            let c = [cell[0] + (corner & 1), cell[1] + ((corner >> 1) & 1), cell[2] + ((corner >> 2) & 1)];
+            let pos = Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32) * self.h + Vec3::splat(self.lo);
+            let d = p.distance(pos);
+            let row = &self.values[self.node(c) * self.k..][..self.k];
+            if d < 1e-4 * self.h {
+                lower.copy_from_slice(row);
+                upper.copy_from_slice(row);
+                return true;
+            }
+            for ((l, u), v) in lower.iter_mut().zip(upper.iter_mut()).zip(row) {
+                *l = l.max(v - self.lipschitz * d);
+                *u = u.min(v + self.lipschitz * d);
+            }
+        }
+        false
+    }
 }
 
 /// What meshing one shape cost.
@@ -31,6 +83,9 @@ pub struct MeshStats {
     pub extract_s: f64,
     /// Field evaluations (lattice nodes + vertices).
     pub evaluated: usize,
+    /// Part-SDF evaluations (a point decoded for one part counts one; dense decoding is
+    /// `evaluated x K`).
+    pub part_evaluations: usize,
     /// Nodes per side of the fine lattice.
     pub fine_nodes: u32,
 }
@@ -60,30 +115,85 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
     let start = Instant::now();
     let decode_time = RefCell::new(Duration::ZERO);
     let failure: RefCell<Option<ModelError>> = RefCell::new(None);
-    // Part SDFs of `pts`, row-major [N, K].
-    let eval = |pts: &[Vec3]| -> Vec<f32> {
-        let t = Instant::now();
-        let mut out = Vec::with_capacity(pts.len() * k);
-        // The decoder runs on one core per call: chunks go to every core.
+    // Every part's SDF at `pts` on all cores (one Burn flex call uses about one core), row-major
+    // [N, K]; `one`: only that part, [N].
+    let dense = |pts: &[Vec3], one: Option<usize>| -> Vec<f32> {
+        let width = if one.is_some() { 1 } else { k };
+        let mut out = Vec::with_capacity(pts.len() * width);
+        if pts.is_empty() {
+            return out;
+        }
         let size = cfg.chunk.min(pts.len().div_ceil(rayon::current_num_threads()).max(256));
-        let results: Vec<Result<Vec<f32>>> = pts.par_chunks(size).map(|c| field.part_sdf(c)).collect();
+        let results: Vec<Result<Vec<f32>>> = pts
+            .par_chunks(size)
+            .map(|c| match one {
+                Some(part) => field.part_sdf_one(c, part),
+                None => field.part_sdf(c),
+            })
+            .collect();
         for (chunk, res) in pts.chunks(size).zip(results) {
             match res {
-                Ok(v) if v.len() == chunk.len() * k => out.extend(v),
+                Ok(v) if v.len() == chunk.len() * width => out.extend(v),
                 Ok(v) => {
                     failure.borrow_mut().get_or_insert(ModelError::Invalid(format!(
-                        "meshing: the field returned {} values for {} points x {k} parts",
+                        "meshing: the field returned {} values for {} points x {width} parts",
                         v.len(),
                         chunk.len()
                     )));
-                    out.extend(std::iter::repeat_n(1.0, chunk.len() * k));
+                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
                 }
                 Err(e) => {
                     failure.borrow_mut().get_or_insert(e);
-                    out.extend(std::iter::repeat_n(1.0, chunk.len() * k));
+                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
                 }
             }
         }
+        out
+    };
+    let part_evals = RefCell::new(0usize);
+    let t = Instant::now();
+    let bounds = (k > 1 && cfg.lipschitz > 0.0).then(|| {
+        let n = cfg.coarse as usize;
+        let h = 2.0 * cfg.bound / n as f32;
+        let nodes: Vec<Vec3> = (0..(n + 1).pow(3))
+            .map(|i| Vec3::new((i % (n + 1)) as f32, ((i / (n + 1)) % (n + 1)) as f32, (i / (n + 1).pow(2)) as f32) * h - Vec3::splat(cfg.bound))
+            .collect();
+        *part_evals.borrow_mut() += nodes.len() * k;
+        CoarseBounds { k, n, h, lo: -cfg.bound, lipschitz: cfg.lipschitz, values: dense(&nodes, None) }
+    });
+    *decode_time.borrow_mut() += t.elapsed();
+    // Part SDFs of `pts`, row-major [N, K]: parts that cannot be the nearest are not decoded.
+    let eval = |pts: &[Vec3]| -> Vec<f32> {
+        let t = Instant::now();
+        let out = match &bounds {
+            None => {
+                *part_evals.borrow_mut() += pts.len() * k;
+                dense(pts, None)
+            }
+            Some(b) => {
+                let mut out = vec![0.0f32; pts.len() * k];
+                let mut todo: Vec<Vec<usize>> = vec![Vec::new(); k];
+                let (mut lo, mut hi) = (vec![0.0f32; k], vec![0.0f32; k]);
+                for (i, p) in pts.iter().enumerate() {
+                    let exact = b.bounds(*p, &mut lo, &mut hi);
+                    let best_upper = hi.iter().copied().fold(f32::INFINITY, f32::min);
+                    for part in 0..k {
+                        out[i * k + part] = lo[part];
+                        if !exact && lo[part] <= best_upper {
+                            todo[part].push(i);
+                        }
+                    }
+                }
+                for (part, idx) in todo.iter().enumerate() {
+                    let sub: Vec<Vec3> = idx.iter().map(|&i| pts[i]).collect();
+                    *part_evals.borrow_mut() += sub.len();
+                    for (&i, v) in idx.iter().zip(dense(&sub, Some(part))) {
+                        out[i * k + part] = v;
+                    }
+                }
+                out
+            }
+        };
         *decode_time.borrow_mut() += t.elapsed();
         out
     };
@@ -125,6 +235,7 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
         decode_s,
         extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
         evaluated: iso.evaluated + object.vertices.len(),
+        part_evaluations: part_evals.into_inner(),
         fine_nodes: iso.fine_dims[0],
     };
     Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
@@ -203,6 +314,23 @@ mod tests {
         let faces: usize = m.parts.iter().map(|p| p.faces.len()).sum();
         assert_eq!(faces, m.object.faces.len(), "every face goes to exactly one part");
         assert!(m.stats.evaluated < 129usize.pow(3) / 4, "coarse to fine must decode far fewer nodes than dense");
+    }
+
+    #[test]
+    fn skipping_parts_that_cannot_be_nearest_leaves_the_mesh_unchanged() {
+        let dense = MeshConfig { lipschitz: 0.0, ..MeshConfig::default() };
+        let a = mesh_parts(&SplitSphere, &dense, 1.0).unwrap();
+        let b = mesh_parts(&SplitSphere, &MeshConfig::default(), 1.0).unwrap();
+        assert_eq!(a.object.vertices, b.object.vertices);
+        assert_eq!(a.object.faces, b.object.faces);
+        assert_eq!(a.vertex_labels, b.vertex_labels);
+        assert_eq!(a.stats.part_evaluations, 2 * a.stats.evaluated, "dense decoding: every part at every point");
+        assert!(
+            b.stats.part_evaluations * 10 < a.stats.part_evaluations * 8,
+            "culling decodes {} part values against {} dense",
+            b.stats.part_evaluations,
+            a.stats.part_evaluations
+        );
     }
 
     struct Failing;

@@ -213,6 +213,16 @@ impl PartField for DecodedField<'_> {
         // [1, K, N] -> [N, K]
         host(d.part_sdf.reshape([self.n_parts(), n]).swap_dims(0, 1))
     }
+
+    fn part_sdf_one(&self, points: &[Vec3], part: usize) -> Result<Vec<f32>> {
+        let n = points.len();
+        if n == 0 {
+            return Ok(Vec::new());
+        }
+        let v: Vec<f32> = points.iter().flat_map(|p| p.to_array()).collect();
+        let q = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.vae.device);
+        host(self.vae.model.omega().decode_part_sdf(self.f_kg.clone(), q, &self.params, part))
+    }
 }
 
 fn host<const D: usize>(t: Tensor<D>) -> Result<Vec<f32>> {
