@@ -122,21 +122,7 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     }
     let cloud = read_point_cloud(&a.from).context("reading --from")?;
     let other = a.interpolate.as_deref().map(read_point_cloud).transpose().context("reading --interpolate")?;
-    prepare_out(&a.out, a.force)?;
-    let tmp = sibling(&a.out, "partial");
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).with_context(|| format!("removing {}", tmp.display()))?;
-    }
-    std::fs::create_dir_all(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
-    let res = write_all(&vae, &a, &states, &cloud, other.as_deref(), &tmp);
-    if let Err(e) = res {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    if a.out.exists() {
-        std::fs::remove_dir_all(&a.out).with_context(|| format!("replacing {}", a.out.display()))?;
-    }
-    std::fs::rename(&tmp, &a.out).with_context(|| format!("moving the output to {}", a.out.display()))?;
+    write_atomically(&a.out, a.force, |tmp| write_all(&vae, &a, &states, &cloud, other.as_deref(), tmp))?;
     println!("sweep strip: {}", a.out.join("sweep.png").display());
     if a.interpolate.is_some() {
         println!("interpolation strip: {}", a.out.join("interpolation.png").display());
@@ -276,13 +262,32 @@ fn file_stem(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
-pub(crate) fn sibling(path: &Path, tag: &str) -> PathBuf {
+fn sibling(path: &Path, tag: &str) -> PathBuf {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
     path.with_file_name(format!(".{name}.{tag}"))
 }
 
+/// Writes an output folder through a sibling `.NAME.partial` folder renamed at the end, so a
+/// refused or failed run leaves nothing; a non-empty `out` is refused unless `force`.
+pub(crate) fn write_atomically(out: &Path, force: bool, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    prepare_out(out, force)?;
+    let tmp = sibling(out, "partial");
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).with_context(|| format!("removing {}", tmp.display()))?;
+    }
+    std::fs::create_dir_all(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
+    if let Err(e) = write(&tmp) {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(e);
+    }
+    if out.exists() {
+        std::fs::remove_dir_all(out).with_context(|| format!("replacing {}", out.display()))?;
+    }
+    std::fs::rename(&tmp, out).with_context(|| format!("moving the output to {}", out.display()))
+}
+
 /// Refuses a non-empty output folder unless `force`.
-pub(crate) fn prepare_out(out: &Path, force: bool) -> Result<()> {
+fn prepare_out(out: &Path, force: bool) -> Result<()> {
     if out.exists() {
         if !out.is_dir() {
             bail!("--out {} exists and is not a folder", out.display());

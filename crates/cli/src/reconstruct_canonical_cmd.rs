@@ -2,7 +2,7 @@
 //! completed by the latent model into a KA-VAE latent, decoded and meshed (the paper's
 //! reconstruction module alone; `reconstruct` will estimate the pose instead).
 
-use crate::generate_cmd::{decode_frames, parse_states, prepare_out, sibling};
+use crate::generate_cmd::{decode_frames, parse_states, write_atomically};
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use kinediff_data::cloud_io::{check_cloud, read_point_cloud};
@@ -96,21 +96,7 @@ pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
         SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(cfg.strided_steps).max(1)),
     };
     let samples = a.samples.unwrap_or(cfg.samples).max(1);
-    prepare_out(&a.out, a.force)?;
-    let tmp = sibling(&a.out, "partial");
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).with_context(|| format!("removing {}", tmp.display()))?;
-    }
-    std::fs::create_dir_all(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
-    let res = write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, &tmp);
-    if let Err(e) = res {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    if a.out.exists() {
-        std::fs::remove_dir_all(&a.out).with_context(|| format!("replacing {}", a.out.display()))?;
-    }
-    std::fs::rename(&tmp, &a.out).with_context(|| format!("moving the output to {}", a.out.display()))?;
+    write_atomically(&a.out, a.force, |tmp| write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, tmp))?;
     println!("reconstruction of {} ({} samples): {}", a.input.display(), samples, a.out.display());
     println!("preview: {}", a.out.join("reconstruction.png").display());
     if samples > 1 {

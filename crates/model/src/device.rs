@@ -32,3 +32,9 @@ fn gpu_device() -> Result<Device> {
             .into(),
     ))
 }
+
+/// A tensor's values read back to the host as f32.
+pub(crate) fn host<const D: usize>(t: burn::prelude::Tensor<D>) -> Result<Vec<f32>> {
+    t.try_into_vec_as::<f32>()
+        .map_err(|e| crate::error::ModelError::Invalid(format!("reading a tensor back failed: {e:?}")))
+}

@@ -8,7 +8,7 @@ use crate::checkpoint::{
 };
 use crate::config::DeviceChoice;
 use crate::ddpm::Ddpm;
-use crate::device::inference_device;
+use crate::device::{host, inference_device};
 use crate::error::{ModelError, Result};
 use crate::latent_config::LatentConfig;
 use crate::latent_data::{ZStats, subsample};
@@ -133,7 +133,7 @@ impl TrainedLatent {
         let d = self.stats.mean.len();
         let (raw, nfe) = match &self.net {
             LatentNet::Regression(net) => {
-                let v: Vec<f32> = net.forward(&[cloud], &self.device).try_into_vec_as().map_err(tensor_err)?;
+                let v: Vec<f32> = host(net.forward(&[cloud], &self.device))?;
                 (vec![v], 1)
             }
             LatentNet::Diffusion(net) => {
@@ -161,6 +161,3 @@ impl TrainedLatent {
     }
 }
 
-fn tensor_err(e: impl std::fmt::Debug) -> ModelError {
-    ModelError::Invalid(format!("reading a tensor: {e:?}"))
-}

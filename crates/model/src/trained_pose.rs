@@ -7,7 +7,7 @@
 
 use crate::checkpoint::{CheckpointInfo, POSE_REGRESSION_KIND, POSE_SCORE_KIND, load_weights, read_checkpoint_info_of, resolve_checkpoint};
 use crate::config::DeviceChoice;
-use crate::device::inference_device;
+use crate::device::{host, inference_device};
 use crate::error::{ModelError, Result};
 use crate::pf_ode::{PfOdeOptions, sample_pf_ode};
 use crate::pose_aggregate::{PoseSpread, aggregate};
@@ -130,12 +130,13 @@ impl TrainedPose {
         let t0 = Instant::now();
         let (estimate, spread, nfe, encode_ms) = match &self.net {
             PoseNet::Regression(net) => {
-                let x: Vec<f32> = net.forward(cloud).try_into_vec_as().map_err(tensor_err)?;
+                let x: Vec<f32> = host(net.forward(cloud))?;
                 (self.layout.decode(&x, centroid), None, 0, 0.0)
             }
             PoseNet::Score(net) => {
                 let cond = net.condition(cloud);
-                let _ = cond.clone().try_into_vec_as::<f32>().map_err(tensor_err)?;
+                // Read back so that the time measured is the encoder's, not queued work.
+                host(cond.clone())?;
                 let encode_ms = t0.elapsed().as_secs_f64() * 1e3;
                 let (hyps, nfe) = self.sample_hypotheses(net, cond, &mut rng)?;
                 let hyps: Vec<ArticulatedPose> =
@@ -178,6 +179,3 @@ impl TrainedPose {
     }
 }
 
-fn tensor_err(e: impl std::fmt::Debug) -> ModelError {
-    ModelError::Invalid(format!("reading a tensor: {e:?}"))
-}

@@ -6,7 +6,7 @@
 
 use crate::checkpoint::{CheckpointInfo, load_model, resolve_checkpoint};
 use crate::config::{DeviceChoice, MeshConfig};
-use crate::device::inference_device;
+use crate::device::{host, inference_device};
 use crate::error::{ModelError, Result};
 use crate::ka_vae::KaVae;
 use crate::kinematics::Kinematics;
@@ -223,8 +223,4 @@ impl PartField for DecodedField<'_> {
         let q = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.vae.device);
         host(self.vae.model.omega().decode_part_sdf(self.f_kg.clone(), q, &self.params, part))
     }
-}
-
-fn host<const D: usize>(t: Tensor<D>) -> Result<Vec<f32>> {
-    t.try_into_vec_as::<f32>().map_err(|e| ModelError::Invalid(format!("reading a tensor back failed: {e:?}")))
 }

@@ -3,7 +3,9 @@
 
 use glam::Vec3;
 use kinediff_data::ObjectInfo;
-use kinediff_data::dataset::{Existing, GenerateConfig, Manifest, Silent, generate};
+mod common;
+use common::*;
+use kinediff_data::dataset::Manifest;
 use kinediff_data::files::read_json;
 use kinediff_geom::{Joint, JointKind, KinematicTree};
 use kinediff_model::burn::prelude::*;
@@ -18,23 +20,10 @@ use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 
-fn tiny_config() -> RunConfig {
-    RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).expect("tiny config")
-}
-
 /// A 3-instance, 3-state laptop dataset in a fresh temporary folder (about 0.1 s).
 fn dataset() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let mut cfg = GenerateConfig::new("laptop", 3, 3, 1, 11);
-    cfg.sdf.count = 3000;
-    cfg.surface_samples = 2000;
-    cfg.view.intrinsics.width = 160;
-    cfg.view.intrinsics.height = 120;
-    cfg.view.intrinsics.fx = 150.0;
-    cfg.view.intrinsics.fy = 150.0;
-    cfg.view.intrinsics.cx = 80.0;
-    cfg.view.intrinsics.cy = 60.0;
-    generate(&cfg, dir.path(), Existing::Refuse, &Silent).expect("tiny dataset");
+    small_dataset(dir.path(), "laptop", (3, 3, 1, 11), 3000, 2000);
     dir
 }
 
