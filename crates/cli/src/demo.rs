@@ -1,22 +1,26 @@
 //! `kinediff demo`: the built-in demonstration on a synthetic default (no download, no training).
 //!
-//! Until the trained models land, the demo exercises the data pipeline end to end: one instance
-//! of every category rendered from a tabletop depth camera (preview images), and a small laptop
-//! dataset generated, written and checked.
+//! It draws one procedural instance of every category (preview images), then renders an unseen
+//! laptop from a tabletop depth camera, writes the depth image as a user would have it (16-bit
+//! PNG in millimetres) and reconstructs it with the pretrained laptop models committed in
+//! `models/laptop`, comparing the result with the truth it was rendered from.
 
-use crate::progress::Bar;
-use anyhow::Result;
+use crate::reconstruct_cmd::{Outputs, load_models};
+use anyhow::{Context, Result};
 use clap::Args;
 use kinediff_data::Category;
-use kinediff_data::dataset::{Existing, GenerateConfig, generate};
 use kinediff_data::preview::{depth_with_points, hstack, shaded, three_quarter_view};
 use kinediff_data::surface::sample_surface;
 use kinediff_data::view::{ViewConfig, render_view};
+use kinediff_geom::transform::geodesic_angle;
+use kinediff_recon::ReconConfig;
+use kinediff_recon::observation::{PinholeParams, read_observation};
 use rand::SeedableRng;
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `demo`.
-#[derive(Args)]
+#[derive(Args, Serialize)]
 pub struct DemoArgs {
     /// Output folder (replaced if it holds an earlier demo).
     #[arg(long, default_value = "out/demo")]
@@ -24,10 +28,15 @@ pub struct DemoArgs {
     /// Seed of the synthetic objects and views.
     #[arg(long, default_value_t = 7)]
     seed: u64,
+    /// Model set for the reconstruction (default: the committed laptop models).
+    #[arg(long)]
+    models: Option<PathBuf>,
 }
 
 /// Runs the demo.
 pub fn run(args: DemoArgs) -> Result<()> {
+    // Load first: a missing or broken model set fails before anything is written.
+    let models = load_models("laptop", args.models.as_deref())?;
     let previews = args.out.join("previews");
     std::fs::create_dir_all(&previews)?;
     for cat in Category::ALL {
@@ -35,24 +44,73 @@ pub fn run(args: DemoArgs) -> Result<()> {
         category_preview(cat, args.seed, &path)?;
         println!("preview of a {cat}: {}", path.display());
     }
-    let data = args.out.join("laptop-data");
-    let mut cfg = GenerateConfig::new("laptop", 3, 3, 1, args.seed);
-    cfg.sdf.count = 20_000;
-    cfg.surface_samples = 10_000;
-    let bar = Bar::new("generating a small laptop dataset");
-    let manifest = generate(&cfg, &data, Existing::Overwrite, &bar)?;
-    drop(bar);
-    let report = kinediff_data::inspect::inspect(&data)?;
+
+    // An unseen laptop, rendered as a depth camera would see it.
+    let obj = Category::Laptop.instance(args.seed + 1000)?;
+    let q_true: Vec<f32> = obj.tree().joints.iter().map(|j| j.limits[0] + 0.45 * (j.limits[1] - j.limits[0])).collect();
+    let st = obj.at_state(&q_true)?;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed);
+    let surface = sample_surface(&st, 20_000, &mut rng)?;
+    let view = render_view(&st, &surface, Category::Laptop.view_range(), &ViewConfig::default(), &mut rng)?;
+    let input = args.out.join("input");
+    std::fs::create_dir_all(&input)?;
+    let depth_png = input.join("depth.png");
+    write_depth_png(&depth_png, &view.depth, view.intrinsics.width, view.intrinsics.height)?;
+    let mask_png = input.join("mask.png");
+    let mask: Vec<u8> = view.label_image.iter().map(|l| if *l == kinediff_data::render::NO_PART { 0 } else { 255 }).collect();
+    image::GrayImage::from_raw(view.intrinsics.width, view.intrinsics.height, mask)
+        .context("mask size")?
+        .save(&mask_png)
+        .with_context(|| format!("writing {}", mask_png.display()))?;
+    let i = view.intrinsics;
+    let intr = PinholeParams { fx: i.fx, fy: i.fy, cx: i.cx, cy: i.cy };
+    let intr_text = format!("{},{},{},{}", i.fx, i.fy, i.cx, i.cy);
+    std::fs::write(input.join("intrinsics.txt"), format!("{intr_text}\n"))?;
+
+    // The same path as `kinediff reconstruct --input depth.png --intrinsics ... --mask mask.png`.
+    let (points, source) = read_observation(&depth_png, Some(intr), Some(&mask_png))?;
+    let cfg = ReconConfig::for_models(&models);
+    let out = Outputs::compute(&models, &points, &cfg)?;
+    let recon = args.out.join("reconstruction");
+    crate::generate_cmd::write_atomically(&recon, true, |tmp| out.write(&models, &args, &points, &source, &[], &cfg, 0.0, tmp))?;
+
+    let best = out.rec.best();
+    let rot = geodesic_angle(&best.base.rot, &view.viewpoint.base_pose.rot).to_degrees();
+    let trans = (best.base.trans - view.viewpoint.base_pose.trans).length();
+    let t = &out.rec.times;
     println!(
-        "laptop dataset: {} ({} instances, {} views, {} files checked, {} problems)",
-        data.display(),
-        manifest.instances.len(),
-        report.views,
-        report.files_checked,
-        report.problems.len()
+        "reconstructed the laptop from {} depth points in {:.0} ms (pose {:.0}, latent {:.0}, refinement {:.0}, meshing {:.0})",
+        points.len(),
+        t.total_ms(),
+        t.pose_ms,
+        t.latent_ms,
+        t.refine_ms,
+        t.mesh_ms
     );
-    println!("inspect it with: kinediff data inspect {}", data.display());
+    println!(
+        "against the truth: base rotation {rot:.1} deg, translation {:.1} mm, lid angle {:.1} deg (true {:.1})",
+        trans * 1e3,
+        best.q[0].to_degrees(),
+        q_true[0].to_degrees()
+    );
+    println!("input: {} (with mask.png and intrinsics.txt)", depth_png.display());
+    println!("preview: {}", recon.join("preview.png").display());
+    println!("result, meshes, GLB, URDF: {}", recon.display());
+    println!(
+        "the same from the command line: kinediff reconstruct --category laptop --input {} --mask {} --intrinsics {intr_text} --out OUT",
+        depth_png.display(),
+        mask_png.display()
+    );
     Ok(())
+}
+
+/// A depth image (metres, 0 = none) as a 16-bit PNG in millimetres.
+fn write_depth_png(path: &Path, depth: &[f32], w: u32, h: u32) -> Result<()> {
+    let mm: Vec<u16> = depth.iter().map(|d| if *d > 0.0 { (d * 1000.0).round().clamp(0.0, 65535.0) as u16 } else { 0 }).collect();
+    image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_raw(w, h, mm)
+        .context("depth size")?
+        .save(path)
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 /// Renders one instance of `cat` at a mid-range joint state into a three-panel preview PNG.

@@ -28,6 +28,42 @@ pub enum EvalCommand {
     /// conventions) by visible-ratio bucket, for the KA-VAE bound (complete clouds), the
     /// diffusion model (full and strided sampling) and the regression baseline, with times.
     Latent(LatentArgs),
+    /// End-to-end reconstruction of test views with a model set (pose, KA-VAE, latent): CD-w/s/m
+    /// in the camera frame, per-part rotation and translation, joint state errors, round by
+    /// round (refinement ablation) and by visible ratio (occlusion ablation), with stage times.
+    Recon(ReconArgs),
+}
+
+/// Arguments of `eval recon`.
+#[derive(Args)]
+pub struct ReconArgs {
+    /// Model set folder (pose/, vae/, latent/); default: the committed models of the dataset's
+    /// category.
+    #[arg(long)]
+    models: Option<PathBuf>,
+    /// Dataset folder; its test views are evaluated.
+    #[arg(long)]
+    data: PathBuf,
+    /// Refinement rounds (rows 0..=N are reported).
+    #[arg(long, default_value_t = 5)]
+    rounds: usize,
+    /// Evaluate at most this many views (spread evenly).
+    #[arg(long)]
+    views: Option<usize>,
+    /// Print the figures as one JSON object on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Also write the JSON report (with every view) to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Points sampled on each mesh.
+    #[arg(long, default_value_t = 30_000)]
+    mesh_samples: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    #[command(flatten)]
+    mesh: crate::mesh_args::MeshArgs,
 }
 
 /// Arguments of `eval latent`.
@@ -159,6 +195,7 @@ pub fn run(cmd: EvalCommand) -> Result<()> {
         EvalCommand::Vae(a) => run_vae(a),
         EvalCommand::Pose(a) => run_pose(a),
         EvalCommand::Latent(a) => run_latent(a),
+        EvalCommand::Recon(a) => run_recon(a),
     }
 }
 
@@ -381,6 +418,73 @@ fn run_latent(a: LatentArgs) -> Result<()> {
             println!("  {:>3}-{:<3} %  {}", (s.range[0] * 100.0) as u32, (s.range[1] * 100.0) as u32, b(s));
         }
     }
+    if let Some(path) = &a.report {
+        println!("report: {}", path.display());
+    }
+    Ok(())
+}
+
+fn run_recon(a: ReconArgs) -> Result<()> {
+    use kinediff_recon::eval_recon::{EvalReconOptions, ReconRow, eval_recon};
+    let manifest = kinediff_data::dataset::Manifest::load(&a.data).with_context(|| format!("reading {}", a.data.display()))?;
+    let mut models = crate::reconstruct_cmd::load_models(&manifest.category, a.models.as_deref())?;
+    a.mesh.apply(&mut models.vae)?;
+    let mut recon = kinediff_recon::ReconConfig::for_models(&models);
+    recon.rounds = a.rounds;
+    recon.seed = a.seed;
+    let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
+    let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
+    let report = eval_recon(&models, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
+    drop(bar);
+    if let Some(path) = &a.report {
+        kinediff_data::files::write_json(path, &report)?;
+    }
+    if a.json {
+        let mut v = serde_json::to_value(&report)?;
+        if let Some(o) = v.as_object_mut() {
+            o.remove("per_view");
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "end-to-end reconstruction, {} {} test views of {} (camera frame; CD x1000, unit sphere, L1 / L2)",
+        report.views,
+        report.category,
+        report.data.display()
+    );
+    let line = |r: &ReconRow| {
+        println!(
+            "  {:<8} {:>3} views  CD-w {}  CD-s {}  CD-m {}  rot {}  trans {}  joint {}{}",
+            r.label,
+            r.views,
+            cd(&r.cd_w),
+            cd(&r.cd_s),
+            cd(&r.cd_m),
+            r.rotation_deg.map(|s| format!("{:.2} deg", s.mean)).unwrap_or_else(|| "-".into()),
+            r.translation_m.map(|s| format!("{:.4} m", s.mean)).unwrap_or_else(|| "-".into()),
+            match (r.joint_state_deg, r.joint_state_m) {
+                (Some(d), Some(m)) => format!("{:.2} deg / {:.4} m", d.mean, m.mean),
+                (Some(d), None) => format!("{:.2} deg", d.mean),
+                (None, Some(m)) => format!("{:.4} m", m.mean),
+                (None, None) => "-".into(),
+            },
+            if r.empty > 0 { format!("  ({} empty)", r.empty) } else { String::new() }
+        )
+    };
+    println!("refinement rounds:");
+    report.by_round.iter().for_each(line);
+    println!("visible ratio (after {} rounds):", a.rounds);
+    report.by_visibility.iter().for_each(line);
+    let t = &report.times;
+    println!(
+        "time per view: {:.0} ms (pose {:.0}, latent {:.0}, refinement {:.0}, meshing {:.0})",
+        t.total_ms(),
+        t.pose_ms,
+        t.latent_ms,
+        t.refine_ms,
+        t.mesh_ms
+    );
     if let Some(path) = &a.report {
         println!("report: {}", path.display());
     }

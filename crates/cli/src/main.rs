@@ -8,6 +8,7 @@ mod generate_cmd;
 mod mesh_args;
 mod progress;
 mod reconstruct_canonical_cmd;
+mod reconstruct_cmd;
 mod train_cmd;
 
 use clap::{Parser, Subcommand};
@@ -32,7 +33,7 @@ enum Command {
     #[command(subcommand)]
     Train(train_cmd::TrainCommand),
     /// Evaluates trained models on a dataset's test instances: `eval vae`, `eval pose`,
-    /// `eval latent`.
+    /// `eval latent`, `eval recon`.
     #[command(subcommand)]
     Eval(eval_cmd::EvalCommand),
     /// Encodes a complete object with a KA-VAE and decodes it at any joint states (meshes per
@@ -41,6 +42,10 @@ enum Command {
     /// Completes a dataset view, canonicalised with its ground-truth pose, into a KA-VAE latent
     /// with the latent model, and writes the decoded part meshes (PLY, GLB) and a preview.
     ReconstructCanonical(reconstruct_canonical_cmd::ReconstructCanonicalArgs),
+    /// Reconstructs one camera-frame observation (point cloud or depth image): pose, joints, a
+    /// complete part-segmented mesh refined by joint-centric rounds, PLY / GLB / URDF exports and
+    /// a preview; `--joints` re-articulates the result.
+    Reconstruct(reconstruct_cmd::ReconstructArgs),
 }
 
 fn main() {
@@ -52,6 +57,7 @@ fn main() {
         Command::Eval(cmd) => eval_cmd::run(cmd),
         Command::Generate(args) => generate_cmd::run(args),
         Command::ReconstructCanonical(args) => reconstruct_canonical_cmd::run(args),
+        Command::Reconstruct(args) => reconstruct_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

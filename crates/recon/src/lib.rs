@@ -1,0 +1,22 @@
+//! End-to-end inference of KineDiff3D: a camera-frame partial cloud in; pose, joints and a
+//! complete part-segmented mesh out, refined by joint-centric rounds, exported as PLY, GLB and
+//! URDF.
+//!
+//! - [`model_set`]: the pose, KA-VAE and latent models of a category, checked together;
+//! - [`observation`]: clouds and depth images into camera-frame points;
+//! - [`pipeline`]: pose -> canonicalise -> latent -> decode, then refinement rounds;
+//! - [`refine`]: the joint-centric pose step;
+//! - [`urdf_export`]: the digital twin;
+//! - [`eval_recon`]: the refinement and occlusion ablations.
+
+pub mod error;
+pub mod eval_recon;
+pub mod model_set;
+pub mod observation;
+pub mod pipeline;
+pub mod refine;
+pub mod urdf_export;
+
+pub use error::{ReconError, Result};
+pub use model_set::ModelSet;
+pub use pipeline::{Estimate, ReconConfig, ReconMesh, Reconstruction, mesh_estimate, reconstruct};

@@ -1,0 +1,97 @@
+//! The three trained modules of one category, loaded together and checked against each other:
+//! `DIR/pose` (score model or baseline), `DIR/vae` (KA-VAE) and `DIR/latent` (latent model
+//! trained against that KA-VAE). Each may be a run folder or a checkpoint folder.
+
+use crate::error::{ReconError, Result};
+use kinediff_model::TrainedVae;
+use kinediff_model::trained_latent::TrainedLatent;
+use kinediff_model::trained_pose::TrainedPose;
+use std::path::{Path, PathBuf};
+
+/// Sub-folders of a model set.
+pub const POSE_DIR: &str = "pose";
+/// The KA-VAE's sub-folder.
+pub const VAE_DIR: &str = "vae";
+/// The latent model's sub-folder.
+pub const LATENT_DIR: &str = "latent";
+
+/// Pose, KA-VAE and latent model of one category.
+#[derive(Debug)]
+pub struct ModelSet {
+    /// Pose and joint estimator.
+    pub pose: TrainedPose,
+    /// Shape prior (decoder and meshing).
+    pub vae: TrainedVae,
+    /// Latent completion.
+    pub latent: TrainedLatent,
+    /// Where they were loaded from.
+    pub dir: PathBuf,
+}
+
+impl ModelSet {
+    /// Loads `dir/{pose,vae,latent}`; refuses a set whose modules disagree on the category, or
+    /// a latent model trained against another KA-VAE.
+    pub fn load(dir: &Path) -> Result<Self> {
+        if !dir.is_dir() {
+            return Err(ReconError::input(dir, "no such model folder (it should hold pose/, vae/ and latent/)"));
+        }
+        let sub = |name: &str| -> Result<PathBuf> {
+            let p = dir.join(name);
+            if p.is_dir() {
+                Ok(p)
+            } else {
+                Err(ReconError::input(dir, format!("no '{name}/' model in this folder (a model set holds pose/, vae/ and latent/)")))
+            }
+        };
+        let pose = TrainedPose::load(&sub(POSE_DIR)?)?;
+        let vae = TrainedVae::load(&sub(VAE_DIR)?)?;
+        let latent = TrainedLatent::load(&sub(LATENT_DIR)?)?;
+        if pose.category() != vae.category() {
+            return Err(ReconError::Invalid(format!(
+                "{}: the pose model is for '{}' but the KA-VAE for '{}'",
+                dir.display(),
+                pose.category(),
+                vae.category()
+            )));
+        }
+        if vae.kinematics().joints.len() != pose.layout().kinematics.joints.len()
+            || vae.kinematics().n_parts != pose.layout().kinematics.n_parts
+        {
+            return Err(ReconError::Invalid(format!(
+                "{}: the pose model and the KA-VAE describe different kinematic trees",
+                dir.display()
+            )));
+        }
+        latent.check_vae(&vae)?;
+        Ok(Self { pose, vae, latent, dir: dir.to_path_buf() })
+    }
+
+    /// The category of the set.
+    pub fn category(&self) -> &str {
+        self.vae.category()
+    }
+
+    /// Refuses a set of another category than `expected`.
+    pub fn check_category(&self, expected: &str) -> Result<()> {
+        if self.category() == expected {
+            Ok(())
+        } else {
+            Err(ReconError::Invalid(format!(
+                "the models in {} are for '{}', not '{expected}'",
+                self.dir.display(),
+                self.category()
+            )))
+        }
+    }
+}
+
+/// The pretrained models committed with the sources for `category`: `$KINEDIFF_MODELS/<category>`
+/// when that variable is set, else `models/<category>` of the source tree this binary was built
+/// from, else `models/<category>` under the working directory.
+pub fn default_models_dir(category: &str) -> PathBuf {
+    if let Some(root) = std::env::var_os("KINEDIFF_MODELS") {
+        return PathBuf::from(root).join(category);
+    }
+    let built = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models").join(category);
+    if built.is_dir() { built } else { Path::new("models").join(category) }
+}

@@ -1,0 +1,276 @@
+//! The whole inference (the paper's "Inference and Iterative Optimization"): the pose module
+//! estimates the base pose and joints of the camera-frame cloud, the cloud is canonicalised by
+//! that pose, the latent model completes the shape code Z, and refinement rounds alternate
+//! (1) the joint-centric pose step ([`crate::refine`]) and (2) re-canonicalising with the
+//! refined pose and regenerating Z. Every state met is scored by the same objective and the
+//! best is kept, so a round never leaves the result worse than before it.
+
+use crate::error::{ReconError, Result};
+use crate::model_set::ModelSet;
+use crate::refine::{ArticulatedField, RefineConfig, objective, refine};
+use glam::Vec3;
+use kinediff_data::dataset::derive_seed;
+use kinediff_geom::{KinematicTree, Pose, TriMesh};
+use kinediff_model::TrainedVae;
+use kinediff_model::latent_data::{canonicalise, subsample};
+use kinediff_model::meshing::PartMeshes;
+use kinediff_model::trained_latent::Sampler;
+use kinediff_model::trained_pose::PoseResult;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::time::Instant;
+
+/// Settings of one reconstruction.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReconConfig {
+    /// Refinement rounds (0: the modules' first answer).
+    pub rounds: usize,
+    /// Latent sampler.
+    pub sampler: Sampler,
+    /// Latent samples drawn per completion (their mean is decoded).
+    pub samples: usize,
+    /// Seed of every random choice (subsamples, hypotheses, latent noise).
+    pub seed: u64,
+    /// The pose step of each round.
+    pub refine: RefineConfig,
+}
+
+impl ReconConfig {
+    /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count.
+    pub fn for_models(models: &ModelSet) -> Self {
+        let s = &models.latent.config().sample;
+        Self {
+            rounds: 5,
+            sampler: Sampler::Strided(s.strided_steps.max(1)),
+            samples: s.samples.max(1),
+            seed: 0,
+            refine: RefineConfig::default(),
+        }
+    }
+}
+
+/// One state of the reconstruction: where the object is, how it is articulated, what it is.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    /// Base pose: canonical frame -> camera.
+    pub base: Pose,
+    /// Joint states (radians / metres).
+    pub q: Vec<f32>,
+    /// KA-VAE latent.
+    pub z: Vec<f32>,
+    /// Joints in the canonical frame, read from `z` by the KA-VAE's joint head (the ones the
+    /// decoder places the parts by).
+    pub joints: KinematicTree,
+    /// Refinement objective (m^2, [`crate::refine`]).
+    pub objective: f32,
+}
+
+impl Estimate {
+    /// Every part's pose in the camera (kinematic chaining at `q`).
+    pub fn part_poses(&self) -> Vec<Pose> {
+        self.joints.part_motions_unchecked(&self.q).iter().map(|m| self.base.compose(m)).collect()
+    }
+
+    /// The joints expressed in the camera frame.
+    pub fn joints_in_camera(&self) -> Vec<kinediff_geom::Joint> {
+        self.joints.joints.iter().map(|j| j.expressed_in(&self.base)).collect()
+    }
+}
+
+/// What one refinement round did.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RoundLog {
+    /// Round number (from 1).
+    pub round: usize,
+    /// Objective before the round (the best so far).
+    pub before: f32,
+    /// After the pose step.
+    pub refined: f32,
+    /// After regenerating Z from the re-canonicalised cloud.
+    pub regenerated: f32,
+    /// The best after the round.
+    pub best: f32,
+    /// Accepted Gauss-Newton steps.
+    pub accepted: usize,
+    /// Wall time of the round (ms).
+    pub ms: f64,
+}
+
+/// Wall times of the stages (ms).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StageTimes {
+    /// Pose and joint estimation (encoder and sampling).
+    pub pose_ms: f64,
+    /// First latent completion, with its decode of the joints.
+    pub latent_ms: f64,
+    /// All refinement rounds (pose steps and regenerations).
+    pub refine_ms: f64,
+    /// Meshing of the kept estimate.
+    pub mesh_ms: f64,
+}
+
+impl StageTimes {
+    /// Their sum.
+    pub fn total_ms(&self) -> f64 {
+        self.pose_ms + self.latent_ms + self.refine_ms + self.mesh_ms
+    }
+}
+
+/// The outcome of [`reconstruct`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Reconstruction {
+    /// The pose module's answer (with its hypotheses' spread).
+    pub initial: PoseResult,
+    /// `best_after[r]`: the kept estimate after `r` rounds (`[0]`: before refinement).
+    pub best_after: Vec<Estimate>,
+    /// Each round's objectives.
+    pub rounds: Vec<RoundLog>,
+    /// Stage times (meshing is filled by [`mesh_estimate`]'s caller).
+    pub times: StageTimes,
+    /// Observed points given.
+    pub n_points: usize,
+}
+
+impl Reconstruction {
+    /// The final estimate.
+    pub fn best(&self) -> &Estimate {
+        self.best_after.last().expect("a reconstruction holds its initial estimate")
+    }
+}
+
+/// The KA-VAE's field of one latent, its parts placed by the joints read from it.
+pub struct LatentShape<'a> {
+    vae: &'a TrainedVae,
+    z: &'a [f32],
+    tree: &'a KinematicTree,
+}
+
+impl<'a> LatentShape<'a> {
+    /// The shape of `z` with joints `tree`.
+    pub fn new(vae: &'a TrainedVae, z: &'a [f32], tree: &'a KinematicTree) -> Self {
+        Self { vae, z, tree }
+    }
+}
+
+impl ArticulatedField for LatentShape<'_> {
+    fn n_parts(&self) -> usize {
+        self.vae.kinematics().n_parts
+    }
+
+    fn sdf_labels(&self, q: &[f32], x: &[Vec3]) -> Result<(Vec<f32>, Vec<u32>)> {
+        Ok(self.vae.field(self.z, q, self.tree)?.sdf_and_labels(x)?)
+    }
+
+    fn part_sdf(&self, q: &[f32], x: &[Vec3], k: usize) -> Result<Vec<f32>> {
+        use kinediff_model::meshing::PartField;
+        let s = self.vae.scale();
+        let norm: Vec<Vec3> = x.iter().map(|p| *p / s).collect();
+        let f = self.vae.field(self.z, q, self.tree)?;
+        Ok(f.part_sdf_one(&norm, k)?.into_iter().map(|v| v * s).collect())
+    }
+}
+
+/// Reconstructs the camera-frame cloud `points` (metres) with `models`.
+pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Result<Reconstruction> {
+    cfg.refine.validate()?;
+    if points.is_empty() {
+        return Err(ReconError::Invalid("the observed cloud is empty".into()));
+    }
+    if let Some(i) = points.iter().position(|p| !p.is_finite()) {
+        return Err(ReconError::Invalid(format!("observed point {i} is not finite ({})", points[i])));
+    }
+    let vae = &models.vae;
+    let kin = vae.kinematics();
+    let mut times = StageTimes::default();
+
+    let t = Instant::now();
+    let initial = models.pose.estimate(points, derive_seed(cfg.seed, &[0x9057]))?;
+    times.pose_ms = ms(t);
+
+    let t = Instant::now();
+    let q0: Vec<f32> = initial.estimate.q.iter().zip(&kin.joints).map(|(v, j)| v.clamp(j.limits[0], j.limits[1])).collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(cfg.seed, &[0x5E1]));
+    let fit_points = subsample(points, cfg.refine.points.min(points.len()), &mut rng);
+    let latent_seed = derive_seed(cfg.seed, &[0x1A7]);
+    let complete = |base: &Pose, q: Vec<f32>| -> Result<Estimate> {
+        let c = canonicalise(points, base, vae.scale());
+        let z = models.latent.complete(&c, cfg.sampler, cfg.samples, latent_seed)?.mean;
+        let joints = vae.joints_from_latent(&z)?;
+        let obj = objective(&LatentShape::new(vae, &z, &joints), &fit_points, base, &q, cfg.refine.outlier_m)?;
+        Ok(Estimate { base: *base, q, z, joints, objective: obj })
+    };
+    let start = complete(&initial.estimate.base, q0)?;
+    times.latent_ms = ms(t);
+
+    let t_all = Instant::now();
+    let mut best_after = vec![start];
+    let mut rounds = Vec::with_capacity(cfg.rounds);
+    let mut current = best_after[0].clone();
+    for round in 1..=cfg.rounds {
+        let t = Instant::now();
+        let best = best_after.last().expect("non-empty").clone();
+        let shape = LatentShape::new(vae, &current.z, &current.joints);
+        let r = refine(&shape, kin, &fit_points, current.base, &current.q, &cfg.refine)?;
+        let refined = Estimate { base: r.base, q: r.q.clone(), objective: r.objective, ..current.clone() };
+        let regenerated = complete(&r.base, r.q)?;
+        let mut kept = best.clone();
+        for cand in [&refined, &regenerated] {
+            if cand.objective < kept.objective {
+                kept = cand.clone();
+            }
+        }
+        rounds.push(RoundLog {
+            round,
+            before: best.objective,
+            refined: refined.objective,
+            regenerated: regenerated.objective,
+            best: kept.objective,
+            accepted: r.accepted,
+            ms: ms(t),
+        });
+        // The next round starts from the regenerated shape (the paper's alternation) unless it
+        // fits worse than the refined one.
+        current = if regenerated.objective <= refined.objective { regenerated } else { refined };
+        best_after.push(kept);
+    }
+    times.refine_ms = ms(t_all);
+    Ok(Reconstruction { initial, best_after, rounds, times, n_points: points.len() })
+}
+
+/// A meshed estimate: the parts in the canonical frame at the estimate's state, and each part
+/// in its own rest frame (the state-0 placement, for re-articulation and export).
+#[derive(Clone, Debug)]
+pub struct ReconMesh {
+    /// The decoder's meshes (canonical metres, at `q`), with labels and stats.
+    pub canonical: PartMeshes,
+    /// Each part with its joint motion undone (canonical metres, state 0 of its joint).
+    pub rest: Vec<TriMesh>,
+}
+
+impl ReconMesh {
+    /// The parts in the camera frame at joint state `q` (rigid re-articulation, no decoding).
+    pub fn camera_parts(&self, est: &Estimate, q: &[f32]) -> Result<Vec<TriMesh>> {
+        let motions = est.joints.part_motions(q)?;
+        Ok(self.rest.iter().zip(&motions).map(|(m, mo)| m.transformed(&est.base.compose(mo))).collect())
+    }
+
+    /// The parts in the canonical frame at joint state `q`.
+    pub fn canonical_parts(&self, est: &Estimate, q: &[f32]) -> Result<Vec<TriMesh>> {
+        let motions = est.joints.part_motions(q)?;
+        Ok(self.rest.iter().zip(&motions).map(|(m, mo)| m.transformed(mo)).collect())
+    }
+}
+
+/// Decodes and meshes `est` with the KA-VAE's meshing settings.
+pub fn mesh_estimate(vae: &TrainedVae, est: &Estimate) -> Result<ReconMesh> {
+    let field = vae.field(&est.z, &est.q, &est.joints)?;
+    let canonical = vae.mesh(&field)?;
+    let motions = est.joints.part_motions_unchecked(&est.q);
+    let rest = canonical.parts.iter().zip(&motions).map(|(m, mo)| m.transformed(&mo.inverse())).collect();
+    Ok(ReconMesh { canonical, rest })
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
