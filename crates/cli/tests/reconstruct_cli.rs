@@ -1,0 +1,155 @@
+//! `kinediff reconstruct` and `eval recon` as a user runs them, on tiny models trained here:
+//! every output, the URDF read back by both importers and matching the reconstruction, a depth
+//! image input, and the refusals (which leave nothing behind).
+
+mod common;
+use common::*;
+
+use glam::Vec3;
+use kinediff_geom::Pose;
+use std::path::Path;
+
+/// A tiny laptop dataset and a model set (pose, vae, latent) trained on it with tiny.toml.
+fn tiny_models(root: &Path) -> (String, String) {
+    let data = root.join("ds");
+    let d = data.to_str().unwrap().to_string();
+    ok(&kinediff(&[
+        "data", "generate", "--category", "laptop", "--instances", "4", "--states", "3", "--views", "2", "--seed", "3",
+        "--sdf-samples", "3000", "--surface-samples", "3000", "--out", &d,
+    ]));
+    let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
+    let tiny = tiny.to_str().unwrap();
+    let m = root.join("models");
+    let sub = |n: &str| m.join(n).to_str().unwrap().to_string();
+    ok(&kinediff(&["train", "vae", "--data", &d, "--config", tiny, "--out", &sub("vae")]));
+    ok(&kinediff(&["train", "pose", "--data", &d, "--config", tiny, "--out", &sub("pose")]));
+    ok(&kinediff(&["train", "latent", "--vae", &sub("vae"), "--data", &d, "--config", tiny, "--out", &sub("latent")]));
+    (d, m.to_str().unwrap().to_string())
+}
+
+fn pose_of(v: &serde_json::Value) -> Pose {
+    let r: Vec<Vec<f32>> = serde_json::from_value(v["rotation"].clone()).unwrap();
+    let t: Vec<f32> = serde_json::from_value(v["translation"].clone()).unwrap();
+    let rows = glam::Mat3::from_cols_array(&[r[0][0], r[1][0], r[2][0], r[0][1], r[1][1], r[2][1], r[0][2], r[1][2], r[2][2]]);
+    Pose::new(rows, Vec3::from_slice(&t))
+}
+
+#[test]
+fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (d, m) = tiny_models(tmp.path());
+    let view = Path::new(&d).join("views/i0003_s01_v00.npz");
+    let out = tmp.path().join("rec");
+    let text = ok(&kinediff(&[
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--rounds", "2",
+        "--joints", "0.3;1.2", "--out", out.to_str().unwrap(),
+    ]));
+    assert!(text.contains("reconstructed a laptop") && text.contains("URDF:"), "{text}");
+    for f in [
+        "result.json", "config.json", "observed.ply", "parts/base.ply", "parts/lid.ply", "object.glb", "preview.png",
+        "urdf/laptop.urdf", "urdf/meshes/base.obj", "urdf/meshes/lid.obj", "articulated/state_01/lid.ply", "articulated/sweep.png",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r["rounds"].as_array().unwrap().len(), 2);
+    let mut prev = f64::INFINITY;
+    for round in r["rounds"].as_array().unwrap() {
+        let best = round["best"].as_f64().unwrap();
+        assert!(best <= round["before"].as_f64().unwrap() && best <= prev, "a round made it worse: {round}");
+        prev = best;
+    }
+    for key in ["pose", "latent", "refine", "mesh", "reconstruction"] {
+        assert!(r["times_ms"][key].as_f64().unwrap() >= 0.0, "{key}");
+    }
+    assert!(r["initial"]["spread"]["hypotheses"].as_u64().unwrap() > 0);
+    let q = r["joints"][0]["state"].as_f64().unwrap() as f32;
+    let base = pose_of(&r["base_pose"]);
+
+    // The URDF loads with urdf-rs and with our importer; posed by the estimated base pose at the
+    // estimated joint state it is the reconstruction.
+    let urdf = out.join("urdf/laptop.urdf");
+    let robot = urdf_rs::read_file(&urdf).expect("urdf-rs reads the export");
+    assert_eq!(robot.joints.iter().filter(|j| matches!(j.joint_type, urdf_rs::JointType::Revolute)).count(), 1);
+    let obj = kinediff_data::urdf::load_urdf(&urdf, Some("laptop")).expect("our importer reads the export");
+    let twin = obj.at_state(&[q]).unwrap().part_meshes();
+    for (k, name) in ["base", "lid"].iter().enumerate() {
+        let ours = kinediff_geom::mesh_io::read_ply(out.join(format!("parts/{name}.ply"))).unwrap();
+        let (lo, hi) = ours.bounds().unwrap();
+        let (tlo, thi) = twin[k].transformed(&base).bounds().unwrap();
+        assert!((lo - tlo).length() < 2e-3 && (hi - thi).length() < 2e-3, "{name}: {lo} {hi} vs the URDF's {tlo} {thi}");
+    }
+
+    // A depth image of the same view (16-bit PNG, mm) with intrinsics goes the same way.
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(view.with_extension("json")).unwrap()).unwrap();
+    let k = &meta["intrinsics"];
+    let (fx, fy, cx, cy) = (k["fx"].as_f64().unwrap() as f32, k["fy"].as_f64().unwrap() as f32, k["cx"].as_f64().unwrap() as f32, k["cy"].as_f64().unwrap() as f32);
+    let (w, h) = (k["width"].as_u64().unwrap() as u32, k["height"].as_u64().unwrap() as u32);
+    let pts = kinediff_data::cloud_io::read_point_cloud(&view).unwrap();
+    let mut depth = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::new(w, h);
+    for p in &pts {
+        let (u, v) = ((fx * p.x / p.z + cx).round(), (fy * p.y / p.z + cy).round());
+        if u >= 0.0 && v >= 0.0 && (u as u32) < w && (v as u32) < h {
+            depth.put_pixel(u as u32, v as u32, image::Luma([(p.z * 1000.0).round() as u16]));
+        }
+    }
+    let png = tmp.path().join("depth.png");
+    depth.save(&png).unwrap();
+    let intr = format!("{fx},{fy},{cx},{cy}");
+    let dout = tmp.path().join("rec-depth");
+    ok(&kinediff(&[
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", png.to_str().unwrap(), "--intrinsics", &intr,
+        "--rounds", "1", "--out", dout.to_str().unwrap(),
+    ]));
+    assert!(dout.join("result.json").is_file());
+
+    // eval recon: one row per round count and per visible-ratio bucket.
+    let report = tmp.path().join("recon.json");
+    let text = ok(&kinediff(&[
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000", "--json",
+        "--report", report.to_str().unwrap(),
+    ]));
+    let e: serde_json::Value = serde_json::from_str(&text).expect("one JSON object");
+    assert_eq!(e["views"], 2);
+    let rows = e["by_round"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[0]["label"], "round 0");
+    assert_eq!(e["by_visibility"].as_array().unwrap().len(), 3);
+    let full: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    for v in full["per_view"].as_array().unwrap() {
+        let obj: Vec<f64> = v["rounds"].as_array().unwrap().iter().map(|r| r["objective"].as_f64().unwrap()).collect();
+        assert!(obj.windows(2).all(|w| w[1] <= w[0]), "the kept objective rose: {obj:?}");
+    }
+
+    // Refusals: clear errors, no output folder.
+    let refuse = |input: &Path, extra: &[&str], want: &str| {
+        let o = tmp.path().join("refused");
+        let mut args = vec!["reconstruct", "--category", "laptop", "--models", &m, "--input", input.to_str().unwrap(), "--out", o.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let e = err(&kinediff(&args));
+        assert!(e.contains(want), "expected '{want}' in: {e}");
+        assert!(!o.exists(), "a refused run wrote {}", o.display());
+    };
+    let write = |name: &str, body: &str| {
+        let p = tmp.path().join(name);
+        std::fs::write(&p, body).unwrap();
+        p
+    };
+    refuse(&write("empty.xyz", "# no points\n"), &[], "empty");
+    refuse(&write("few.xyz", "0 0 1\n0.01 0 1\n0 0.01 1\n"), &[], "at least");
+    refuse(&write("nan.xyz", "0 0 1\nnan 0 1\n"), &[], "not finite");
+    refuse(&write("inf.xyz", "0 0 1\ninf 0 1\n"), &[], "not finite");
+    refuse(&write("junk.ply", "this is not a ply file"), &[], "junk.ply");
+    refuse(&png, &[], "intrinsics");
+    refuse(&tmp.path().join("missing.ply"), &[], "no such file");
+    let e = err(&kinediff(&[
+        "reconstruct", "--category", "eyeglasses", "--models", &m, "--input", view.to_str().unwrap(), "--out",
+        tmp.path().join("refused").to_str().unwrap(),
+    ]));
+    assert!(e.contains("'laptop'") && e.contains("eyeglasses"), "{e}");
+    let e = err(&kinediff(&[
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", out.to_str().unwrap(),
+    ]));
+    assert!(e.contains("not empty"), "{e}");
+}
