@@ -128,11 +128,11 @@ pub fn extract_isosurface(grid: &SdfGrid) -> Result<TriMesh, GeomError> {
 ///
 /// The box is split into cubic cells of edge `longest extent / coarse` (the grid may overhang
 /// `bounds_max` on the shorter axes). Each of `levels` rounds halves the cells that lie in the
-/// narrow band (a corner with `|f|` below the cell diagonal, or corners of both signs) and
+/// narrow band (every corner with `|f|` below the cell diagonal, or corners of both signs) and
 /// evaluates only their new nodes. Every other node of the final lattice takes the trilinear
 /// interpolation of the finest cell around it whose corners were evaluated: that cell was left
-/// unrefined, so for a distance field all its corners share a sign and exceed its diagonal in
-/// magnitude. For a distance field the mesh is then identical to dense extraction on the fine
+/// unrefined, so for a distance field all its corners share a sign and one of them lies farther
+/// than its diagonal from the surface, which therefore misses the cell. For a distance field the mesh is then identical to dense extraction on the fine
 /// lattice, at a fraction of the evaluations (see [`IsoStats`]).
 pub fn extract_isosurface_adaptive(
     f: &dyn Fn(&[Vec3]) -> Vec<f32>,
@@ -352,10 +352,15 @@ impl SparseLattice {
 }
 
 /// Inside the narrow band: corners of both signs, or one closer to the surface than `diag`.
+/// Whether the surface may cross a cell of diagonal `diag` with corner values `v`: corners of
+/// both signs, or every corner within `diag` of the surface. For a distance field one corner
+/// farther than the diagonal puts the whole cell on its side (the cell lies in the ball of that
+/// radius around it), so requiring all eight is exact and refines a band about half as thick as
+/// requiring one.
 fn in_band(v: &[f32; 8], diag: f32) -> bool {
     let neg = v.iter().any(|&x| x < 0.0);
     let pos = v.iter().any(|&x| x >= 0.0);
-    (neg && pos) || v.iter().any(|x| x.abs() < diag)
+    (neg && pos) || v.iter().all(|x| x.abs() < diag)
 }
 
 fn trilinear(v: &[f32; 8], [tx, ty, tz]: [f32; 3]) -> f32 {
