@@ -219,14 +219,18 @@ impl Outputs {
         write_glb(dir.join("object.glb"), &articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?)?;
         let urdf = kinediff_recon::urdf_export::write_urdf(&dir.join("urdf"), models.category(), &names, &self.mesh.rest, &best.joints)?;
 
-        let intr = match source {
+        let camera = match source {
             Source::Depth(i) => *i,
-            Source::Cloud => camera_framing(points),
+            Source::Cloud => Intrinsics::default(),
         };
+        let intr = zoomed(&camera, points, 480, 360);
         let canon_parts = self.mesh.canonical_parts(best, &best.q)?;
         let frame = framing(&canon_parts);
-        let three_quarter = Intrinsics { width: intr.width.min(640), height: intr.height.min(480), ..three_quarter_intrinsics() };
-        let preview = hstack(&[overlay(&cam, points, &labels, &intr), three_quarter_parts(&canon_parts, &three_quarter, frame)]);
+        let preview = hstack(&[
+            overlay(&[], points, &labels, &intr, 6000),
+            overlay(&cam, points, &labels, &intr, 800),
+            three_quarter_parts(&canon_parts, &three_quarter_intrinsics(), frame),
+        ]);
         encode_png(&dir.join("preview.png"), &image::DynamicImage::ImageRgb8(preview))?;
 
         let mut extra = Vec::new();
@@ -305,6 +309,7 @@ fn result_json(
             "nfe": rec.initial.nfe,
         },
         "rounds": rec.rounds,
+        "converged_after_round": rec.converged_after,
         "times_ms": {
             "load_models": load_ms,
             "pose": rec.times.pose_ms,
@@ -334,38 +339,42 @@ fn pose_json(p: &Pose) -> serde_json::Value {
     })
 }
 
-/// A virtual camera for a cloud without intrinsics: the default sensor, its focal length
-/// shortened until every point falls inside the image.
-fn camera_framing(points: &[Vec3]) -> Intrinsics {
-    let base = Intrinsics::default();
-    let mut f = base.fx;
+/// The camera `intr` (its optical centre and axes) zoomed onto `points` in a `w x h` image: the
+/// focal length scaled and the principal point moved so the points fill about 80 % of it.
+fn zoomed(intr: &Intrinsics, points: &[Vec3], w: u32, h: u32) -> Intrinsics {
+    let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
     for p in points.iter().filter(|p| p.z > 1e-3) {
-        let fx = 0.95 * base.cx / (p.x / p.z).abs().max(1e-6);
-        let fy = 0.95 * base.cy / (p.y / p.z).abs().max(1e-6);
-        f = f.min(fx).min(fy);
+        let (x, y) = (p.x / p.z, p.y / p.z);
+        lo = [lo[0].min(x), lo[1].min(y)];
+        hi = [hi[0].max(x), hi[1].max(y)];
     }
-    Intrinsics { fx: f, fy: f, ..base }
+    if !(lo[0] < hi[0] && lo[1] < hi[1]) {
+        return Intrinsics { width: w, height: h, cx: w as f32 / 2.0, cy: h as f32 / 2.0, ..*intr };
+    }
+    // Normalised image coordinates x/z, y/z; one focal length for both axes keeps pixels square.
+    let f = 0.8 * (w as f32 / (hi[0] - lo[0])).min(h as f32 / (hi[1] - lo[1]));
+    let (mx, my) = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]));
+    Intrinsics { fx: f, fy: f, cx: w as f32 / 2.0 - f * mx, cy: h as f32 / 2.0 - f * my, width: w, height: h }
 }
 
 fn three_quarter_intrinsics() -> Intrinsics {
     Intrinsics { width: 480, height: 360, fx: 450.0, fy: 450.0, cx: 239.5, cy: 179.5 }
 }
 
-/// The camera-frame reconstruction shaded, with (at most 3,000 of) the observed points drawn
-/// over it as small dark dots of their part's colour, so that both stay visible.
-fn overlay(parts_cam: &[TriMesh], points: &[Vec3], labels: &[u32], intr: &Intrinsics) -> image::RgbImage {
-    let mut img = shaded(parts_cam, intr);
+/// The camera-frame parts shaded (none: a blank canvas), with at most `max_points` of the
+/// observed points drawn over them in their part's colour, darkened over a mesh so both show.
+fn overlay(parts_cam: &[TriMesh], points: &[Vec3], labels: &[u32], intr: &Intrinsics, max_points: usize) -> image::RgbImage {
     use rand::SeedableRng;
+    let mut img = shaded(parts_cam, intr);
+    let shade = if parts_cam.is_empty() { 1.0 } else { 0.45 };
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
-    let picks = rand::seq::index::sample(&mut rng, points.len(), points.len().min(3000));
+    let picks = rand::seq::index::sample(&mut rng, points.len(), points.len().min(max_points));
     for (p, l) in picks.iter().map(|i| (&points[i], &labels[i])) {
         let Some((u, v)) = intr.project(*p) else { continue };
-        let c = part_color(*l as usize).map(|x| (x as f32 * 0.45) as u8);
-        for (du, dv) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-            let (x, y) = (u.round() as i64 + du, v.round() as i64 + dv);
-            if x >= 0 && y >= 0 && x < intr.width as i64 && y < intr.height as i64 {
-                img.put_pixel(x as u32, y as u32, image::Rgb(c));
-            }
+        let c = part_color(*l as usize).map(|x| (x as f32 * shade) as u8);
+        let (x, y) = (u.round() as i64, v.round() as i64);
+        if x >= 0 && y >= 0 && x < intr.width as i64 && y < intr.height as i64 {
+            img.put_pixel(x as u32, y as u32, image::Rgb(c));
         }
     }
     img

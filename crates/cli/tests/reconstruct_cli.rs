@@ -52,7 +52,8 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
-    assert_eq!(r["rounds"].as_array().unwrap().len(), 2);
+    let ran = r["rounds"].as_array().unwrap().len();
+    assert!(ran == 2 || (ran >= 1 && r["converged_after_round"] == ran as u64), "{}", r["rounds"]);
     let mut prev = f64::INFINITY;
     for round in r["rounds"].as_array().unwrap() {
         let best = round["best"].as_f64().unwrap();
@@ -152,4 +153,29 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", out.to_str().unwrap(),
     ]));
     assert!(e.contains("not empty"), "{e}");
+}
+
+/// The README's main command: an unseen synthetic laptop, rendered as a depth image and
+/// reconstructed with the committed models, close to the truth it was rendered from.
+#[test]
+fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("demo");
+    let text = ok(&kinediff(&["demo", "--out", out.to_str().unwrap()]));
+    for f in [
+        "previews/laptop.png", "previews/drawer.png", "input/depth.png", "input/mask.png", "input/intrinsics.txt",
+        "reconstruction/result.json", "reconstruction/preview.png", "reconstruction/object.glb", "reconstruction/urdf/laptop.urdf",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing:\n{text}");
+    }
+    // "against the truth: base rotation R deg, translation T mm, lid angle A deg (true B)"
+    let line = text.lines().find(|l| l.starts_with("against the truth")).unwrap_or_else(|| panic!("{text}"));
+    let nums: Vec<f32> = line
+        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+        .filter_map(|s| s.parse().ok())
+        .collect();
+    let (rot, trans_mm, lid, lid_true) = (nums[0], nums[1], nums[2], nums[3]);
+    assert!(rot < 10.0, "base rotation error {rot} deg: {line}");
+    assert!(trans_mm < 30.0, "translation error {trans_mm} mm: {line}");
+    assert!((lid - lid_true).abs() < 10.0, "lid angle {lid} vs {lid_true}: {line}");
 }

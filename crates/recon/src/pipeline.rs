@@ -124,8 +124,11 @@ pub struct Reconstruction {
     pub initial: PoseResult,
     /// `best_after[r]`: the kept estimate after `r` rounds (`[0]`: before refinement).
     pub best_after: Vec<Estimate>,
-    /// Each round's objectives.
+    /// Each round run's objectives.
     pub rounds: Vec<RoundLog>,
+    /// The round after which nothing changed any more (the later rounds, identical, were not
+    /// run); `None` when every round moved the pose.
+    pub converged_after: Option<usize>,
     /// Stage times (meshing is filled by [`mesh_estimate`]'s caller).
     pub times: StageTimes,
     /// Observed points given.
@@ -207,6 +210,7 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
     let mut best_after = vec![start];
     let mut rounds = Vec::with_capacity(cfg.rounds);
     let mut current = best_after[0].clone();
+    let mut converged_after = None;
     for round in 1..=cfg.rounds {
         let t = Instant::now();
         let best = best_after.last().expect("non-empty").clone();
@@ -233,9 +237,18 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
         // fits worse than the refined one.
         current = if regenerated.objective <= refined.objective { regenerated } else { refined };
         best_after.push(kept);
+        // No step taken: the next round would regenerate from the same pose with the same seed
+        // and repeat this one exactly, so the remaining rounds are copies.
+        if r.accepted == 0 {
+            converged_after = Some(round);
+            while best_after.len() <= cfg.rounds {
+                best_after.push(best_after.last().expect("non-empty").clone());
+            }
+            break;
+        }
     }
     times.refine_ms = ms(t_all);
-    Ok(Reconstruction { initial, best_after, rounds, times, n_points: points.len() })
+    Ok(Reconstruction { initial, best_after, rounds, converged_after, times, n_points: points.len() })
 }
 
 /// A meshed estimate: the parts in the canonical frame at the estimate's state, and each part
