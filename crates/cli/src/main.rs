@@ -1,6 +1,7 @@
 //! `kinediff`: category-level reconstruction, pose estimation and generation of articulated
 //! objects from a single depth view (KineDiff3D).
 
+mod bench_cmd;
 mod data_cmd;
 mod demo;
 mod eval_cmd;
@@ -23,6 +24,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The benchmark: a suite's datasets from fixed seeds, every model trained (or resumed) and
+    /// evaluated, the paper's tables written to docs/bench/<suite>.md and .json.
+    Bench(bench_cmd::BenchArgs),
     /// Synthetic single-view datasets: generate, inspect, preview.
     #[command(subcommand)]
     Data(data_cmd::DataCommand),
@@ -51,6 +55,7 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Bench(args) => bench_cmd::run(args),
         Command::Data(cmd) => data_cmd::run(cmd),
         Command::Demo(args) => demo::run(args),
         Command::Train(cmd) => train_cmd::run(cmd),

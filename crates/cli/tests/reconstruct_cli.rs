@@ -179,3 +179,24 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
     assert!(trans_mm < 30.0, "translation error {trans_mm} mm: {line}");
     assert!((lid - lid_true).abs() < 10.0, "lid angle {lid} vs {lid_true}: {line}");
 }
+
+/// `bench --quick` on one category: every stage runs, the tables and the JSON are written, and a
+/// second run resumes the trainings instead of redoing them.
+#[test]
+fn bench_quick_writes_the_three_tables_and_resumes() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (runs, out) = (tmp.path().join("runs"), tmp.path().join("bench"));
+    let args = ["bench", "--suite", "artimage", "--quick", "--category", "laptop", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    ok(&kinediff(&args));
+    let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
+    for want in ["## Table 1", "## Table 2", "## Table 3", "| laptop | pose-score |", "| laptop | pose-regression |", "round 5", "40-80%"] {
+        assert!(md.contains(want), "'{want}' missing from:\n{md}");
+    }
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("artimage-quick.json")).unwrap()).unwrap();
+    assert_eq!(j["categories"][0]["category"], "laptop");
+    assert_eq!(j["categories"][0]["recon"]["by_round"].as_array().unwrap().len(), 6);
+    let again = ok(&kinediff(&args));
+    assert!(again.contains("KA-VAE trained (0 s this run)"), "{again}");
+    let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
+    assert!(e.contains("not in the artimage suite"), "{e}");
+}

@@ -43,9 +43,18 @@ impl ModelSet {
                 Err(ReconError::input(dir, format!("no '{name}/' model in this folder (a model set holds pose/, vae/ and latent/)")))
             }
         };
-        let pose = TrainedPose::load(&sub(POSE_DIR)?)?;
-        let vae = TrainedVae::load(&sub(VAE_DIR)?)?;
-        let latent = TrainedLatent::load(&sub(LATENT_DIR)?)?;
+        let mut set = Self::from_dirs(&sub(POSE_DIR)?, &sub(VAE_DIR)?, &sub(LATENT_DIR)?)?;
+        set.dir = dir.to_path_buf();
+        Ok(set)
+    }
+
+    /// Loads the three modules from their own run or checkpoint folders (e.g. a baseline in place
+    /// of a module), with the same checks as [`Self::load`]; `dir` is the pose model's parent.
+    pub fn from_dirs(pose: &Path, vae: &Path, latent: &Path) -> Result<Self> {
+        let dir = pose.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let pose = TrainedPose::load(pose)?;
+        let vae = TrainedVae::load(vae)?;
+        let latent = TrainedLatent::load(latent)?;
         if pose.category() != vae.category() {
             return Err(ReconError::Invalid(format!(
                 "{}: the pose model is for '{}' but the KA-VAE for '{}'",
@@ -63,7 +72,7 @@ impl ModelSet {
             )));
         }
         latent.check_vae(&vae)?;
-        Ok(Self { pose, vae, latent, dir: dir.to_path_buf() })
+        Ok(Self { pose, vae, latent, dir })
     }
 
     /// The category of the set.

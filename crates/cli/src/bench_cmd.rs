@@ -1,0 +1,377 @@
+//! `kinediff bench`: a suite of categories from fixed seeds to tables. Per category it generates
+//! the datasets, trains every model (our three modules and the regression baselines of the pose
+//! and latent modules), evaluates each and writes `<out>/<suite>.md` and `.json`.
+//!
+//! The long stages resume: datasets continue, trainings resume from their last checkpoint (a
+//! finished one is a no-op). Evaluations are rerun each time (minutes against the trainings'
+//! hours), so an interrupted bench continues where it stopped.
+
+use crate::progress::Bar;
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use kinediff_data::dataset::{Existing, GenerateConfig, Split, generate};
+use kinediff_data::files::write_json;
+use kinediff_data::sensor_noise::SensorNoise;
+use kinediff_model::RunConfig;
+use kinediff_model::TrainedVae;
+use kinediff_model::eval_latent::{EvalLatentOptions, EvalLatentReport, eval_latent};
+use kinediff_model::eval_pose::{EvalPoseOptions, EvalPoseReport, eval_pose};
+use kinediff_model::eval_vae::{Cd, EvalVaeOptions, EvalVaeReport, JointSource, eval_vae};
+use kinediff_model::pose_data::PoseSelection;
+use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
+use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::trained_latent::TrainedLatent;
+use kinediff_model::trained_pose::TrainedPose;
+use kinediff_model::{TrainOptions, train_vae};
+use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, ReconRow, eval_recon};
+use kinediff_recon::{ModelSet, ReconConfig};
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// A benchmark suite: the paper's two synthetic datasets, rebuilt from our generator.
+#[derive(Clone, Copy, Debug, ValueEnum, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Suite {
+    /// ArtImage's categories: laptop, eyeglasses, dishwasher, scissors, drawer (clean depth).
+    Artimage,
+    /// ReArtMix's: box, stapler, cutter, scissors, drawer, with the sensor-noise model.
+    Reartmix,
+}
+
+impl Suite {
+    fn categories(self) -> &'static [&'static str] {
+        match self {
+            Suite::Artimage => &["laptop", "eyeglasses", "dishwasher", "scissors", "drawer"],
+            Suite::Reartmix => &["box", "stapler", "cutter", "scissors", "drawer"],
+        }
+    }
+    fn name(self) -> &'static str {
+        match self {
+            Suite::Artimage => "artimage",
+            Suite::Reartmix => "reartmix",
+        }
+    }
+}
+
+/// Arguments of `bench`.
+#[derive(Args)]
+pub struct BenchArgs {
+    /// Which suite.
+    #[arg(long, value_enum)]
+    suite: Suite,
+    /// A smoke check in minutes: tiny datasets, configs/tiny.toml, few views (the numbers mean
+    /// nothing; the tables are written to `<out>/<suite>-quick.*`).
+    #[arg(long)]
+    quick: bool,
+    /// Only these categories of the suite (repeat the flag).
+    #[arg(long)]
+    category: Vec<String>,
+    /// Run config (default: configs/cpu.toml, or configs/tiny.toml with --quick).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Where datasets, runs and reports go.
+    #[arg(long, default_value = "runs/bench")]
+    runs: PathBuf,
+    /// Where the tables go.
+    #[arg(long, default_value = "docs/bench")]
+    out: PathBuf,
+    /// Test views per evaluation (default 48, 4 with --quick).
+    #[arg(long)]
+    views: Option<usize>,
+}
+
+/// Dataset sizes of one bench flavour.
+struct Sizes {
+    instances: usize,
+    states: usize,
+    views: usize,
+    sdf: usize,
+    surface: usize,
+    pose_instances: usize,
+    pose_states: usize,
+    pose_views: usize,
+}
+
+impl Sizes {
+    fn for_run(quick: bool) -> Self {
+        if quick {
+            Self { instances: 4, states: 3, views: 2, sdf: 3000, surface: 3000, pose_instances: 4, pose_states: 3, pose_views: 2 }
+        } else {
+            // The issue-3..6 datasets (docs/RESULTS.md, models/make.sh).
+            Self { instances: 20, states: 6, views: 8, sdf: 50_000, surface: 30_000, pose_instances: 40, pose_states: 8, pose_views: 6 }
+        }
+    }
+}
+
+/// Every report of one category.
+#[derive(Serialize)]
+struct CategoryReports {
+    category: String,
+    vae: EvalVaeReport,
+    pose: Vec<EvalPoseReport>,
+    latent: EvalLatentReport,
+    recon: EvalReconReport,
+    recon_baselines: EvalReconReport,
+}
+
+/// Runs the bench.
+pub fn run(a: BenchArgs) -> Result<()> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let config_path = a.config.clone().unwrap_or_else(|| root.join(if a.quick { "configs/tiny.toml" } else { "configs/cpu.toml" }));
+    let config = RunConfig::load(&config_path).with_context(|| format!("reading {}", config_path.display()))?;
+    let cats: Vec<&str> = if a.category.is_empty() {
+        a.suite.categories().to_vec()
+    } else {
+        for c in &a.category {
+            if !a.suite.categories().contains(&c.as_str()) {
+                anyhow::bail!("--category {c} is not in the {} suite ({})", a.suite.name(), a.suite.categories().join(", "));
+            }
+        }
+        a.category.iter().map(String::as_str).collect()
+    };
+    let tag = if a.quick { format!("{}-quick", a.suite.name()) } else { a.suite.name().to_string() };
+    let runs = a.runs.join(&tag);
+    let sizes = Sizes::for_run(a.quick);
+    let views = a.views.unwrap_or(if a.quick { 4 } else { 48 });
+    let noise = matches!(a.suite, Suite::Reartmix);
+    let mut all = Vec::new();
+    for (i, cat) in cats.iter().enumerate() {
+        println!("[{}/{}] {cat}", i + 1, cats.len());
+        let r = category(cat, &runs.join(cat), &config, &sizes, noise, views)?;
+        all.push(r);
+    }
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let json = a.out.join(format!("{tag}.json"));
+    write_json(
+        &json,
+        &serde_json::json!({
+            "suite": a.suite,
+            "quick": a.quick,
+            "config": config_path,
+            "runs": runs,
+            "views": views,
+            "generator": concat!("kinediff ", env!("CARGO_PKG_VERSION")),
+            "categories": all,
+        }),
+    )?;
+    let md = a.out.join(format!("{tag}.md"));
+    std::fs::write(&md, tables(a.suite, a.quick, &config_path, &all)).with_context(|| format!("writing {}", md.display()))?;
+    println!("tables: {}", md.display());
+    println!("reports: {} (every view: {})", json.display(), runs.display());
+    Ok(())
+}
+
+/// One category end to end; every stage resumes.
+fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, views: usize) -> Result<CategoryReports> {
+    let data = dir.join("data");
+    let pose_data = dir.join("pose-data");
+    let mut shape = GenerateConfig::new(cat, s.instances, s.states, s.views, 2);
+    shape.sdf.count = s.sdf;
+    shape.surface_samples = s.surface;
+    let mut pose = GenerateConfig::new(cat, s.pose_instances, s.pose_states, s.pose_views, 4);
+    pose.sdf.count = 1000;
+    pose.surface_samples = 2000;
+    for (cfg, out) in [(&mut shape, &data), (&mut pose, &pose_data)] {
+        if noise {
+            cfg.view.noise = Some(SensorNoise::default());
+        }
+        let bar = Bar::new(&format!("  {cat}: data {}", out.file_name().unwrap_or_default().to_string_lossy()));
+        generate(cfg, out, Existing::Resume, &bar).with_context(|| format!("generating {}", out.display()))?;
+    }
+    let progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let run = |name: &str| dir.join(name);
+    stage(cat, "KA-VAE", || {
+        train_vae(&TrainOptions { data: data.clone(), out: run("vae"), config: config.clone(), resume: true, progress, stop_after: None })
+            .map(|_| ())
+    })?;
+    for m in [PoseMethod::Score, PoseMethod::Regression] {
+        stage(cat, m.kind(), || {
+            let out = run(m.kind());
+            train_pose(&PoseTrainOptions { data: pose_data.clone(), out, config: config.clone(), method: m, resume: true, progress, stop_after: None })
+                .map(|_| ())
+        })?;
+    }
+    for m in [LatentMethod::Diffusion, LatentMethod::Regression] {
+        stage(cat, m.kind(), || {
+            train_latent(&LatentTrainOptions {
+                vae: run("vae"),
+                data: data.clone(),
+                out: run(m.kind()),
+                config: config.clone(),
+                method: m,
+                resume: true,
+                progress,
+                stop_after: None,
+            })
+            .map(|_| ())
+        })?;
+    }
+
+    let eval_dir = dir.join("eval");
+    std::fs::create_dir_all(&eval_dir)?;
+    let vae = TrainedVae::load(&run("vae"))?;
+    let vae_report: EvalVaeReport = report(&eval_dir.join("vae.json"), || {
+        let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test };
+        Ok(eval_vae(&vae, &opts, &Bar::new(&format!("  {cat}: eval vae")))?)
+    })?;
+    let mut pose_reports = Vec::new();
+    for m in [PoseMethod::Score, PoseMethod::Regression] {
+        pose_reports.push(report(&eval_dir.join(format!("{}.json", m.kind())), || {
+            let model = TrainedPose::load(&run(m.kind()))?;
+            let opts = EvalPoseOptions { data: pose_data.clone(), max_views: None, seed: 0, selection: PoseSelection::Test };
+            Ok(eval_pose(&model, &opts, &Bar::new(&format!("  {cat}: eval {}", m.kind())))?)
+        })?);
+    }
+    let latent_report: EvalLatentReport = report(&eval_dir.join("latent.json"), || {
+        let diff = TrainedLatent::load(&run(LatentMethod::Diffusion.kind()))?;
+        let reg = TrainedLatent::load(&run(LatentMethod::Regression.kind()))?;
+        let cfg = diff.config().sample.clone();
+        let opts = EvalLatentOptions {
+            data: data.clone(),
+            max_views: Some(views),
+            samples: cfg.samples.max(1),
+            strided_steps: Some(cfg.strided_steps.max(1)),
+            full: true,
+            mesh_samples: 30_000,
+            seed: 0,
+        };
+        Ok(eval_latent(&vae, &[&diff, &reg], &opts, &Bar::new(&format!("  {cat}: eval latent")))?)
+    })?;
+    let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
+        report(&eval_dir.join(file), || {
+            let set = ModelSet::from_dirs(&run(pose.kind()), &run("vae"), &run(latent.kind()))?;
+            let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
+            Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
+        })
+    };
+    let recon_ours = recon(PoseMethod::Score, LatentMethod::Diffusion, "recon.json")?;
+    let recon_base = recon(PoseMethod::Regression, LatentMethod::Regression, "recon-baselines.json")?;
+    Ok(CategoryReports {
+        category: cat.to_string(),
+        vae: vae_report,
+        pose: pose_reports,
+        latent: latent_report,
+        recon: recon_ours,
+        recon_baselines: recon_base,
+    })
+}
+
+fn stage(cat: &str, what: &str, f: impl FnOnce() -> kinediff_model::Result<()>) -> Result<()> {
+    let t = std::time::Instant::now();
+    f().with_context(|| format!("{cat}: training {what}"))?;
+    println!("  {cat}: {what} trained ({:.0} s this run)", t.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// `f()`'s report, also written to `path`.
+fn report<T: Serialize>(path: &Path, f: impl FnOnce() -> Result<T>) -> Result<T> {
+    let r = f()?;
+    write_json(path, &r)?;
+    Ok(r)
+}
+
+fn cd(c: &Option<Cd>) -> String {
+    c.map(|c| format!("{:.2} / {:.3}", c.l1, c.l2)).unwrap_or_else(|| "-".into())
+}
+
+fn stat(s: &Option<kinediff_model::eval_pose::Stat>, scale: f32, digits: usize) -> String {
+    s.map(|s| format!("{:.*}", digits, s.mean * scale)).unwrap_or_else(|| "-".into())
+}
+
+/// The markdown tables.
+fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> String {
+    let mut t = String::new();
+    let _ = writeln!(t, "# Benchmark: {}{}\n", suite.name(), if quick { " (quick smoke check: the numbers mean nothing)" } else { "" });
+    let _ = writeln!(
+        t,
+        "Written by `kinediff bench --suite {}{}` with `{}`; every number is computed from the reports in the JSON beside this file. CD x1000 in the truth's unit sphere, L1 / L2. Measured on our generated data: the paper's numbers (other data) are not comparable one to one.\n",
+        suite.name(),
+        if quick { " --quick" } else { "" },
+        config.display()
+    );
+    let _ = writeln!(t, "## Table 1: reconstruction and generation (CD-w, CD-s, CD-m)\n");
+    let _ = writeln!(t, "| category | method | input | views | CD-w | CD-s | CD-m |\n|---|---|---|---|---|---|---|");
+    for c in all {
+        let r = &c.vae.reconstruction;
+        let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | complete cloud | {} | {} | {} | {} |", c.category, r.shapes, cd(&r.cd_w), cd(&r.cd_s), cd(&r.cd_m));
+        if let Some(g) = &c.vae.generation {
+            let _ = writeln!(t, "| {} | KA-VAE generation (held-out states) | complete cloud | {} | {} | {} | {} |", c.category, g.shapes, cd(&g.cd_w), cd(&g.cd_s), cd(&g.cd_m));
+        }
+        for row in &c.latent.rows {
+            let _ = writeln!(t, "| {} | {} | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.all.views, cd(&row.all.cd_w), cd(&row.all.cd_s), cd(&row.all.cd_m));
+        }
+        for (name, r) in [("ours end to end (score pose, diffusion, 5 rounds)", &c.recon), ("baselines end to end (regression pose and latent, 5 rounds)", &c.recon_baselines)] {
+            if let Some(last) = r.by_round.last() {
+                let _ = writeln!(t, "| {} | {name} | partial view, estimated pose | {} | {} | {} | {} |", c.category, last.views, cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m));
+            }
+        }
+    }
+    let _ = writeln!(t, "\n## Table 2: pose and joints (means)\n");
+    let _ = writeln!(t, "| category | method | rotation (deg) | translation (cm) | joint state (deg / cm) | axis (deg) | position (cm) | ms / cloud |\n|---|---|---|---|---|---|---|---|");
+    for c in all {
+        for p in &c.pose {
+            let s = &p.summary;
+            let state = match (&s.joint_state_deg, &s.joint_state_m) {
+                (Some(d), Some(m)) => format!("{:.2} / {:.2}", d.mean, m.mean * 100.0),
+                (Some(d), None) => format!("{:.2}", d.mean),
+                (None, Some(m)) => format!("{:.2} cm", m.mean * 100.0),
+                _ => "-".into(),
+            };
+            let _ = writeln!(
+                t,
+                "| {} | {} | {} | {} | {} | {} | {} | {} |",
+                c.category,
+                p.method.kind(),
+                stat(&s.rotation_deg, 1.0, 2),
+                stat(&s.translation_m, 100.0, 2),
+                state,
+                stat(&s.axis_deg, 1.0, 2),
+                stat(&s.position_m, 100.0, 2),
+                stat(&s.ms, 1.0, 0)
+            );
+        }
+        for (name, r) in [("ours, end to end (5 rounds)", &c.recon), ("baselines, end to end (5 rounds)", &c.recon_baselines)] {
+            if let Some(last) = r.by_round.last() {
+                let _ = writeln!(t, "| {} | {name} | {} | {} | {} | - | - | {:.0} |", c.category, stat(&last.rotation_deg, 1.0, 2), stat(&last.translation_m, 100.0, 2), joint(last), r.times.total_ms());
+            }
+        }
+    }
+    let _ = writeln!(t, "\n## Table 3: ablations (ours, end to end)\n");
+    let _ = writeln!(t, "| category | rows | views | CD-w | CD-s | CD-m | rotation (deg) | translation (cm) | joint state |\n|---|---|---|---|---|---|---|---|---|");
+    for c in all {
+        for r in c.recon.by_round.iter().chain(&c.recon.by_visibility) {
+            let _ = writeln!(
+                t,
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                c.category,
+                r.label,
+                r.views,
+                cd(&r.cd_w),
+                cd(&r.cd_s),
+                cd(&r.cd_m),
+                stat(&r.rotation_deg, 1.0, 2),
+                stat(&r.translation_m, 100.0, 2),
+                joint(r)
+            );
+        }
+    }
+    let _ = writeln!(t, "\n## Time per reconstruction (ms, means; this machine)\n");
+    let _ = writeln!(t, "| category | method | pose | latent | refinement | meshing | total |\n|---|---|---|---|---|---|---|");
+    for c in all {
+        for (name, r) in [("ours", &c.recon), ("baselines", &c.recon_baselines)] {
+            let s = &r.times;
+            let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms());
+        }
+    }
+    t
+}
+
+fn joint(r: &ReconRow) -> String {
+    match (&r.joint_state_deg, &r.joint_state_m) {
+        (Some(d), Some(m)) => format!("{:.2} deg / {:.2} cm", d.mean, m.mean * 100.0),
+        (Some(d), None) => format!("{:.2} deg", d.mean),
+        (None, Some(m)) => format!("{:.2} cm", m.mean * 100.0),
+        _ => "-".into(),
+    }
+}
