@@ -356,12 +356,14 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
             );
         }
     }
-    let _ = writeln!(t, "\n## Time per reconstruction (ms, means; this machine)\n");
-    let _ = writeln!(t, "| category | method | pose | latent | refinement | meshing | total |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(t, "\n## Time and memory per reconstruction (ms, means; this machine)\n");
+    let _ = writeln!(t, "Memory: the evaluating process's peak resident set (models and dataset included), an upper bound for one reconstruction.\n");
+    let _ = writeln!(t, "| category | method | pose | latent | refinement | meshing | total | peak memory (MB) |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         for (name, r) in [("ours", &c.recon), ("baselines", &c.recon_baselines)] {
             let s = &r.times;
-            let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms());
+            let mem = r.peak_rss_mb.map(|m| format!("{m:.0}")).unwrap_or_else(|| "-".into());
+            let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {mem} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms());
         }
     }
     t

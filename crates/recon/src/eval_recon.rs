@@ -111,6 +111,9 @@ pub struct EvalReconReport {
     pub by_visibility: Vec<ReconRow>,
     /// Mean stage times (ms).
     pub times: StageTimes,
+    /// Peak resident memory of the evaluating process (MB; an upper bound for one
+    /// reconstruction, the models and the dataset included).
+    pub peak_rss_mb: Option<f64>,
     /// Every view.
     pub per_view: Vec<ViewRecon>,
 }
@@ -205,6 +208,7 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         by_round,
         by_visibility,
         times,
+        peak_rss_mb: crate::pipeline::peak_rss_mb(),
         per_view,
     })
 }

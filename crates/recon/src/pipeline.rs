@@ -287,3 +287,11 @@ pub fn mesh_estimate(vae: &TrainedVae, est: &Estimate) -> Result<ReconMesh> {
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
 }
+
+/// The process's peak resident memory so far (MB), from `/proc/self/status` (`None` where that
+/// file does not exist, i.e. off Linux).
+pub fn peak_rss_mb() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb: f64 = s.lines().find(|l| l.starts_with("VmHWM:"))?.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
