@@ -118,7 +118,10 @@ struct CategoryReports {
 /// Runs the bench.
 pub fn run(a: BenchArgs) -> Result<()> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let config_path = a.config.clone().unwrap_or_else(|| root.join(if a.quick { "configs/tiny.toml" } else { "configs/cpu.toml" }));
+    let default_config = if a.quick { "configs/tiny.toml" } else { "configs/cpu.toml" };
+    let config_path = a.config.clone().unwrap_or_else(|| root.join(default_config));
+    // The tables name the default config as the README does, not by this checkout's path.
+    let config_label = a.config.clone().unwrap_or_else(|| PathBuf::from(default_config));
     let config = RunConfig::load(&config_path).with_context(|| format!("reading {}", config_path.display()))?;
     let cats: Vec<&str> = if a.category.is_empty() {
         a.suite.categories().to_vec()
@@ -148,7 +151,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         &serde_json::json!({
             "suite": a.suite,
             "quick": a.quick,
-            "config": config_path,
+            "config": config_label,
             "runs": runs,
             "views": views,
             "generator": concat!("kinediff ", env!("CARGO_PKG_VERSION")),
@@ -156,7 +159,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         }),
     )?;
     let md = a.out.join(format!("{tag}.md"));
-    std::fs::write(&md, tables(a.suite, a.quick, &config_path, &all)).with_context(|| format!("writing {}", md.display()))?;
+    std::fs::write(&md, tables(a.suite, a.quick, &config_label, &all)).with_context(|| format!("writing {}", md.display()))?;
     println!("tables: {}", md.display());
     println!("reports: {} (every view: {})", json.display(), runs.display());
     Ok(())
