@@ -716,15 +716,21 @@ mod tests {
         }
     }
 
-    fn urdf_45940() -> PathBuf {
+    /// The PartNet-Mobility object, or `None` (with a note on stderr) when the test data is not
+    /// beside this checkout: it is not ours to commit, so a bare clone skips these tests.
+    fn urdf_45940() -> Option<PathBuf> {
         let p = testdata().join("partnet-mobility/45940/mobility.urdf");
-        assert!(p.is_file(), "test object missing: {} (set KINEDIFF_TESTDATA to the testdata folder)", p.display());
-        p
+        if !p.is_file() {
+            eprintln!("skipped: test object missing: {} (set KINEDIFF_TESTDATA to the testdata folder)", p.display());
+            return None;
+        }
+        Some(p)
     }
 
-    fn object() -> &'static ArticulatedObject {
+    fn object() -> Option<&'static ArticulatedObject> {
         static OBJ: OnceLock<ArticulatedObject> = OnceLock::new();
-        OBJ.get_or_init(|| load_urdf(&urdf_45940(), None).expect("45940 loads"))
+        let path = urdf_45940()?;
+        Some(OBJ.get_or_init(|| load_urdf(&path, None).expect("45940 loads")))
     }
 
     /// Area-weighted surface samples: (point, unit face normal).
@@ -808,7 +814,7 @@ mod tests {
 
     #[test]
     fn partnet_45940_loads_with_its_joints() {
-        let obj = object();
+        let Some(obj) = object() else { return };
         assert_eq!(obj.n_parts(), 4);
         assert_eq!(obj.info.part_names, ["link_3", "link_0", "link_1", "link_2"]);
         assert_eq!(obj.info.category, "urdf:partnet_3b98711b877ae402824662341ce2b233");
@@ -848,7 +854,7 @@ mod tests {
 
     #[test]
     fn partnet_45940_articulates_through_its_limits() {
-        let obj = object();
+        let Some(obj) = object() else { return };
         let rest = obj.at_state(&[0.0, 0.0, 0.0]).unwrap();
         let rest_meshes = rest.part_meshes();
         for (ji, part) in [(0usize, 1usize), (1, 2)] {
@@ -914,7 +920,7 @@ mod tests {
 
     #[test]
     fn urdf_object_matches_its_own_meshes_at_several_joint_states() {
-        let obj = object();
+        let Some(obj) = object() else { return };
         let mut rng = ChaCha8Rng::seed_from_u64(45940);
         for q in [[0.0, 0.0, 0.0], [0.4, 1.2, 0.1], [2.967, 2.0, 0.48]] {
             let st = obj.at_state(&q).unwrap();
@@ -1078,7 +1084,8 @@ mod tests {
     #[ignore]
     fn urdf_report() {
         let t = std::time::Instant::now();
-        let obj = load_urdf(&urdf_45940(), None).unwrap();
+        let Some(path) = urdf_45940() else { return };
+        let obj = load_urdf(&path, None).unwrap();
         eprintln!("load: {:.3} s", t.elapsed().as_secs_f64());
         eprintln!("{}", serde_json::to_string_pretty(&obj.info.params["parts"]).unwrap());
         let st = obj.at_state(&[1.0, 0.5, 0.2]).unwrap();
