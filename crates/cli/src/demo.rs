@@ -55,7 +55,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
     let input = args.out.join("input");
     std::fs::create_dir_all(&input)?;
     let depth_png = input.join("depth.png");
-    write_depth_png(&depth_png, &view.depth, view.intrinsics.width, view.intrinsics.height)?;
+    kinediff_data::files::write_depth_png(&depth_png, &view.depth, view.intrinsics.width, view.intrinsics.height)?;
     let mask_png = input.join("mask.png");
     let mask: Vec<u8> = view.label_image.iter().map(|l| if *l == kinediff_data::render::NO_PART { 0 } else { 255 }).collect();
     image::GrayImage::from_raw(view.intrinsics.width, view.intrinsics.height, mask)
@@ -102,15 +102,6 @@ pub fn run(args: DemoArgs) -> Result<()> {
         mask_png.display()
     );
     Ok(())
-}
-
-/// A depth image (metres, 0 = none) as a 16-bit PNG in millimetres.
-fn write_depth_png(path: &Path, depth: &[f32], w: u32, h: u32) -> Result<()> {
-    let mm: Vec<u16> = depth.iter().map(|d| if *d > 0.0 { (d * 1000.0).round().clamp(0.0, 65535.0) as u16 } else { 0 }).collect();
-    image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::from_raw(w, h, mm)
-        .context("depth size")?
-        .save(path)
-        .with_context(|| format!("writing {}", path.display()))
 }
 
 /// Renders one instance of `cat` at a mid-range joint state into a three-panel preview PNG.

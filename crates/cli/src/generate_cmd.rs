@@ -20,7 +20,7 @@ use glam::Vec3;
 use kinediff_data::camera::Intrinsics;
 use kinediff_data::cloud_io::read_point_cloud;
 use kinediff_data::files::{encode_png, write_json};
-use kinediff_data::preview::{framing, hstack, part_color, three_quarter_parts};
+use kinediff_data::preview::{framing, hstack, part_color, part_rgba, three_quarter_parts};
 use kinediff_geom::articulated_glb::articulated_glb_nodes;
 use kinediff_geom::mesh_io::{write_glb, write_ply};
 use kinediff_geom::{KinematicTree, TriMesh};
@@ -192,12 +192,7 @@ pub(crate) fn decode_frames(
     strip: &Path,
 ) -> Result<Vec<Frame>> {
     let names = vae.part_names().to_vec();
-    let colors: Vec<[f32; 4]> = (0..names.len())
-        .map(|k| {
-            let c = part_color(k);
-            [c[0] as f32 / 255.0, c[1] as f32 / 255.0, c[2] as f32 / 255.0, 1.0]
-        })
-        .collect();
+    let colors: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
     let bar = crate::progress::Bar::new(&format!("decoding the {rel}"));
     kinediff_data::dataset::Progress::start(&bar, frames.len(), 0);
     let mut meshes: Vec<Vec<TriMesh>> = Vec::new();
@@ -258,7 +253,8 @@ pub(crate) fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
     Ok(states)
 }
 
-fn file_stem(name: &str) -> String {
+/// A part name usable as a file stem.
+pub(crate) fn file_stem(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 

@@ -1,13 +1,13 @@
 //! `kinediff reconstruct`: one camera-frame observation in; pose, joints, a complete articulated
 //! mesh, a URDF and a preview out (the whole pipeline of `kinediff-recon`).
 
-use crate::generate_cmd::{parse_states, write_atomically};
+use crate::generate_cmd::{file_stem, parse_states, write_atomically};
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use glam::{Quat, Vec3};
 use kinediff_data::camera::Intrinsics;
 use kinediff_data::files::{encode_png, write_json};
-use kinediff_data::preview::{framing, hstack, part_color, shaded, three_quarter_parts};
+use kinediff_data::preview::{framing, hstack, part_color, part_rgba, shaded, three_quarter_parts};
 use kinediff_geom::articulated_glb::articulated_glb_nodes;
 use kinediff_geom::mesh_io::{write_glb, write_ply, write_point_cloud_ply};
 use kinediff_geom::{JointKind, Pose, TriMesh};
@@ -210,12 +210,7 @@ impl Outputs {
         for (k, m) in cam.iter().enumerate() {
             write_ply(parts_dir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
         }
-        let rgba: Vec<[f32; 4]> = (0..names.len())
-            .map(|k| {
-                let c = part_color(k);
-                [c[0] as f32 / 255.0, c[1] as f32 / 255.0, c[2] as f32 / 255.0, 1.0]
-            })
-            .collect();
+        let rgba: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
         write_glb(dir.join("object.glb"), &articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?)?;
         let urdf = kinediff_recon::urdf_export::write_urdf(&dir.join("urdf"), models.category(), &names, &self.mesh.rest, &best.joints)?;
 
@@ -379,8 +374,4 @@ fn overlay(parts_cam: &[TriMesh], points: &[Vec3], labels: &[u32], intr: &Intrin
         }
     }
     img
-}
-
-fn file_stem(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }

@@ -223,6 +223,11 @@ pub struct Manifest {
 }
 
 impl Manifest {
+    /// The entry of `instance`'s state `state`, if the manifest lists it.
+    pub fn state(&self, instance: usize, state: usize) -> Option<&StateEntry> {
+        self.instances.iter().find(|i| i.id == instance)?.states.iter().find(|st| st.index == state)
+    }
+
     /// Reads `DIR/manifest.json`.
     pub fn load(dir: &Path) -> Result<Manifest> {
         let path = dir.join("manifest.json");

@@ -25,6 +25,12 @@ pub fn part_color(k: usize) -> [u8; 3] {
     PART_COLORS[k % PART_COLORS.len()]
 }
 
+/// The colour of part `k` as RGBA in [0, 1] (for GLB materials).
+pub fn part_rgba(k: usize) -> [f32; 4] {
+    let c = part_color(k);
+    [c[0] as f32 / 255.0, c[1] as f32 / 255.0, c[2] as f32 / 255.0, 1.0]
+}
+
 /// The depth image in grey (near = bright) with `points` drawn in their part's colour.
 pub fn depth_with_points(depth: &[f32], intr: &Intrinsics, pixels: &[[u32; 2]], labels: &[u32]) -> RgbImage {
     let valid: Vec<f32> = depth.iter().copied().filter(|d| *d > 0.0).collect();

@@ -129,21 +129,14 @@ pub fn eval_latent(
         m.check_vae(vae)?;
     }
     let data = LatentDataset::load(&opts.data, PoseSelection::Test, 16, vae)?;
-    let n = data.views.samples.len();
-    let picks: Vec<usize> = match opts.max_views {
-        Some(m) if m < n => (0..m).map(|i| i * n / m).collect(),
-        _ => (0..n).collect(),
-    };
+    let picks = data.views.spread(opts.max_views);
     let manifest = Manifest::load(&opts.data)?;
     let mut truths: BTreeMap<(usize, usize), Truth> = BTreeMap::new();
     for &i in &picks {
         let s = &data.views.samples[i];
         if let std::collections::btree_map::Entry::Vacant(e) = truths.entry((s.instance, s.state)) {
             let st = manifest
-                .instances
-                .iter()
-                .find(|x| x.id == s.instance)
-                .and_then(|x| x.states.iter().find(|st| st.index == s.state))
+                .state(s.instance, s.state)
                 .ok_or_else(|| ModelError::Invalid(format!("view {} has no state entry", s.id)))?;
             e.insert(read_truth(&opts.data, st)?);
         }

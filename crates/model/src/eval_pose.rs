@@ -151,10 +151,7 @@ pub fn eval_pose(model: &TrainedPose, opts: &EvalPoseOptions, progress: &dyn Pro
             model.category()
         )));
     }
-    let picks: Vec<usize> = match opts.max_views {
-        Some(m) if m < data.samples.len() => (0..m).map(|i| i * data.samples.len() / m).collect(),
-        _ => (0..data.samples.len()).collect(),
-    };
+    let picks = data.spread(opts.max_views);
     progress.start(picks.len(), 0);
     let mut per_view = Vec::with_capacity(picks.len());
     for (k, &i) in picks.iter().enumerate() {

@@ -121,10 +121,7 @@ impl LatentDataset {
                 continue;
             }
             let st = manifest
-                .instances
-                .iter()
-                .find(|i| i.id == s.instance)
-                .and_then(|i| i.states.iter().find(|st| st.index == s.state))
+                .state(s.instance, s.state)
                 .ok_or_else(|| ModelError::Invalid(format!("{}: view {} has no state entry", dir.display(), s.id)))?;
             let truth = read_truth(dir, st)?;
             let z = vae.encode(&truth.points, derive_seed(0x2E0, &[s.instance as u64, s.state as u64]))?;

@@ -97,6 +97,15 @@ pub fn prepare_cloud(points: &[Vec3], n: usize, scale: f32, rng: &mut impl Rng) 
 }
 
 impl PoseDataset {
+    /// Indices of at most `max` samples spread evenly over the list (`None`: all of them).
+    pub fn spread(&self, max: Option<usize>) -> Vec<usize> {
+        let n = self.samples.len();
+        match max {
+            Some(m) if m < n => (0..m).map(|i| i * n / m).collect(),
+            _ => (0..n).collect(),
+        }
+    }
+
     /// Reads the views of `selection` from a dataset folder (views with fewer than `min_points`
     /// points are left out); every file is checked and named when at fault.
     pub fn load(dir: &Path, selection: PoseSelection, min_points: usize) -> Result<Self> {

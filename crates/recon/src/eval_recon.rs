@@ -131,26 +131,22 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         ))
     })?;
     let manifest = Manifest::load(&opts.data)?;
-    let n = data.samples.len();
-    let picks: Vec<usize> = match opts.max_views {
-        Some(m) if m < n => (0..m).map(|i| i * n / m).collect(),
-        _ => (0..n).collect(),
-    };
+    let picks = data.spread(opts.max_views);
     progress.start(picks.len(), 0);
     let kinds: Vec<JointKind> = models.vae.kinematics().joints.iter().map(|j| j.kind).collect();
     let mut per_view = Vec::with_capacity(picks.len());
     for (v, &i) in picks.iter().enumerate() {
         let s = &data.samples[i];
         let st = manifest
-            .instances
-            .iter()
-            .find(|x| x.id == s.instance)
-            .and_then(|x| x.states.iter().find(|st| st.index == s.state))
+            .state(s.instance, s.state)
             .ok_or_else(|| ReconError::Invalid(format!("view {} has no state entry in the manifest", s.id)))?;
         let truth = read_truth(&opts.data, st)?;
         let cfg = ReconConfig { seed: derive_seed(opts.recon.seed, &[0xE7A, v as u64]), ..opts.recon.clone() };
         let mut rec = reconstruct(models, &s.points, &cfg)?;
         let mut rounds = Vec::with_capacity(rec.best_after.len());
+        // Each distinct estimate is meshed once; the final estimate is the last one meshed, so
+        // its meshing time is the one kept.
+        let mut mesh_ms = 0.0;
         for (r, est) in rec.best_after.iter().enumerate() {
             // Rounds that kept the previous estimate have its errors.
             if r > 0 && est == &rec.best_after[r - 1] {
@@ -159,17 +155,11 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
                 rounds.push(prev);
                 continue;
             }
-            let t = std::time::Instant::now();
-            rounds.push(errors(models, est, s, &truth, &kinds, r, opts.mesh_samples, cfg.seed)?);
-            if r + 1 == rec.best_after.len() {
-                rec.times.mesh_ms = t.elapsed().as_secs_f64() * 1e3;
-            }
+            let (e, ms) = errors(models, est, s, &truth, &kinds, r, opts.mesh_samples, cfg.seed)?;
+            rounds.push(e);
+            mesh_ms = ms;
         }
-        if rec.times.mesh_ms == 0.0 {
-            let t = std::time::Instant::now();
-            mesh_estimate(&models.vae, rec.best())?;
-            rec.times.mesh_ms = t.elapsed().as_secs_f64() * 1e3;
-        }
+        rec.times.mesh_ms = mesh_ms;
         per_view.push(ViewRecon { id: s.id.clone(), visible_ratio: s.visible_ratio, rounds, times: rec.times });
         progress.tick();
     }
@@ -223,8 +213,10 @@ fn errors(
     round: usize,
     samples: usize,
     seed: u64,
-) -> Result<RoundErrors> {
+) -> Result<(RoundErrors, f64)> {
+    let t = std::time::Instant::now();
     let mesh = mesh_estimate(&models.vae, est)?;
+    let mesh_ms = t.elapsed().as_secs_f64() * 1e3;
     let (pts, labels) = labelled_samples(&mesh.canonical, samples, seed)?;
     let (cd_w, cd_s, cd_m) = if pts.is_empty() {
         (None, None, None)
@@ -251,7 +243,7 @@ fn errors(
             if *kind == JointKind::Revolute { d.to_degrees() } else { d }
         })
         .collect();
-    Ok(RoundErrors { round, cd_w, cd_s, cd_m, rotation_deg, translation_m, joint_state, objective: est.objective })
+    Ok((RoundErrors { round, cd_w, cd_s, cd_m, rotation_deg, translation_m, joint_state, objective: est.objective }, mesh_ms))
 }
 
 fn row(label: String, rows: &[&RoundErrors], kinds: &[JointKind]) -> ReconRow {

@@ -70,23 +70,7 @@ pub fn read_depth(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
     }
     let ext = path.extension().map(|e| e.to_string_lossy().to_lowercase()).unwrap_or_default();
     match ext.as_str() {
-        "png" => {
-            let img = image::ImageReader::open(path)
-                .map_err(|e| ReconError::io(path, e))?
-                .decode()
-                .map_err(|e| ReconError::input(path, format!("not a readable PNG: {e}")))?;
-            let img = match img {
-                image::DynamicImage::ImageLuma16(g) => g,
-                other => {
-                    return Err(ReconError::input(
-                        path,
-                        format!("a depth PNG must be 16-bit greyscale in millimetres (found {:?})", other.color()),
-                    ));
-                }
-            };
-            let (w, h) = img.dimensions();
-            Ok((img.into_raw().into_iter().map(|mm| mm as f32 / 1000.0).collect(), w, h))
-        }
+        "png" => Ok(kinediff_data::files::read_depth_png(path)?),
         "npy" => {
             let f = std::fs::File::open(path).map_err(|e| ReconError::io(path, e))?;
             let a = read_npy_f32(f, path)?;
