@@ -1,6 +1,7 @@
 //! `kinediff bench`: a suite of categories from fixed seeds to tables. Per category it generates
-//! the datasets, trains every model (our three modules and the regression baselines of the pose
-//! and latent modules), evaluates each and writes `<out>/<suite>.md` and `.json`.
+//! the datasets, trains every model (our three modules, the regression baselines of the pose
+//! and latent modules and the A-SDF-style auto-decoder), evaluates each and writes
+//! `<out>/<suite>.md` and `.json`.
 //!
 //! The long stages resume: datasets continue, trainings resume from their last checkpoint (a
 //! finished one is a no-op). Evaluations are rerun each time (minutes against the trainings'
@@ -14,13 +15,16 @@ use kinediff_data::files::write_json;
 use kinediff_data::sensor_noise::SensorNoise;
 use kinediff_model::RunConfig;
 use kinediff_model::TrainedVae;
+use kinediff_model::eval_asdf::{EvalAsdfOptions, EvalAsdfReport, Ours, eval_asdf};
 use kinediff_model::eval_latent::{EvalLatentOptions, EvalLatentReport, eval_latent};
 use kinediff_model::eval_pose::{EvalPoseOptions, EvalPoseReport, eval_pose};
 use kinediff_model::eval_vae::{Cd, EvalVaeOptions, EvalVaeReport, JointSource, eval_vae};
 use kinediff_model::pose_data::PoseSelection;
+use kinediff_model::train_asdf::{AsdfTrainOptions, train_asdf};
+use kinediff_model::trained_asdf::TrainedAsdf;
 use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
-use kinediff_model::trained_latent::TrainedLatent;
+use kinediff_model::trained_latent::{Sampler, TrainedLatent};
 use kinediff_model::trained_pose::TrainedPose;
 use kinediff_model::{TrainOptions, train_vae};
 use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, ReconRow, eval_recon};
@@ -113,6 +117,8 @@ struct CategoryReports {
     latent: EvalLatentReport,
     recon: EvalReconReport,
     recon_baselines: EvalReconReport,
+    /// A-SDF's protocol (true pose), A-SDF beside ours; `None` when the config has no [asdf].
+    asdf: Option<EvalAsdfReport>,
 }
 
 /// Runs the bench.
@@ -210,6 +216,12 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
             .map(|_| ())
         })?;
     }
+    if config.asdf.is_some() {
+        stage(cat, "asdf", || {
+            train_asdf(&AsdfTrainOptions { data: data.clone(), out: run("asdf"), config: config.clone(), resume: true, progress, stop_after: None })
+                .map(|_| ())
+        })?;
+    }
 
     let eval_dir = dir.join("eval");
     std::fs::create_dir_all(&eval_dir)?;
@@ -250,6 +262,17 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     };
     let recon_ours = recon(PoseMethod::Score, LatentMethod::Diffusion, "recon.json")?;
     let recon_base = recon(PoseMethod::Regression, LatentMethod::Regression, "recon-baselines.json")?;
+    let asdf = match config.asdf {
+        Some(_) => Some(report(&eval_dir.join("asdf.json"), || {
+            let asdf = TrainedAsdf::load(&run("asdf"))?;
+            let latent = TrainedLatent::load(&run(LatentMethod::Diffusion.kind()))?;
+            let cfg = latent.config().sample.clone();
+            let ours = Ours { vae: &vae, latent: &latent, sampler: Sampler::Strided(cfg.strided_steps.max(1)), samples: cfg.samples.max(1) };
+            let opts = EvalAsdfOptions { data: data.clone(), max_views: Some(views), mesh_samples: 30_000, seed: 0 };
+            Ok(eval_asdf(&asdf, Some(&ours), &opts, &Bar::new(&format!("  {cat}: eval asdf")))?)
+        })?),
+        None => None,
+    };
     Ok(CategoryReports {
         category: cat.to_string(),
         vae: vae_report,
@@ -257,6 +280,7 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
         latent: latent_report,
         recon: recon_ours,
         recon_baselines: recon_base,
+        asdf,
     })
 }
 
@@ -294,19 +318,28 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
         config.display()
     );
     let _ = writeln!(t, "## Table 1: reconstruction and generation (CD-w, CD-s, CD-m)\n");
-    let _ = writeln!(t, "| category | method | input | views | CD-w | CD-s | CD-m |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(t, "Generation decodes the input's shape at a joint state held out from training. A-SDF models one SDF without parts: it has no CD-s / CD-m.\n");
+    let _ = writeln!(t, "| category | method | task | input | views | CD-w | CD-s | CD-m |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         let r = &c.vae.reconstruction;
-        let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | complete cloud | {} | {} | {} | {} |", c.category, r.shapes, cd(&r.cd_w), cd(&r.cd_s), cd(&r.cd_m));
+        let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | reconstruction | complete cloud | {} | {} | {} | {} |", c.category, r.shapes, cd(&r.cd_w), cd(&r.cd_s), cd(&r.cd_m));
         if let Some(g) = &c.vae.generation {
-            let _ = writeln!(t, "| {} | KA-VAE generation (held-out states) | complete cloud | {} | {} | {} | {} |", c.category, g.shapes, cd(&g.cd_w), cd(&g.cd_s), cd(&g.cd_m));
+            let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | generation | complete cloud | {} | {} | {} | {} |", c.category, g.shapes, cd(&g.cd_w), cd(&g.cd_s), cd(&g.cd_m));
         }
         for row in &c.latent.rows {
-            let _ = writeln!(t, "| {} | {} | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.all.views, cd(&row.all.cd_w), cd(&row.all.cd_s), cd(&row.all.cd_m));
+            let _ = writeln!(t, "| {} | {} | reconstruction | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.all.views, cd(&row.all.cd_w), cd(&row.all.cd_s), cd(&row.all.cd_m));
+        }
+        if let Some(a) = &c.asdf {
+            for row in &a.rows {
+                let [w, s, m] = &row.reconstruction;
+                let _ = writeln!(t, "| {} | {} | reconstruction | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.views, cd(w), cd(s), cd(m));
+                let [w, s, m] = &row.generation;
+                let _ = writeln!(t, "| {} | {} | generation | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.generation_views, cd(w), cd(s), cd(m));
+            }
         }
         for (name, r) in [("ours end to end (score pose, diffusion, 5 rounds)", &c.recon), ("baselines end to end (regression pose and latent, 5 rounds)", &c.recon_baselines)] {
             if let Some(last) = r.by_round.last() {
-                let _ = writeln!(t, "| {} | {name} | partial view, estimated pose | {} | {} | {} | {} |", c.category, last.views, cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m));
+                let _ = writeln!(t, "| {} | {name} | reconstruction | partial view, estimated pose | {} | {} | {} | {} |", c.category, last.views, cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m));
             }
         }
     }
@@ -339,6 +372,15 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
                 let _ = writeln!(t, "| {} | {name} | {} | {} | {} | - | - | {:.0} |", c.category, stat(&last.rotation_deg, 1.0, 2), stat(&last.translation_m, 100.0, 2), joint(last), r.times.total_ms());
             }
         }
+        if let Some(row) = c.asdf.as_ref().and_then(|a| a.rows.iter().find(|r| r.joint_state_deg.is_some() || r.joint_state_cm.is_some())) {
+            let state = match (row.joint_state_deg, row.joint_state_cm) {
+                (Some(d), Some(m)) => format!("{d:.2} / {m:.2}"),
+                (Some(d), None) => format!("{d:.2}"),
+                (None, Some(m)) => format!("{m:.2} cm"),
+                _ => "-".into(),
+            };
+            let _ = writeln!(t, "| {} | A-SDF, joint state fitted (true pose given) | - | - | {state} | - | - | {:.0} |", c.category, row.fit_ms);
+        }
     }
     let _ = writeln!(t, "\n## Table 3: ablations (ours, end to end)\n");
     let _ = writeln!(t, "| category | rows | views | CD-w | CD-s | CD-m | rotation (deg) | translation (cm) | joint state |\n|---|---|---|---|---|---|---|---|---|");
@@ -367,6 +409,10 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
             let s = &r.times;
             let mem = r.peak_rss_mb.map(|m| format!("{m:.0}")).unwrap_or_else(|| "-".into());
             let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {mem} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms());
+        }
+        // A-SDF is given the pose; its fit takes the latent's column, one mesh the meshing one.
+        for row in c.asdf.iter().flat_map(|a| &a.rows).filter(|r| r.method.starts_with("A-SDF")) {
+            let _ = writeln!(t, "| {} | {} | - | {:.0} | - | {:.0} | {:.0} | - |", c.category, row.method, row.fit_ms, row.mesh_ms, row.fit_ms + row.mesh_ms);
         }
     }
     t

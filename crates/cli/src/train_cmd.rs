@@ -1,8 +1,10 @@
 //! `kinediff train ...`: training of the learned models (the KA-VAE shape prior, the pose and
-//! joint score model and its regression baseline).
+//! joint score model and its regression baseline, the latent model and its baseline, and the
+//! A-SDF-style auto-decoder baseline).
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use kinediff_model::train_asdf::{AsdfTrainOptions, train_asdf};
 use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
@@ -20,6 +22,26 @@ pub enum TrainCommand {
     /// Trains the latent diffusion model of one category (or its regression baseline): it
     /// completes the KA-VAE latent from a partial view canonicalised with its pose.
     Latent(LatentArgs),
+    /// Trains the A-SDF-style baseline of one category: an auto-decoder SDF network of a shape
+    /// code and the joint states, with one code per training instance (no encoder, no parts).
+    Asdf(AsdfArgs),
+}
+
+/// Arguments of `train asdf`.
+#[derive(Args)]
+pub struct AsdfArgs {
+    /// Dataset folder (the KA-VAE's: its SDF samples are used).
+    #[arg(long)]
+    data: PathBuf,
+    /// Run config (TOML) with an [asdf] section, e.g. configs/cpu.toml.
+    #[arg(long, default_value = "configs/cpu.toml")]
+    config: PathBuf,
+    /// Run folder: config, loss log and curve, checkpoints.
+    #[arg(long)]
+    out: PathBuf,
+    /// Continue the run in --out from its last checkpoint.
+    #[arg(long)]
+    resume: bool,
 }
 
 /// Which latent estimator to train.
@@ -189,6 +211,31 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 s.n_views,
                 s.n_targets,
                 s.last.total,
+                s.median_step_s * 1e3
+            );
+            print_outputs(s.checkpoint.as_deref(), &a.out);
+            Ok(())
+        }
+        TrainCommand::Asdf(a) => {
+            let config = RunConfig::load(&a.config)?;
+            let opts = AsdfTrainOptions {
+                data: a.data.clone(),
+                out: a.out.clone(),
+                config,
+                resume: a.resume,
+                progress: std::io::stderr().is_terminal(),
+                stop_after: None,
+            };
+            let s = train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;
+            println!(
+                "trained asdf steps {}..{} on {} instances / {} states: loss {:.5} (sdf {:.5}, code {:.4}); median step {:.1} ms",
+                s.start_step,
+                s.end_step,
+                s.n_instances,
+                s.n_states,
+                s.last.total,
+                s.last.sdf,
+                s.last.code,
                 s.median_step_s * 1e3
             );
             print_outputs(s.checkpoint.as_deref(), &a.out);

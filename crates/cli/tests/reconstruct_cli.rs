@@ -189,14 +189,52 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     let args = ["bench", "--suite", "artimage", "--quick", "--category", "laptop", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()];
     ok(&kinediff(&args));
     let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
-    for want in ["## Table 1", "## Table 2", "## Table 3", "| laptop | pose-score |", "| laptop | pose-regression |", "round 5", "40-80%"] {
+    for want in [
+        "## Table 1",
+        "## Table 2",
+        "## Table 3",
+        "| laptop | pose-score |",
+        "| laptop | pose-regression |",
+        "round 5",
+        "40-80%",
+        "| laptop | A-SDF, code fitted (true pose and joint state) | generation |",
+        "| laptop | ours: latent diffusion (strided",
+        "| laptop | A-SDF, joint state fitted (true pose given) |",
+    ] {
         assert!(md.contains(want), "'{want}' missing from:\n{md}");
     }
     let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("artimage-quick.json")).unwrap()).unwrap();
     assert_eq!(j["categories"][0]["category"], "laptop");
     assert_eq!(j["categories"][0]["recon"]["by_round"].as_array().unwrap().len(), 6);
+    assert_eq!(j["categories"][0]["asdf"]["rows"].as_array().unwrap().len(), 3);
     let again = ok(&kinediff(&args));
     assert!(again.contains("KA-VAE trained (0 s this run)"), "{again}");
+    assert!(again.contains("asdf trained (0 s this run)"), "{again}");
     let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
     assert!(e.contains("not in the artimage suite"), "{e}");
+}
+
+/// `train asdf` and `eval asdf`: the three rows (two A-SDF protocols and ours), and clear
+/// refusals for a checkpoint of another kind and a config without an [asdf] section.
+#[test]
+fn train_and_eval_asdf_give_three_rows_and_refuse_bad_inputs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (d, m) = tiny_models(tmp.path());
+    let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
+    let run = tmp.path().join("asdf");
+    let out = ok(&kinediff(&["train", "asdf", "--data", &d, "--config", tiny.to_str().unwrap(), "--out", run.to_str().unwrap()]));
+    assert!(out.contains("trained asdf steps 0..30"), "{out}");
+    let j = ok(&kinediff(&["eval", "asdf", "--model", run.to_str().unwrap(), "--models", &m, "--data", &d, "--views", "2", "--mesh-samples", "2000", "--json"]));
+    let v: serde_json::Value = serde_json::from_str(&j).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3, "{j}");
+    assert!(rows[2]["method"].as_str().unwrap().starts_with("ours"), "{j}");
+    assert!(rows[2]["reconstruction"][1].is_object() && rows[0]["reconstruction"][1].is_null(), "{j}");
+    let e = err(&kinediff(&["eval", "asdf", "--model", &format!("{m}/vae"), "--data", &d]));
+    assert!(e.contains("asdf"), "{e}");
+    let text = std::fs::read_to_string(&tiny).unwrap();
+    let no_asdf = tmp.path().join("no-asdf.toml");
+    std::fs::write(&no_asdf, &text[..text.find("[asdf.model]").unwrap()]).unwrap();
+    let e = err(&kinediff(&["train", "asdf", "--data", &d, "--config", no_asdf.to_str().unwrap(), "--out", tmp.path().join("x").to_str().unwrap()]));
+    assert!(e.contains("[asdf.model]"), "{e}");
 }

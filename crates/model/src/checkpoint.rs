@@ -36,6 +36,8 @@ pub const POSE_REGRESSION_KIND: &str = "pose-regression";
 pub const LATENT_DIFFUSION_KIND: &str = "latent-diffusion";
 /// The model kind of the latent direct-regression baseline.
 pub const LATENT_REGRESSION_KIND: &str = "latent-regression";
+/// The model kind of the A-SDF-style auto-decoder baseline.
+pub const ASDF_KIND: &str = "asdf";
 
 /// The config fingerprint a checkpoint of `kind` carries: the KA-VAE's sections, or the
 /// `[pose]` section with the kind (a score run never resumes as a baseline).
@@ -55,6 +57,10 @@ pub fn config_hash_for(kind: &str, config: &RunConfig) -> String {
         LATENT_DIFFUSION_KIND | LATENT_REGRESSION_KIND => match &config.latent {
             Some(l) => format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", l.identity_hash()).as_bytes())),
             None => "no-latent-section".into(),
+        },
+        ASDF_KIND => match &config.asdf {
+            Some(a) => format!("{:016x}", crate::config::fnv1a(format!("{kind}:{}", a.identity_hash()).as_bytes())),
+            None => "no-asdf-section".into(),
         },
         _ => config.identity_hash(),
     }

@@ -118,6 +118,9 @@ pub struct RunConfig {
     /// The latent diffusion module (optional section; its own identity hash).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub latent: Option<crate::latent_config::LatentConfig>,
+    /// The A-SDF-style baseline (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub asdf: Option<crate::asdf_config::AsdfConfig>,
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -216,6 +219,9 @@ impl RunConfig {
         }
         if let Some(l) = &self.latent {
             l.validate()?;
+        }
+        if let Some(a) = &self.asdf {
+            a.validate()?;
         }
         let m = &self.model;
         let t = &self.train;

@@ -8,11 +8,14 @@
 #![warn(missing_docs)]
 
 pub mod articulation_decoder;
+pub mod asdf_config;
+pub mod asdf_net;
 pub mod checkpoint;
 pub mod config;
 pub mod ddpm;
 pub mod device;
 pub mod error;
+pub mod eval_asdf;
 pub mod eval_latent;
 pub mod eval_pose;
 pub mod eval_vae;
@@ -36,10 +39,12 @@ pub mod pose_data;
 pub mod pose_net;
 pub mod pose_state;
 pub mod run_folder;
+pub mod train_asdf;
 pub mod train_vae;
 pub mod train_loop;
 pub mod train_latent;
 pub mod train_pose;
+pub mod trained_asdf;
 pub mod trained_latent;
 pub mod trained_pose;
 pub mod trained_vae;

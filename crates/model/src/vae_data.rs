@@ -250,6 +250,11 @@ impl VaeDataset {
         self.instances.len()
     }
 
+    /// Ids of the instances kept, in their order in the dataset.
+    pub fn instance_ids(&self) -> Vec<usize> {
+        self.instances.iter().map(|i| i.id).collect()
+    }
+
     /// Number of (instance, state) pairs kept.
     pub fn n_states(&self) -> usize {
         self.instances.iter().map(|i| i.states.len()).sum()
