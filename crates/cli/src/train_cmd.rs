@@ -136,6 +136,11 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_vae(&opts).with_context(|| format!("training the KA-VAE on {}", a.data.display()))?;
+            if s.start_step == s.end_step {
+                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
+                print_outputs(s.checkpoint.as_deref(), &a.out);
+                return Ok(());
+            }
             println!(
                 "trained KA-VAE steps {}..{} on {} instances / {} states: loss {:.5} (sdf {:.5}, seg {:.4}, joint state {:.4}, joint params {:.4}, kl {:.3}, mu std {:.3}); median step {:.1} ms",
                 s.start_step,
@@ -170,6 +175,11 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_pose(&opts).with_context(|| format!("training the pose model on {}", a.data.display()))?;
+            if s.start_step == s.end_step {
+                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
+                print_outputs(s.checkpoint.as_deref(), &a.out);
+                return Ok(());
+            }
             println!(
                 "trained pose {} steps {}..{} on {} views of {} instances: loss {:.5} (rotation {:.5}, translation {:.5}, joints {:.5}); median step {:.1} ms",
                 method.kind(),
@@ -203,6 +213,11 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
+            if s.start_step == s.end_step {
+                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
+                print_outputs(s.checkpoint.as_deref(), &a.out);
+                return Ok(());
+            }
             println!(
                 "trained {} steps {}..{} on {} views of {} (instance, state) targets: loss {:.5}; median step {:.1} ms",
                 method.kind(),
@@ -227,6 +242,11 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;
+            if s.start_step == s.end_step {
+                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
+                print_outputs(s.checkpoint.as_deref(), &a.out);
+                return Ok(());
+            }
             println!(
                 "trained asdf steps {}..{} on {} instances / {} states: loss {:.5} (sdf {:.5}, code {:.4}); median step {:.1} ms",
                 s.start_step,
