@@ -136,9 +136,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_vae(&opts).with_context(|| format!("training the KA-VAE on {}", a.data.display()))?;
-            if s.start_step == s.end_step {
-                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
-                print_outputs(s.checkpoint.as_deref(), &a.out);
+            if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }
             println!(
@@ -175,9 +173,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_pose(&opts).with_context(|| format!("training the pose model on {}", a.data.display()))?;
-            if s.start_step == s.end_step {
-                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
-                print_outputs(s.checkpoint.as_deref(), &a.out);
+            if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }
             println!(
@@ -213,9 +209,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
-            if s.start_step == s.end_step {
-                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
-                print_outputs(s.checkpoint.as_deref(), &a.out);
+            if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }
             println!(
@@ -242,9 +236,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 stop_after: None,
             };
             let s = train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;
-            if s.start_step == s.end_step {
-                println!("already trained: {} has a checkpoint at step {} (nothing to do)", a.out.display(), s.end_step);
-                print_outputs(s.checkpoint.as_deref(), &a.out);
+            if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }
             println!(
@@ -262,6 +254,16 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
             Ok(())
         }
     }
+}
+
+/// Says so (with the outputs) when a resumed run had nothing left to train.
+fn already_trained(start: usize, end: usize, checkpoint: Option<&std::path::Path>, out: &std::path::Path) -> bool {
+    if start != end {
+        return false;
+    }
+    println!("already trained: {} has a checkpoint at step {end} (nothing to do)", out.display());
+    print_outputs(checkpoint, out);
+    true
 }
 
 /// Where a training run left its last checkpoint and its loss log.
