@@ -314,7 +314,7 @@ fn print_task(name: &str, s: &TaskSummary) {
         s.surface_sdf_bias_mm, s.surface_sdf_mae_mm
     );
     println!(
-        "  joint state error {} {}, axis error {}, position error {}",
+        "  joint state error {} {}, axis error (signed) {}, position error {}",
         opt(s.joint_state_error_deg, "deg"),
         opt(s.joint_state_error_m, "m"),
         opt(s.joint_axis_error_deg, "deg"),

@@ -142,12 +142,21 @@ impl ArticulationDecoder {
     /// The joint-parameter head: `Z [B, D_z]` -> origins `[B, J, 3]` (normalised canonical) and
     /// unit axes `[B, J, 3]`.
     pub fn predict_joints(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
+        let (origin, raw) = self.predict_joints_raw(z);
+        (origin, unit_axes(raw))
+    }
+
+    /// The joint-parameter head before the axes are normalised: origins `[B, J, 3]` and raw axis
+    /// vectors `[B, J, 3]` (the training loss supervises these, see [`crate::loss`]).
+    pub fn predict_joints_raw(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
         let [b, _] = z.dims();
         let j = self.kin.n_joints().max(1);
         let out = self.joint_head.forward(z).reshape([b, j, 6]);
-        let origin = out.clone().narrow(2, 0, 3);
-        let axis = out.narrow(2, 3, 3);
-        let axis = axis.clone() / axis.powi_scalar(2).sum_dim(2).add_scalar(1e-12).sqrt();
-        (origin, axis)
+        (out.clone().narrow(2, 0, 3), out.narrow(2, 3, 3))
     }
+}
+
+/// Normalises `[B, J, 3]` axis vectors to unit length.
+pub fn unit_axes(raw: Tensor<3>) -> Tensor<3> {
+    raw.clone() / raw.powi_scalar(2).sum_dim(2).add_scalar(1e-12).sqrt()
 }

@@ -19,7 +19,7 @@ use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
 use kinediff_data::files::{npz_array, open_npz, read_json};
 use kinediff_geom::chamfer::ChamferPair;
-use kinediff_geom::joint_error::{axis_angle_error_deg, line_distance};
+use kinediff_geom::joint_error::{direction_angle_error_deg, line_distance};
 use kinediff_geom::part_chamfer::{LabelledPoints, part_chamfer};
 use kinediff_geom::sampling::sample_surface;
 use kinediff_geom::{JointKind, KinematicTree};
@@ -110,7 +110,7 @@ pub struct ShapeEval {
     pub surface_sdf_mae_mm: f64,
     /// |A_hat - A| per joint, in degrees (revolute) or metres (prismatic).
     pub joint_state_error: Vec<f32>,
-    /// Axis angle error per joint (degrees).
+    /// Axis angle error per joint with the axis' sense (degrees; a flipped axis is 180).
     pub joint_axis_error_deg: Vec<f32>,
     /// Axis line distance per revolute joint (metres; `None` for prismatic joints).
     pub joint_position_error_m: Vec<Option<f32>>,
@@ -151,7 +151,7 @@ pub struct TaskSummary {
     pub joint_state_error_deg: Option<f64>,
     /// Mean joint-state error of prismatic joints (metres).
     pub joint_state_error_m: Option<f64>,
-    /// Mean joint axis angle error (degrees).
+    /// Mean joint axis angle error with the axis' sense (degrees).
     pub joint_axis_error_deg: Option<f64>,
     /// Mean joint position error of revolute joints (metres).
     pub joint_position_error_m: Option<f64>,
@@ -337,7 +337,7 @@ fn eval_shape(
         })
         .collect();
     let joint_axis_error_deg =
-        gt_tree.joints.iter().zip(&predicted.joints).map(|(g, p)| axis_angle_error_deg(g.axis, p.axis)).collect();
+        gt_tree.joints.iter().zip(&predicted.joints).map(|(g, p)| direction_angle_error_deg(g.axis, p.axis)).collect();
     let joint_position_error_m = gt_tree
         .joints
         .iter()

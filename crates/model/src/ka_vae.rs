@@ -3,7 +3,7 @@
 //! `alpha = Psi(A)`, `F_kg = Theta_dec(concat(Z, alpha))`, `[SDF_Q, S, A_hat] = Omega(Q | F_kg)`,
 //! plus the joint-parameter head of Omega on Z.
 
-use crate::articulation_decoder::{ArticulationDecoder, Decoded};
+use crate::articulation_decoder::{ArticulationDecoder, Decoded, unit_axes};
 use crate::config::ModelConfig;
 use crate::kinematics::Kinematics;
 use crate::mlp::Mlp;
@@ -30,6 +30,8 @@ pub struct VaeOutput {
     pub joint_origin: Tensor<3>,
     /// Predicted unit joint axes, `[B, J, 3]`.
     pub joint_axis: Tensor<3>,
+    /// The joint-axis head's output before normalisation, `[B, J, 3]` (what the loss supervises).
+    pub joint_axis_raw: Tensor<3>,
 }
 
 /// The KA-VAE: PointNet Phi, Theta_enc, Psi, Theta_dec and the articulation decoder Omega.
@@ -116,7 +118,8 @@ impl KaVae {
             None => mu.clone(),
         };
         let (decoded, state) = self.decode(z.clone(), a, queries, params);
-        let (joint_origin, joint_axis) = self.omega.predict_joints(z.clone());
-        VaeOutput { mu, logvar, z, decoded, state, joint_origin, joint_axis }
+        let (joint_origin, joint_axis_raw) = self.omega.predict_joints_raw(z.clone());
+        let joint_axis = unit_axes(joint_axis_raw.clone());
+        VaeOutput { mu, logvar, z, decoded, state, joint_origin, joint_axis, joint_axis_raw }
     }
 }

@@ -7,7 +7,7 @@
 //!   `[-delta, delta]` (DeepSDF), with an optional extra weight where the signs disagree;
 //! - CE over the segmentation logits against the sample's part label;
 //! - L1 of the normalised joint states and of the joint parameters (origins of revolute joints
-//!   only, axes of all joints);
+//!   only, axes of all joints, on the head's unnormalised output);
 //! - KL to the N(0, 0.25^2) prior, summed over latent dimensions and averaged over the batch,
 //!   guarded against posterior collapse by a linear warm-up of beta and/or free bits (each
 //!   dimension's batch-mean KL counts at least `free_bits` nats).
@@ -102,6 +102,15 @@ pub struct LossTerms {
     pub active_dims: f32,
 }
 
+/// L1 between the axis head's raw output and the unit target axes, `[B, J, 3]` each.
+///
+/// On the raw output, not the normalised axis: through the normalisation, per-component L1 has
+/// a local minimum at the antipode (any start more than 135 degrees from the target ends there),
+/// which left the scissors' pivot axis at -y, its moving blade turning the wrong way.
+pub fn joint_axis_l1(raw: Tensor<3>, target: Tensor<3>) -> Tensor<1> {
+    (raw - target).abs().mean()
+}
+
 /// Computes the loss of a forward pass at `step`; returns the differentiable total and every
 /// term read back to the host.
 pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step: usize) -> (Tensor<1>, LossTerms) {
@@ -122,7 +131,7 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
     let rev = batch.revolute.clone().reshape([b, j, 1]).expand([b, j, 3]);
     let origin_l1 = ((out.joint_origin.clone() - batch.params.origin.clone()).abs() * rev.clone()).sum()
         / rev.sum().add_scalar(1e-6);
-    let axis_l1 = (out.joint_axis.clone() - batch.params.axis.clone()).abs().mean();
+    let axis_l1 = joint_axis_l1(out.joint_axis_raw.clone(), batch.params.axis.clone());
     let joint_params = origin_l1 + axis_l1;
 
     // KL(N(mu, sigma^2) || N(0, s^2)) per dimension.

@@ -432,3 +432,30 @@ fn part_frames_invert_the_joint_transforms() {
     let g: Vec<f32> = params.state.grad(&grads).unwrap().try_into_vec_as().unwrap();
     assert!(g.iter().all(|v| v.is_finite()) && g.iter().any(|v| v.abs() > 1e-4), "{g:?}");
 }
+
+/// Gradient descent on a raw axis that starts nearly opposite its target: the KA-VAE's axis
+/// loss turns it around. Through the normalisation (the old loss) it stayed at the antipode,
+/// which is how the scissors' pivot axis ended at -y.
+#[test]
+fn axis_loss_turns_an_opposite_axis_around() {
+    use kinediff_model::articulation_decoder::unit_axes;
+    use kinediff_model::loss::joint_axis_l1;
+    let device = Device::flex().autodiff();
+    let target = Tensor::<3>::from_data(TensorData::new(vec![0.0f32, 1.0, 0.0], [1, 1, 3]), &device);
+    let descend = |through_unit: bool| -> Vec<f32> {
+        let mut raw = vec![0.05f32, -0.9, 0.03];
+        for _ in 0..400 {
+            let r = Tensor::<3>::from_data(TensorData::new(raw.clone(), [1, 1, 3]), &device).require_grad();
+            let pred = if through_unit { unit_axes(r.clone()) } else { r.clone() };
+            let grads = joint_axis_l1(pred, target.clone()).backward();
+            let g: Vec<f32> = r.grad(&grads).unwrap().try_into_vec_as().unwrap();
+            raw.iter_mut().zip(&g).for_each(|(v, g)| *v -= 0.01 * g);
+        }
+        let n = raw.iter().map(|v| v * v).sum::<f32>().sqrt();
+        raw.iter().map(|v| v / n).collect()
+    };
+    let fixed = descend(false);
+    assert!(fixed[1] > 0.99, "the raw-output loss should reach +y, got {fixed:?}");
+    let old = descend(true);
+    assert!(old[1] < -0.9, "the normalised L1 was expected to stay near -y, got {old:?}");
+}
