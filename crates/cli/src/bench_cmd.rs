@@ -14,6 +14,7 @@ use kinediff_data::dataset::{Existing, GenerateConfig, Split, generate};
 use kinediff_data::files::write_json;
 use kinediff_data::sensor_noise::SensorNoise;
 use kinediff_model::RunConfig;
+use kinediff_model::checkpoint::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, POSE_SCORE_KIND, config_hash_for, read_checkpoint_info_of};
 use kinediff_model::TrainedVae;
 use kinediff_model::eval_asdf::{EvalAsdfOptions, EvalAsdfReport, Ours, eval_asdf};
 use kinediff_model::eval_latent::{EvalLatentOptions, EvalLatentReport, eval_latent};
@@ -83,6 +84,16 @@ pub struct BenchArgs {
     /// Test views per evaluation (default 48, 4 with --quick).
     #[arg(long)]
     views: Option<usize>,
+    /// Pretrained models to evaluate instead of training ours (a folder of
+    /// `<category>/{vae,pose,latent}` as `models/make.sh` writes them, which trains on the
+    /// bench's own datasets and seeds); default: the repository's `models/`. A model is taken
+    /// only when its category, config fingerprint and steps match the run config, and never for
+    /// the sensor-noise suite, whose data it was not trained on. The baselines always train.
+    #[arg(long)]
+    pretrained: Option<PathBuf>,
+    /// Train every model here, ignoring pretrained ones.
+    #[arg(long, conflicts_with = "pretrained")]
+    retrain: bool,
 }
 
 /// Dataset sizes of one bench flavour.
@@ -108,10 +119,78 @@ impl Sizes {
     }
 }
 
+/// Where one category's three modules are: pretrained folders, or run folders to train.
+struct OursDirs {
+    vae: PathBuf,
+    pose: PathBuf,
+    latent: PathBuf,
+    /// The modules taken pretrained, in the order KA-VAE, pose, latent.
+    pretrained: Vec<PathBuf>,
+    /// Those folders as the tables name them.
+    labels: Vec<PathBuf>,
+}
+
+impl OursDirs {
+    /// `pretrained/<cat>/{vae,pose,latent}` where each matches `config`, else `dir`'s runs;
+    /// `pretrained` is the folder and its name in the tables.
+    fn resolve(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig) -> Self {
+        // (checkpoint kind, pretrained sub-folder, bench run folder, configured steps)
+        let modules = [
+            (KA_VAE_KIND, "vae", "vae", config.train.steps),
+            (POSE_SCORE_KIND, "pose", POSE_SCORE_KIND, config.pose.as_ref().map_or(0, |p| p.train.steps)),
+            (LATENT_DIFFUSION_KIND, "latent", LATENT_DIFFUSION_KIND, config.latent.as_ref().map_or(0, |l| l.train.steps)),
+        ];
+        let (mut found, mut labels) = (Vec::new(), Vec::new());
+        let [vae, pose, latent] = modules.map(|(kind, sub, run, steps)| {
+            let run_dir = dir.join(run);
+            let Some((root, label)) = pretrained else { return run_dir };
+            let (pre, label) = (root.join(cat).join(sub), label.join(cat).join(sub));
+            match pretrained_matches(&pre, cat, kind, steps, config) {
+                Ok(()) => {
+                    println!("  {cat}: {kind} pretrained ({})", label.display());
+                    found.push(pre.clone());
+                    labels.push(label);
+                    pre
+                }
+                Err(why) => {
+                    println!("  {cat}: {kind} trains here ({}: {why})", label.display());
+                    run_dir
+                }
+            }
+        });
+        Self { vae, pose, latent, pretrained: found, labels }
+    }
+
+    /// Whether the module in `dir` is trained by the bench (not taken pretrained).
+    fn trains(&self, dir: &Path) -> bool {
+        !self.pretrained.iter().any(|p| p == dir)
+    }
+}
+
+/// Why the checkpoint folder `dir` cannot stand in for a `kind` run of `config`, if it cannot.
+fn pretrained_matches(dir: &Path, cat: &str, kind: &str, steps: usize, config: &RunConfig) -> std::result::Result<(), String> {
+    if !dir.join("header.json").exists() {
+        return Err("none there".into());
+    }
+    let info = read_checkpoint_info_of(dir, &[kind]).map_err(|e| e.to_string())?;
+    if info.header.category != cat {
+        return Err(format!("trained on {}", info.header.category));
+    }
+    if info.header.config_hash != config_hash_for(kind, config) {
+        return Err("trained with another config".into());
+    }
+    if info.header.step < steps {
+        return Err(format!("{} of {steps} steps", info.header.step));
+    }
+    Ok(())
+}
+
 /// Every report of one category.
 #[derive(Serialize)]
 struct CategoryReports {
     category: String,
+    /// Our modules taken pretrained instead of trained by this bench (their folders).
+    pretrained: Vec<PathBuf>,
     vae: EvalVaeReport,
     pose: Vec<EvalPoseReport>,
     latent: EvalLatentReport,
@@ -144,10 +223,23 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let sizes = Sizes::for_run(a.quick);
     let views = a.views.unwrap_or(if a.quick { 4 } else { 48 });
     let noise = matches!(a.suite, Suite::Reartmix);
+    let pretrained = match (a.retrain, noise) {
+        (true, _) => None,
+        (false, true) => {
+            println!("pretrained models: not used (they were trained without the sensor noise of this suite)");
+            None
+        }
+        // Named in the tables as given, or as `models` for the repository's own.
+        (false, false) => Some(match &a.pretrained {
+            Some(p) => (p.clone(), p.clone()),
+            None => (root.join("models"), PathBuf::from("models")),
+        }),
+    };
     let mut all = Vec::new();
     for (i, cat) in cats.iter().enumerate() {
         println!("[{}/{}] {cat}", i + 1, cats.len());
-        let r = category(cat, &runs.join(cat), &config, &sizes, noise, views)?;
+        let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config);
+        let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views)?;
         all.push(r);
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
@@ -172,7 +264,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
 }
 
 /// One category end to end; every stage resumes.
-fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, views: usize) -> Result<CategoryReports> {
+fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Sizes, noise: bool, views: usize) -> Result<CategoryReports> {
     let data = dir.join("data");
     let pose_data = dir.join("pose-data");
     let mut shape = GenerateConfig::new(cat, s.instances, s.states, s.views, 2);
@@ -190,23 +282,33 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     }
     let progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
     let run = |name: &str| dir.join(name);
-    stage(cat, "KA-VAE", || {
-        train_vae(&TrainOptions { data: data.clone(), out: run("vae"), config: config.clone(), resume: true, progress, stop_after: None })
-            .map(|_| ())
-    })?;
+    let pose_dir = |m: PoseMethod| if m == PoseMethod::Score { ours.pose.clone() } else { run(m.kind()) };
+    let latent_dir = |m: LatentMethod| if m == LatentMethod::Diffusion { ours.latent.clone() } else { run(m.kind()) };
+    if ours.trains(&ours.vae) {
+        stage(cat, "KA-VAE", || {
+            train_vae(&TrainOptions { data: data.clone(), out: ours.vae.clone(), config: config.clone(), resume: true, progress, stop_after: None })
+                .map(|_| ())
+        })?;
+    }
     for m in [PoseMethod::Score, PoseMethod::Regression] {
+        if !ours.trains(&pose_dir(m)) {
+            continue;
+        }
         stage(cat, m.kind(), || {
-            let out = run(m.kind());
+            let out = pose_dir(m);
             train_pose(&PoseTrainOptions { data: pose_data.clone(), out, config: config.clone(), method: m, resume: true, progress, stop_after: None })
                 .map(|_| ())
         })?;
     }
     for m in [LatentMethod::Diffusion, LatentMethod::Regression] {
+        if !ours.trains(&latent_dir(m)) {
+            continue;
+        }
         stage(cat, m.kind(), || {
             train_latent(&LatentTrainOptions {
-                vae: run("vae"),
+                vae: ours.vae.clone(),
                 data: data.clone(),
-                out: run(m.kind()),
+                out: latent_dir(m),
                 config: config.clone(),
                 method: m,
                 resume: true,
@@ -225,7 +327,7 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
 
     let eval_dir = dir.join("eval");
     std::fs::create_dir_all(&eval_dir)?;
-    let vae = TrainedVae::load(&run("vae"))?;
+    let vae = TrainedVae::load(&ours.vae)?;
     let vae_report: EvalVaeReport = report(&eval_dir.join("vae.json"), || {
         let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test };
         Ok(eval_vae(&vae, &opts, &Bar::new(&format!("  {cat}: eval vae")))?)
@@ -233,14 +335,14 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     let mut pose_reports = Vec::new();
     for m in [PoseMethod::Score, PoseMethod::Regression] {
         pose_reports.push(report(&eval_dir.join(format!("{}.json", m.kind())), || {
-            let model = TrainedPose::load(&run(m.kind()))?;
+            let model = TrainedPose::load(&pose_dir(m))?;
             let opts = EvalPoseOptions { data: pose_data.clone(), max_views: None, seed: 0, selection: PoseSelection::Test };
             Ok(eval_pose(&model, &opts, &Bar::new(&format!("  {cat}: eval {}", m.kind())))?)
         })?);
     }
     let latent_report: EvalLatentReport = report(&eval_dir.join("latent.json"), || {
-        let diff = TrainedLatent::load(&run(LatentMethod::Diffusion.kind()))?;
-        let reg = TrainedLatent::load(&run(LatentMethod::Regression.kind()))?;
+        let diff = TrainedLatent::load(&ours.latent)?;
+        let reg = TrainedLatent::load(&latent_dir(LatentMethod::Regression))?;
         let cfg = diff.config().sample.clone();
         let opts = EvalLatentOptions {
             data: data.clone(),
@@ -255,7 +357,7 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     })?;
     let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
         report(&eval_dir.join(file), || {
-            let set = ModelSet::from_dirs(&run(pose.kind()), &run("vae"), &run(latent.kind()))?;
+            let set = ModelSet::from_dirs(&pose_dir(pose), &ours.vae, &latent_dir(latent))?;
             let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
             Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
         })
@@ -265,7 +367,7 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     let asdf = match config.asdf {
         Some(_) => Some(report(&eval_dir.join("asdf.json"), || {
             let asdf = TrainedAsdf::load(&run("asdf"))?;
-            let latent = TrainedLatent::load(&run(LatentMethod::Diffusion.kind()))?;
+            let latent = TrainedLatent::load(&ours.latent)?;
             let cfg = latent.config().sample.clone();
             let ours = Ours { vae: &vae, latent: &latent, sampler: Sampler::Strided(cfg.strided_steps.max(1)), samples: cfg.samples.max(1) };
             let opts = EvalAsdfOptions { data: data.clone(), max_views: Some(views), mesh_samples: 30_000, seed: 0 };
@@ -275,6 +377,7 @@ fn category(cat: &str, dir: &Path, config: &RunConfig, s: &Sizes, noise: bool, v
     };
     Ok(CategoryReports {
         category: cat.to_string(),
+        pretrained: ours.labels.clone(),
         vae: vae_report,
         pose: pose_reports,
         latent: latent_report,
@@ -317,14 +420,18 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
         if quick { " --quick" } else { "" },
         config.display()
     );
+    for c in all.iter().filter(|c| !c.pretrained.is_empty()) {
+        let dirs: Vec<String> = c.pretrained.iter().map(|p| format!("`{}`", p.display())).collect();
+        let _ = writeln!(t, "{}: pretrained, not trained by this run: {}.\n", c.category, dirs.join(", "));
+    }
     let _ = writeln!(t, "## Table 1: reconstruction and generation (CD-w, CD-s, CD-m)\n");
     let _ = writeln!(t, "Generation decodes the input's shape at a joint state held out from training. A-SDF models one SDF without parts: it has no CD-s / CD-m.\n");
     let _ = writeln!(t, "| category | method | task | input | views | CD-w | CD-s | CD-m |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         let r = &c.vae.reconstruction;
-        let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | reconstruction | complete cloud | {} | {} | {} | {} |", c.category, r.shapes, cd(&r.cd_w), cd(&r.cd_s), cd(&r.cd_m));
+        let _ = writeln!(t, "| {} | KA-VAE autoencoding (encoder z) | reconstruction | complete cloud | {} | {} | {} | {} |", c.category, r.shapes, cd(&r.cd_w), cd(&r.cd_s), cd(&r.cd_m));
         if let Some(g) = &c.vae.generation {
-            let _ = writeln!(t, "| {} | KA-VAE autoencoding (bound) | generation | complete cloud | {} | {} | {} | {} |", c.category, g.shapes, cd(&g.cd_w), cd(&g.cd_s), cd(&g.cd_m));
+            let _ = writeln!(t, "| {} | KA-VAE autoencoding (encoder z) | generation | complete cloud | {} | {} | {} | {} |", c.category, g.shapes, cd(&g.cd_w), cd(&g.cd_s), cd(&g.cd_m));
         }
         for row in &c.latent.rows {
             let _ = writeln!(t, "| {} | {} | reconstruction | partial view, true pose | {} | {} | {} | {} |", c.category, row.method, row.all.views, cd(&row.all.cd_w), cd(&row.all.cd_s), cd(&row.all.cd_m));

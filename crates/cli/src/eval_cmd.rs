@@ -27,7 +27,7 @@ pub enum EvalCommand {
     /// row per model (pass --model several times to compare the score model and the baseline).
     Pose(PoseArgs),
     /// Latent completion from partial views with ground-truth pose: CD-w/s/m (both
-    /// conventions) by visible-ratio bucket, for the KA-VAE bound (complete clouds), the
+    /// conventions) by visible-ratio bucket, for the KA-VAE encoder's latent (complete clouds), the
     /// diffusion model (full and strided sampling) and the regression baseline, with times.
     Latent(LatentArgs),
     /// End-to-end reconstruction of test views with a model set (pose, KA-VAE, latent): CD-w/s/m

@@ -40,7 +40,7 @@ fn train_eval_and_reconstruct_with_both_latent_methods() {
     let rows = r["rows"].as_array().unwrap();
     let names: Vec<&str> = rows.iter().map(|x| x["method"].as_str().unwrap()).collect();
     assert_eq!(names.len(), 4, "{names:?}");
-    assert!(names[0].starts_with("ka-vae bound") && names[1].contains("full") && names[2].contains("strided") && names[3].starts_with("regression"));
+    assert!(names[0].starts_with("ka-vae encoder") && names[1].contains("full") && names[2].contains("strided") && names[3].starts_with("regression"));
     for row in rows {
         assert_eq!(row["all"]["views"], 2);
         assert_eq!(row["buckets"].as_array().unwrap().len(), 3);

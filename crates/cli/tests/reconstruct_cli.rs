@@ -187,7 +187,9 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     let tmp = tempfile::tempdir().unwrap();
     let (runs, out) = (tmp.path().join("runs"), tmp.path().join("bench"));
     let args = ["bench", "--suite", "artimage", "--quick", "--category", "laptop", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()];
-    ok(&kinediff(&args));
+    let first = ok(&kinediff(&args));
+    // The repository's laptop models were trained with configs/cpu.toml, not the quick config.
+    assert!(first.contains("ka-vae trains here (models/laptop/vae: trained with another config)"), "{first}");
     let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
     for want in [
         "## Table 1",
@@ -207,9 +209,23 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     assert_eq!(j["categories"][0]["category"], "laptop");
     assert_eq!(j["categories"][0]["recon"]["by_round"].as_array().unwrap().len(), 6);
     assert_eq!(j["categories"][0]["asdf"]["rows"].as_array().unwrap().len(), 3);
-    let again = ok(&kinediff(&args));
-    assert!(again.contains("KA-VAE trained (0 s this run)"), "{again}");
+    // Rerun with the trained KA-VAE's last checkpoint offered as a pretrained model: it is taken
+    // as it is, and the other trainings resume to a no-op.
+    let ckpts = runs.join("artimage-quick/laptop/vae/checkpoints");
+    let last = std::fs::read_dir(&ckpts).unwrap().map(|e| e.unwrap().path()).max().unwrap();
+    let pre = tmp.path().join("pre");
+    std::fs::create_dir_all(pre.join("laptop/vae")).unwrap();
+    for f in std::fs::read_dir(&last).unwrap() {
+        let f = f.unwrap().path();
+        std::fs::copy(&f, pre.join("laptop/vae").join(f.file_name().unwrap())).unwrap();
+    }
+    let again = ok(&kinediff(&[&args[..], &["--pretrained", pre.to_str().unwrap()]].concat()));
+    assert!(again.contains("ka-vae pretrained ("), "{again}");
+    assert!(!again.contains("KA-VAE trained"), "{again}");
+    assert!(again.contains("pose-score trains here"), "{again}");
     assert!(again.contains("asdf trained (0 s this run)"), "{again}");
+    let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
+    assert!(md.contains("laptop: pretrained, not trained by this run:"), "{md}");
     let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
     assert!(e.contains("not in the artimage suite"), "{e}");
 }

@@ -4,8 +4,9 @@
 //! ground-truth surface — CD-w, CD-s, CD-m in both conventions (x1000, unit sphere), by the
 //! paper's visible-ratio buckets (0-40 / 40-80 / 80-100 %).
 //!
-//! Rows: the KA-VAE autoencoding bound (the latent of the complete surface cloud, the best a
-//! completion can do), the diffusion model with the full ancestral sampler and with the strided
+//! Rows: KA-VAE autoencoding (the encoder's latent of the complete surface cloud: the reference a
+//! one-shot completion aims at, not a bound, since the end-to-end rounds, which keep the latent
+//! that fits the view best, can beat it), the diffusion model with the full ancestral sampler and with the strided
 //! sampler, and the one-shot regression baseline; each with its sampling and meshing time.
 
 use crate::error::{ModelError, Result};
@@ -118,7 +119,7 @@ pub struct EvalLatentReport {
     pub rows: Vec<LatentRow>,
 }
 
-/// Evaluates the latent `models` (diffusion and/or regression) against the KA-VAE bound.
+/// Evaluates the latent `models` (diffusion and/or regression) against the KA-VAE encoder's latent.
 pub fn eval_latent(
     vae: &TrainedVae,
     models: &[&TrainedLatent],
@@ -146,7 +147,7 @@ pub fn eval_latent(
         Bound,
         Model(&'a TrainedLatent, Sampler),
     }
-    let mut sources = vec![("ka-vae bound (complete cloud)".to_string(), Source::Bound)];
+    let mut sources = vec![("ka-vae encoder (complete cloud)".to_string(), Source::Bound)];
     for m in models {
         match m.method() {
             crate::train_latent::LatentMethod::Diffusion => {
