@@ -314,6 +314,11 @@ fn print_task(name: &str, s: &TaskSummary) {
         s.surface_sdf_bias_mm, s.surface_sdf_mae_mm
     );
     println!(
+        "  SDF sign at the samples: free space decoded inside {:.2} % (floating or filled-in surfaces), inside decoded outside {:.2} % (lost or thinned walls)",
+        s.sdf_false_inside * 100.0,
+        s.sdf_missed_inside * 100.0
+    );
+    println!(
         "  joint state error {} {}, axis error (signed) {}, position error {}",
         opt(s.joint_state_error_deg, "deg"),
         opt(s.joint_state_error_m, "m"),

@@ -71,6 +71,10 @@ fn eval_and_generate_a_tiny_model_and_refuse_bad_requests() {
     let acc = rec["seg_accuracy"].as_f64().unwrap();
     assert!((0.0..=1.0).contains(&acc));
     assert!(rec["joint_axis_error_deg"].as_f64().unwrap().is_finite());
+    for key in ["sdf_false_inside", "sdf_missed_inside"] {
+        let share = rec[key].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&share), "{key} = {share}");
+    }
     assert_eq!(v["shapes"].as_array().unwrap().len(), 4);
     assert_eq!(serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&report).unwrap()).unwrap(), v);
     // The human-readable table.

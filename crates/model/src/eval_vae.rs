@@ -9,11 +9,12 @@
 //! ground truth, 30k area-weighted samples on the predicted mesh against the dataset's 30k
 //! ground-truth surface samples), segmentation accuracy of the head on the ground-truth surface
 //! samples, joint-state head error, joint axis and position errors of the joint-parameter head,
-//! and the time to encode, decode and mesh.
+//! the sign errors of the decoded SDF at the state's SDF samples (floating surfaces in free
+//! space, lost walls), and the time to encode, decode and mesh.
 
 use crate::error::{ModelError, Result};
 use crate::meshing::PartMeshes;
-use crate::trained_vae::TrainedVae;
+use crate::trained_vae::{DecodedField, TrainedVae};
 use glam::Vec3;
 use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
@@ -82,6 +83,23 @@ impl From<ChamferPair> for Cd {
     }
 }
 
+/// Samples farther than this outside every part (unit-sphere units: 3 % of the radius) are
+/// free space for [`SignErrors::false_inside`].
+pub const FREE_SPACE_MIN: f32 = 0.03;
+
+/// Samples per side (free space, inside) at which [`SignErrors`] are measured.
+const SIGN_SAMPLES: usize = 4096;
+
+/// Sign errors of a decoded object SDF at the SDF samples of the decoded state.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct SignErrors {
+    /// Share of free-space samples (true SDF above [`FREE_SPACE_MIN`]) decoded inside: where
+    /// the mesh grows floating surfaces.
+    pub false_inside: f64,
+    /// Share of the samples inside a part decoded outside: walls the mesh loses.
+    pub missed_inside: f64,
+}
+
 /// The figures of one decoded shape.
 #[derive(Clone, Debug, Serialize)]
 pub struct ShapeEval {
@@ -108,6 +126,8 @@ pub struct ShapeEval {
     pub surface_sdf_bias_mm: f64,
     /// Mean |predicted object SDF| at the ground-truth surface samples (mm).
     pub surface_sdf_mae_mm: f64,
+    /// Sign errors of the decoded SDF at the state's SDF samples.
+    pub sign_errors: SignErrors,
     /// |A_hat - A| per joint, in degrees (revolute) or metres (prismatic).
     pub joint_state_error: Vec<f32>,
     /// Axis angle error per joint with the axis' sense (degrees; a flipped axis is 180).
@@ -147,6 +167,10 @@ pub struct TaskSummary {
     pub surface_sdf_bias_mm: f64,
     /// Mean |predicted SDF| at the ground-truth surface (mm).
     pub surface_sdf_mae_mm: f64,
+    /// Mean share of free-space SDF samples decoded inside (floating surfaces).
+    pub sdf_false_inside: f64,
+    /// Mean share of inside SDF samples decoded outside (lost walls).
+    pub sdf_missed_inside: f64,
     /// Mean joint-state error of revolute joints (degrees).
     pub joint_state_error_deg: Option<f64>,
     /// Mean joint-state error of prismatic joints (metres).
@@ -324,6 +348,7 @@ fn eval_shape(
     let n = sdf.len().max(1) as f64;
     let surface_sdf_bias_mm = sdf.iter().map(|&v| v as f64).sum::<f64>() / n * 1e3;
     let surface_sdf_mae_mm = sdf.iter().map(|&v| v.abs() as f64).sum::<f64>() / n * 1e3;
+    let sign_errors = sign_errors(&field, &opts.data, s2, vae.scale(), seed)?;
     let seg_accuracy =
         labels.iter().zip(&truth.labels).filter(|(a, b)| a == b).count() as f64 / truth.labels.len() as f64;
     let q_hat = vae.predicted_state(&field)?;
@@ -356,6 +381,7 @@ fn eval_shape(
         seg_accuracy,
         surface_sdf_bias_mm,
         surface_sdf_mae_mm,
+        sign_errors,
         joint_state_error,
         joint_axis_error_deg,
         joint_position_error_m,
@@ -364,6 +390,42 @@ fn eval_shape(
         mesh_s: meshes.stats.extract_s,
         faces: meshes.object.faces.len(),
     })
+}
+
+/// Sign errors of `field` at the SDF samples of state `st` (unit-sphere units): up to
+/// [`SIGN_SAMPLES`] of its free-space samples and as many of its inside samples, drawn with `seed`.
+fn sign_errors(field: &DecodedField<'_>, dir: &Path, st: &StateEntry, scale: f32, seed: u64) -> Result<SignErrors> {
+    let path = dir.join(&st.sdf);
+    let mut npz = open_npz(&path)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5164]));
+    // Rows [x, y, z, sdf, part] of one side, keeping those `keep` accepts, as canonical metres.
+    let mut side = |name: &str, keep: &dyn Fn(f32) -> bool| -> Result<Vec<Vec3>> {
+        let rows = npz_array::<f32>(&mut npz, &path, name)?;
+        if rows.ndim() != 2 || rows.shape()[1] != 5 {
+            return Err(ModelError::Invalid(format!(
+                "{}: '{name}' has shape {:?}, expected [N, 5]",
+                path.display(),
+                rows.shape()
+            )));
+        }
+        let all: Vec<Vec3> = rows
+            .outer_iter()
+            .filter(|r| keep(r[3]))
+            .map(|r| Vec3::new(r[0], r[1], r[2]) * scale)
+            .collect();
+        let n = all.len().min(SIGN_SAMPLES);
+        Ok(rand::seq::index::sample(&mut rng, all.len(), n).into_iter().map(|i| all[i]).collect())
+    };
+    let free = side("pos", &|d| d > FREE_SPACE_MIN)?;
+    let inside = side("neg", &|d| d < 0.0)?;
+    let share = |pts: &[Vec3], wrong: fn(f32) -> bool| -> Result<f64> {
+        if pts.is_empty() {
+            return Ok(0.0);
+        }
+        let (sdf, _) = field.sdf_and_labels(pts)?;
+        Ok(sdf.iter().filter(|&&v| wrong(v)).count() as f64 / pts.len() as f64)
+    };
+    Ok(SignErrors { false_inside: share(&free, |v| v < 0.0)?, missed_inside: share(&inside, |v| v > 0.0)? })
 }
 
 /// CD-w, CD-s and CD-m (x1000, unit sphere of the truth) of a decoded mesh against the ground
@@ -428,6 +490,8 @@ fn summarise(shapes: &[&ShapeEval], vae: &TrainedVae) -> TaskSummary {
         seg_accuracy: mean(shapes.iter().map(|s| s.seg_accuracy)).unwrap_or(0.0),
         surface_sdf_bias_mm: mean(shapes.iter().map(|s| s.surface_sdf_bias_mm)).unwrap_or(0.0),
         surface_sdf_mae_mm: mean(shapes.iter().map(|s| s.surface_sdf_mae_mm)).unwrap_or(0.0),
+        sdf_false_inside: mean(shapes.iter().map(|s| s.sign_errors.false_inside)).unwrap_or(0.0),
+        sdf_missed_inside: mean(shapes.iter().map(|s| s.sign_errors.missed_inside)).unwrap_or(0.0),
         joint_state_error_deg: per_joint(JointKind::Revolute, &|s, j| s.joint_state_error.get(j).copied()),
         joint_state_error_m: per_joint(JointKind::Prismatic, &|s, j| s.joint_state_error.get(j).copied()),
         joint_axis_error_deg: axis,
