@@ -53,6 +53,27 @@ pub struct ModelConfig {
     pub seg_temperature: f32,
 }
 
+/// Where the SDF L1's clamp `[-delta, delta]` applies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SdfClampMode {
+    /// DeepSDF: prediction and target are both clamped, so a prediction beyond delta gets no
+    /// gradient, even where the truth lies inside the band (a part decoded far too positive
+    /// near its own surface stays there).
+    #[default]
+    Deepsdf,
+    /// The prediction is clamped only where the target is clamped on the same side; elsewhere
+    /// its full error counts and always has a gradient.
+    OneSided,
+}
+
+impl SdfClampMode {
+    /// Whether this is the default (DeepSDF) clamp.
+    pub fn is_deepsdf(&self) -> bool {
+        *self == Self::Deepsdf
+    }
+}
+
 /// Training settings and the loss of the paper (Eq. KA_Loss).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -91,6 +112,10 @@ pub struct TrainConfig {
     pub sdf_clamp: f32,
     /// Extra weight of the L1 where the predicted and true signs differ (0: plain L1).
     pub sign_weight: f32,
+    /// Which side of the SDF L1 the clamp applies to (default `deepsdf`; left out of the
+    /// config fingerprint when default, so older checkpoints still match).
+    #[serde(default, skip_serializing_if = "SdfClampMode::is_deepsdf")]
+    pub sdf_clamp_mode: SdfClampMode,
     /// A checkpoint is written every this many steps (and at the end).
     pub checkpoint_every: usize,
     /// A loss line is appended to the JSONL log every this many steps.

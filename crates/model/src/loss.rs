@@ -4,7 +4,9 @@
 //!      + beta_t KL(N(mu, sigma^2) || N(0, s^2))`
 //!
 //! - every part's own SDF is supervised against its own ground truth, both clamped to
-//!   `[-delta, delta]` (DeepSDF), with an optional extra weight where the signs disagree;
+//!   `[-delta, delta]` (DeepSDF; or, with `sdf_clamp_mode = "one_sided"`, the prediction only
+//!   where the truth is clamped on the same side), with an optional extra weight where the
+//!   signs disagree;
 //! - CE over the segmentation logits against the sample's part label;
 //! - L1 of the normalised joint states and of the joint parameters (origins of revolute joints
 //!   only, axes of all joints, on the head's unnormalised output);
@@ -12,7 +14,7 @@
 //!   guarded against posterior collapse by a linear warm-up of beta and/or free bits (each
 //!   dimension's batch-mean KL counts at least `free_bits` nats).
 
-use crate::config::TrainConfig;
+use crate::config::{SdfClampMode, TrainConfig};
 use crate::ka_vae::VaeOutput;
 use crate::vae_data::BatchTensors;
 use burn::prelude::*;
@@ -42,6 +44,8 @@ pub struct LossSettings {
     pub sdf_clamp: f32,
     /// Extra L1 weight where predicted and true SDF signs differ.
     pub sign_weight: f32,
+    /// Where the clamp applies.
+    pub sdf_clamp_mode: SdfClampMode,
 }
 
 impl From<&TrainConfig> for LossSettings {
@@ -57,6 +61,7 @@ impl From<&TrainConfig> for LossSettings {
             free_bits: t.free_bits,
             sdf_clamp: t.sdf_clamp,
             sign_weight: t.sign_weight,
+            sdf_clamp_mode: t.sdf_clamp_mode,
         }
     }
 }
@@ -111,11 +116,24 @@ pub fn joint_axis_l1(raw: Tensor<3>, target: Tensor<3>) -> Tensor<1> {
     (raw - target).abs().mean()
 }
 
+/// The prediction as the SDF L1 sees it under `mode` (see [`SdfClampMode`]).
+pub fn clamp_prediction(pred: Tensor<3>, target: &Tensor<3>, d: f32, mode: SdfClampMode) -> Tensor<3> {
+    match mode {
+        SdfClampMode::Deepsdf => pred.clamp(-d, d),
+        SdfClampMode::OneSided => {
+            let above = target.clone().greater_equal_elem(d);
+            let below = target.clone().lower_equal_elem(-d);
+            let p = pred.clone().mask_where(above, pred.clamp_max(d));
+            p.clone().mask_where(below, p.clamp_min(-d))
+        }
+    }
+}
+
 /// Computes the loss of a forward pass at `step`; returns the differentiable total and every
 /// term read back to the host.
 pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step: usize) -> (Tensor<1>, LossTerms) {
     let d = s.sdf_clamp;
-    let pred = out.decoded.part_sdf.clone().clamp(-d, d);
+    let pred = clamp_prediction(out.decoded.part_sdf.clone(), &batch.part_sdf, d, s.sdf_clamp_mode);
     let gt = batch.part_sdf.clone().clamp(-d, d);
     let mut l1 = (pred.clone() - gt.clone()).abs();
     if s.sign_weight > 0.0 {

@@ -16,6 +16,8 @@ use kinediff_model::kinematics::Kinematics;
 use kinediff_model::part_frames::{JointParams, part_frames};
 use kinediff_model::train_vae::{LogLine, run_identity};
 use kinediff_model::vae_data::{Selection, VaeDataset};
+use kinediff_model::config::SdfClampMode;
+use kinediff_model::loss::clamp_prediction;
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
@@ -86,6 +88,45 @@ fn configs_parse_and_typos_are_refused() {
     assert_eq!(a.identity_hash(), b.identity_hash());
     b.train.beta = 0.01;
     assert_ne!(a.identity_hash(), b.identity_hash());
+}
+
+#[test]
+fn the_default_sdf_clamp_keeps_the_fingerprint_of_the_committed_models() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let cpu = RunConfig::load(&root.join("configs/cpu.toml")).unwrap();
+    // models/stapler was trained with configs/cpu.toml before `sdf_clamp_mode` existed.
+    let info = kinediff_model::checkpoint::read_checkpoint_info(&root.join("models/stapler/vae")).unwrap();
+    assert_eq!(cpu.identity_hash(), info.header.config_hash);
+    let text = std::fs::read_to_string(root.join("configs/cpu.toml")).unwrap();
+    let with = |mode: &str| {
+        let t = text.replacen("sign_weight = 1.0\n", &format!("sign_weight = 1.0\nsdf_clamp_mode = \"{mode}\"\n"), 1);
+        RunConfig::from_toml(&t, Path::new("x.toml")).unwrap()
+    };
+    assert_eq!(with("deepsdf").identity_hash(), cpu.identity_hash());
+    let one_sided = with("one_sided");
+    assert_eq!(one_sided.train.sdf_clamp_mode, SdfClampMode::OneSided);
+    assert_ne!(one_sided.identity_hash(), cpu.identity_hash());
+    let err = RunConfig::from_toml(
+        &text.replacen("sign_weight = 1.0\n", "sign_weight = 1.0\nsdf_clamp_mode = \"both\"\n", 1),
+        Path::new("x.toml"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("x.toml") && err.contains("both"), "{err}");
+}
+
+#[test]
+fn the_one_sided_clamp_counts_a_prediction_beyond_delta_where_the_truth_is_inside_the_band() {
+    let device = Device::default();
+    let t = |v: Vec<f32>| Tensor::<3>::from_data(TensorData::new(v, [1, 1, 4]), &device);
+    // truth: inside the band, beyond +delta, beyond -delta, inside the band
+    let target = t(vec![0.02, 0.3, -0.3, -0.02]);
+    let pred = t(vec![0.5, 0.5, -0.5, -0.4]);
+    let host = |x: Tensor<3>| x.try_into_vec_as::<f32>().unwrap();
+    let deepsdf = host(clamp_prediction(pred.clone(), &target, 0.1, SdfClampMode::Deepsdf));
+    let one_sided = host(clamp_prediction(pred, &target, 0.1, SdfClampMode::OneSided));
+    assert_eq!(deepsdf, vec![0.1, 0.1, -0.1, -0.1]);
+    assert_eq!(one_sided, vec![0.5, 0.1, -0.1, -0.4]);
 }
 
 #[cfg(not(feature = "gpu"))]
