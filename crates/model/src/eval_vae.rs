@@ -13,8 +13,9 @@
 //! space, lost walls), and the time to encode, decode and mesh.
 
 use crate::error::{ModelError, Result};
-use crate::meshing::PartMeshes;
+use crate::meshing::{PartField, PartMeshes};
 use crate::trained_vae::{DecodedField, TrainedVae};
+use crate::vae_data::{SampleSet, read_sdf};
 use glam::Vec3;
 use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
@@ -348,7 +349,7 @@ fn eval_shape(
     let n = sdf.len().max(1) as f64;
     let surface_sdf_bias_mm = sdf.iter().map(|&v| v as f64).sum::<f64>() / n * 1e3;
     let surface_sdf_mae_mm = sdf.iter().map(|&v| v.abs() as f64).sum::<f64>() / n * 1e3;
-    let sign_errors = sign_errors(&field, &opts.data, s2, vae.scale(), seed)?;
+    let sign_errors = sign_errors(&field, &opts.data, s2, seed)?;
     let seg_accuracy =
         labels.iter().zip(&truth.labels).filter(|(a, b)| a == b).count() as f64 / truth.labels.len() as f64;
     let q_hat = vae.predicted_state(&field)?;
@@ -392,40 +393,33 @@ fn eval_shape(
     })
 }
 
-/// Sign errors of `field` at the SDF samples of state `st` (unit-sphere units): up to
-/// [`SIGN_SAMPLES`] of its free-space samples and as many of its inside samples, drawn with `seed`.
-fn sign_errors(field: &DecodedField<'_>, dir: &Path, st: &StateEntry, scale: f32, seed: u64) -> Result<SignErrors> {
-    let path = dir.join(&st.sdf);
-    let mut npz = open_npz(&path)?;
+/// Sign errors of `field` at the SDF samples of state `st`: up to [`SIGN_SAMPLES`] of its
+/// free-space samples and as many of its inside samples, drawn with `seed`.
+fn sign_errors(field: &DecodedField<'_>, dir: &Path, st: &StateEntry, seed: u64) -> Result<SignErrors> {
+    let k = field.n_parts();
+    let (outside, inside) = read_sdf(&dir.join(&st.sdf), k)?;
     let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5164]));
-    // Rows [x, y, z, sdf, part] of one side, keeping those `keep` accepts, as canonical metres.
-    let mut side = |name: &str, keep: &dyn Fn(f32) -> bool| -> Result<Vec<Vec3>> {
-        let rows = npz_array::<f32>(&mut npz, &path, name)?;
-        if rows.ndim() != 2 || rows.shape()[1] != 5 {
-            return Err(ModelError::Invalid(format!(
-                "{}: '{name}' has shape {:?}, expected [N, 5]",
-                path.display(),
-                rows.shape()
-            )));
-        }
-        let all: Vec<Vec3> = rows
-            .outer_iter()
-            .filter(|r| keep(r[3]))
-            .map(|r| Vec3::new(r[0], r[1], r[2]) * scale)
-            .collect();
-        let n = all.len().min(SIGN_SAMPLES);
-        Ok(rand::seq::index::sample(&mut rng, all.len(), n).into_iter().map(|i| all[i]).collect())
-    };
-    let free = side("pos", &|d| d > FREE_SPACE_MIN)?;
-    let inside = side("neg", &|d| d < 0.0)?;
-    let share = |pts: &[Vec3], wrong: fn(f32) -> bool| -> Result<f64> {
-        if pts.is_empty() {
+    // The share of `set`'s samples that `keep` accepts (by their true object SDF, the minimum
+    // over parts) whose decoded object SDF is `wrong`.
+    let mut share = |set: &SampleSet, keep: fn(f32) -> bool, wrong: fn(f32) -> bool| -> Result<f64> {
+        let object = |i: usize| set.parts[i * k..(i + 1) * k].iter().copied().fold(f32::INFINITY, f32::min);
+        let kept: Vec<usize> = (0..set.len()).filter(|&i| keep(object(i))).collect();
+        let n = kept.len().min(SIGN_SAMPLES);
+        if n == 0 {
             return Ok(0.0);
         }
-        let (sdf, _) = field.sdf_and_labels(pts)?;
-        Ok(sdf.iter().filter(|&&v| wrong(v)).count() as f64 / pts.len() as f64)
+        let pts: Vec<Vec3> = rand::seq::index::sample(&mut rng, kept.len(), n)
+            .into_iter()
+            .map(|j| Vec3::from_slice(&set.xyz[3 * kept[j]..3 * kept[j] + 3]))
+            .collect();
+        let decoded = field.part_sdf(&pts)?;
+        let bad = decoded.chunks_exact(k).filter(|r| wrong(r.iter().copied().fold(f32::INFINITY, f32::min))).count();
+        Ok(bad as f64 / n as f64)
     };
-    Ok(SignErrors { false_inside: share(&free, |v| v < 0.0)?, missed_inside: share(&inside, |v| v > 0.0)? })
+    Ok(SignErrors {
+        false_inside: share(&outside, |d| d > FREE_SPACE_MIN, |v| v < 0.0)?,
+        missed_inside: share(&inside, |d| d < 0.0, |v| v > 0.0)?,
+    })
 }
 
 /// CD-w, CD-s and CD-m (x1000, unit sphere of the truth) of a decoded mesh against the ground

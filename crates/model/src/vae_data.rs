@@ -32,14 +32,17 @@ pub enum Selection {
 
 /// SDF samples of one side (outside or inside) of one state.
 #[derive(Clone, Debug, Default)]
-struct SampleSet {
-    xyz: Vec<f32>,
-    label: Vec<u8>,
-    parts: Vec<f32>,
+pub(crate) struct SampleSet {
+    /// Points `[N, 3]` (normalised canonical frame).
+    pub(crate) xyz: Vec<f32>,
+    /// Part label of every point.
+    pub(crate) label: Vec<u8>,
+    /// Every part's own SDF, `[N, K]`.
+    pub(crate) parts: Vec<f32>,
 }
 
 impl SampleSet {
-    fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.label.len()
     }
 }
@@ -344,7 +347,7 @@ fn read_surface(path: &Path, scale: f32) -> Result<Vec<f32>> {
 }
 
 /// The outside and inside samples of an `sdf.npz` with `k` parts.
-fn read_sdf(path: &Path, k: usize) -> Result<(SampleSet, SampleSet)> {
+pub(crate) fn read_sdf(path: &Path, k: usize) -> Result<(SampleSet, SampleSet)> {
     let mut npz = open_npz(path)?;
     let mut side = |rows: &str, parts: &str| -> Result<SampleSet> {
         let r = npz_array::<f32>(&mut npz, path, rows)?;
