@@ -238,6 +238,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let mut all = Vec::new();
     for (i, cat) in cats.iter().enumerate() {
         println!("[{}/{}] {cat}", i + 1, cats.len());
+        // With its `[category.<cat>]` changes, which the pretrained models' fingerprints carry.
+        let config = config.for_category(cat)?;
         let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config);
         let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views)?;
         all.push(r);

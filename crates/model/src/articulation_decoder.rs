@@ -37,6 +37,8 @@ pub struct ArticulationDecoder {
     query_in: Linear,
     latent_in: Linear,
     hidden: Vec<Linear>,
+    /// One latent bias per hidden layer (empty unless `latent_every_layer`).
+    latent_hidden: Vec<Linear>,
     out: Linear,
     log_inv_temp: Param<Tensor<1>>,
     state_head: Mlp,
@@ -60,6 +62,9 @@ impl ArticulationDecoder {
         let latent_in = seeded_linear(cfg.feature_dim + k, h, false, rng, device);
         let hidden = (1..cfg.sdf_layers).map(|_| seeded_linear(h, h, true, rng, device)).collect();
         let out = seeded_linear(h, 1, true, rng, device);
+        // Drawn after every other weight, so that a config without them initialises as before.
+        let extra = if cfg.latent_every_layer { cfg.sdf_layers - 1 } else { 0 };
+        let latent_hidden = (0..extra).map(|_| seeded_linear(cfg.feature_dim + k, h, false, rng, device)).collect();
         let log_inv_temp = Param::from_tensor(Tensor::<1>::from_data(
             TensorData::new(vec![(1.0 / cfg.seg_temperature).ln()], [1]),
             device,
@@ -70,6 +75,7 @@ impl ArticulationDecoder {
             query_in,
             latent_in,
             hidden,
+            latent_hidden,
             out,
             log_inv_temp,
             state_head,
@@ -125,10 +131,15 @@ impl ArticulationDecoder {
         };
         let [_, f] = f_kg.dims();
         let lat = Tensor::cat(vec![f_kg.unsqueeze_dim::<3>(1).expand([b, p, f]), codes], 2);
-        let lat = self.latent_in.forward(lat).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
-        let mut h = relu(self.query_in.forward(feat) + lat);
-        for l in &self.hidden {
-            h = relu(l.forward(h));
+        // Computed once per shape and part, broadcast over the queries.
+        let bias = |l: &Linear| l.forward(lat.clone()).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
+        let mut h = relu(self.query_in.forward(feat) + bias(&self.latent_in));
+        for (i, l) in self.hidden.iter().enumerate() {
+            let pre = l.forward(h);
+            h = relu(match self.latent_hidden.get(i) {
+                Some(li) => pre + bias(li),
+                None => pre,
+            });
         }
         self.out.forward(h).reshape([b, p, q])
     }

@@ -8,6 +8,7 @@
 
 use crate::error::{ModelError, Result};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Compute device of a run.
@@ -51,6 +52,11 @@ pub struct ModelConfig {
     pub head_hidden: usize,
     /// Initial temperature of the segmentation logits `-sdf_k / T` (unit-sphere units).
     pub seg_temperature: f32,
+    /// F_kg and the part code bias every hidden layer of the SDF MLP, not the first only
+    /// (default false; left out of the config fingerprint when false, so older checkpoints
+    /// still match).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub latent_every_layer: bool,
 }
 
 /// Where the SDF L1's clamp `[-delta, delta]` applies.
@@ -146,6 +152,19 @@ pub struct RunConfig {
     /// The A-SDF-style baseline (optional section; its own identity hash).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub asdf: Option<crate::asdf_config::AsdfConfig>,
+    /// Per-category changes to `[model]` (`[category.box.model]`), applied by
+    /// [`RunConfig::for_category`] when a KA-VAE of that category is trained; empty by default.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub category: BTreeMap<String, CategoryOverride>,
+}
+
+/// What one category changes in a run config.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CategoryOverride {
+    /// `[model]` keys and their values for this category.
+    #[serde(default)]
+    pub model: toml::Table,
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -228,7 +247,31 @@ impl RunConfig {
     pub fn from_toml(text: &str, path: &Path) -> Result<Self> {
         let cfg: RunConfig = toml::from_str(text).map_err(|e| ModelError::config(path, e.to_string()))?;
         cfg.validate().map_err(|what| ModelError::config(path, what))?;
+        // Every override must apply, so that a typo is refused here, not at training time.
+        for cat in cfg.category.keys() {
+            cfg.for_category(cat).map_err(|e| match e {
+                ModelError::Config { what, .. } => ModelError::config(path, what),
+                other => other,
+            })?;
+        }
         Ok(cfg)
+    }
+
+    /// The config a KA-VAE of `category` trains with: `[category.<category>.model]` applied
+    /// over `[model]`, and the per-category tables dropped (so the fingerprint is that of the
+    /// resolved config alone; a category without an override keeps the config's own).
+    pub fn for_category(&self, category: &str) -> Result<Self> {
+        let mut out = self.clone();
+        out.category.clear();
+        let Some(over) = self.category.get(category) else { return Ok(out) };
+        let at = format!("category.{category}.model");
+        let mut model = toml::Table::try_from(&self.model)
+            .map_err(|e| ModelError::config("<config>", format!("{at}: {e}")))?;
+        // An unknown key is refused by [model]'s own deny_unknown_fields, with its name.
+        model.extend(over.model.clone());
+        out.model = model.try_into().map_err(|e| ModelError::config("<config>", format!("{at}: {e}")))?;
+        out.validate().map_err(|what| ModelError::config("<config>", format!("{at}: {what}")))?;
+        Ok(out)
     }
 
     /// The config as TOML text (what is written beside checkpoints).

@@ -130,9 +130,9 @@ pub fn step_noise(seed: u64, step: usize, batch: usize, latent: usize, device: &
 /// Trains (or resumes) a KA-VAE. Inputs, the output folder and any checkpoint are checked
 /// before anything is written.
 pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
-    let cfg = &opts.config;
-    cfg.validate().map_err(|what| ModelError::config("<config>", what))?;
+    opts.config.validate().map_err(|what| ModelError::config("<config>", what))?;
     let data = VaeDataset::load(&opts.data, Selection::Training)?;
+    let cfg = &opts.config.for_category(&data.category)?;
     let identity = run_identity(&data, cfg);
     let device = training_device(cfg.train.device)?;
     let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, KA_VAE_KIND)?;

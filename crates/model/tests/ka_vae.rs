@@ -116,6 +116,64 @@ fn the_default_sdf_clamp_keeps_the_fingerprint_of_the_committed_models() {
 }
 
 #[test]
+fn a_category_override_changes_that_category_alone_and_typos_are_refused() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
+    let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
+    let plain = RunConfig::from_toml(&text, Path::new("x.toml")).unwrap();
+    let with = RunConfig::from_toml(
+        &format!("{text}\n[category.box.model]\nfourier_sigma = 2.0\nlatent_every_layer = true\n"),
+        Path::new("x.toml"),
+    )
+    .unwrap();
+    let bx = with.for_category("box").unwrap();
+    assert_eq!(bx.model.fourier_sigma, 2.0);
+    assert!(bx.model.latent_every_layer && bx.category.is_empty());
+    assert_ne!(bx.identity_hash(), plain.identity_hash());
+    // Another category trains with the config as written, fingerprint included.
+    let laptop = with.for_category("laptop").unwrap();
+    assert_eq!(laptop, plain.for_category("laptop").unwrap());
+    assert_eq!(laptop.identity_hash(), plain.identity_hash());
+    for (bad, named) in [("fourier_sigmaa = 2.0", "fourier_sigmaa"), ("fourier_sigma = -1.0", "fourier_sigma")] {
+        let err = RunConfig::from_toml(&format!("{text}\n[category.box.model]\n{bad}\n"), Path::new("x.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("x.toml") && err.contains("category.box.model") && err.contains(named), "{err}");
+    }
+}
+
+#[test]
+fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
+    let ds = dataset();
+    let d = ds.path();
+    let device = Device::flex();
+    let kin = VaeDataset::load(d, Selection::All).unwrap().kinematics;
+    let mut cfg = tiny_config();
+    let first_only = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
+    cfg.model.latent_every_layer = true;
+    let every = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
+    let out = outputs(d, &every, &device);
+    assert!(out.iter().all(|v| v.is_finite()));
+    assert!(max_abs_diff(&out, &outputs(d, &first_only, &device)) > 1e-4);
+    let tmp = tempfile::tempdir().unwrap();
+    let header = CheckpointHeader {
+        format_version: kinediff_model::checkpoint::CHECKPOINT_FORMAT,
+        model: kinediff_model::checkpoint::KA_VAE_KIND.into(),
+        generator: "test".into(),
+        category: "laptop".into(),
+        part_names: vec!["base".into(), "lid".into()],
+        n_parts: kin.n_parts,
+        n_joints: kin.n_joints(),
+        scale: 1.0,
+        kinematics: kin.clone(),
+        config_hash: cfg.identity_hash(),
+        step: 1,
+    };
+    let dir = write_checkpoint(tmp.path(), &header, &cfg, &serde_json::json!({}), &every, None).unwrap();
+    let (back, _) = load_model(&dir, None, &device).unwrap();
+    assert_eq!(out, outputs(d, &back, &device));
+}
+
+#[test]
 fn the_one_sided_clamp_counts_a_prediction_beyond_delta_where_the_truth_is_inside_the_band() {
     let device = Device::default();
     let t = |v: Vec<f32>| Tensor::<3>::from_data(TensorData::new(v, [1, 1, 4]), &device);
