@@ -71,6 +71,10 @@ pub struct GenerateArgs {
     /// SDF samples per (instance, state).
     #[arg(long, default_value_t = 100_000)]
     sdf_samples: usize,
+    /// Fraction of the SDF samples drawn near the surface; the rest are uniform in the unit
+    /// sphere and are what keeps the learned field from floating surfaces in free space.
+    #[arg(long, default_value_t = 0.95)]
+    sdf_near_fraction: f32,
     /// Ground-truth surface samples per (instance, state).
     #[arg(long, default_value_t = 30_000)]
     surface_samples: usize,
@@ -132,6 +136,7 @@ fn run_generate(a: GenerateArgs) -> Result<()> {
     let mut cfg = GenerateConfig::new(&a.category, instances, a.states, a.views, a.seed);
     cfg.urdf = a.urdf.iter().map(|p| std::path::absolute(p).unwrap_or_else(|_| p.clone())).collect();
     cfg.sdf.count = a.sdf_samples;
+    cfg.sdf.near_fraction = a.sdf_near_fraction;
     cfg.surface_samples = a.surface_samples;
     cfg.test_fraction = a.test_fraction;
     if a.noise {

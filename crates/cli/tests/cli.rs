@@ -22,12 +22,16 @@ fn generate_inspect_preview_round_trip() {
         "3",
         "--sdf-samples",
         "2000",
+        "--sdf-near-fraction",
+        "0.5",
         "--surface-samples",
         "2000",
         "--out",
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["config"]["sdf"]["near_fraction"], 0.5);
     let o = kinediff(&["data", "inspect", out.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{text}{}", String::from_utf8_lossy(&o.stderr));
@@ -68,6 +72,10 @@ fn unknown_category_lists_the_valid_ones_and_writes_nothing() {
     let o = kinediff(&["data", "generate", "--category", "laptop", "--instances", "0", "--out", out.to_str().unwrap()]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("instances"));
+    assert!(!out.exists());
+    let o = kinediff(&["data", "generate", "--category", "laptop", "--sdf-near-fraction", "1.5", "--out", out.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("near_fraction"), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(!out.exists());
 }
 
