@@ -249,10 +249,7 @@ impl RunConfig {
         cfg.validate().map_err(|what| ModelError::config(path, what))?;
         // Every override must apply, so that a typo is refused here, not at training time.
         for cat in cfg.category.keys() {
-            cfg.for_category(cat).map_err(|e| match e {
-                ModelError::Config { what, .. } => ModelError::config(path, what),
-                other => other,
-            })?;
+            cfg.apply_category(cat).map_err(|what| ModelError::config(path, what))?;
         }
         Ok(cfg)
     }
@@ -261,16 +258,20 @@ impl RunConfig {
     /// over `[model]`, and the per-category tables dropped (so the fingerprint is that of the
     /// resolved config alone; a category without an override keeps the config's own).
     pub fn for_category(&self, category: &str) -> Result<Self> {
+        self.apply_category(category).map_err(|what| ModelError::config("<config>", what))
+    }
+
+    /// [`Self::for_category`], the message naming the table at fault.
+    fn apply_category(&self, category: &str) -> std::result::Result<Self, String> {
         let mut out = self.clone();
         out.category.clear();
         let Some(over) = self.category.get(category) else { return Ok(out) };
         let at = format!("category.{category}.model");
-        let mut model = toml::Table::try_from(&self.model)
-            .map_err(|e| ModelError::config("<config>", format!("{at}: {e}")))?;
+        let mut model = toml::Table::try_from(&self.model).map_err(|e| format!("{at}: {e}"))?;
         // An unknown key is refused by [model]'s own deny_unknown_fields, with its name.
         model.extend(over.model.clone());
-        out.model = model.try_into().map_err(|e| ModelError::config("<config>", format!("{at}: {e}")))?;
-        out.validate().map_err(|what| ModelError::config("<config>", format!("{at}: {what}")))?;
+        out.model = model.try_into().map_err(|e| format!("{at}: {e}"))?;
+        out.validate().map_err(|what| format!("{at}: {what}"))?;
         Ok(out)
     }
 

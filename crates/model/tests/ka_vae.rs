@@ -150,25 +150,19 @@ fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
     let mut cfg = tiny_config();
     let first_only = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
     cfg.model.latent_every_layer = true;
-    let every = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
-    let out = outputs(d, &every, &device);
-    assert!(out.iter().all(|v| v.is_finite()));
-    assert!(max_abs_diff(&out, &outputs(d, &first_only, &device)) > 1e-4);
+    let fresh = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
+    assert!(max_abs_diff(&outputs(d, &fresh, &device), &outputs(d, &first_only, &device)) > 1e-4);
+    // Trained a few steps, written, re-loaded: the same numbers, bit for bit.
     let tmp = tempfile::tempdir().unwrap();
-    let header = CheckpointHeader {
-        format_version: kinediff_model::checkpoint::CHECKPOINT_FORMAT,
-        model: kinediff_model::checkpoint::KA_VAE_KIND.into(),
-        generator: "test".into(),
-        category: "laptop".into(),
-        part_names: vec!["base".into(), "lid".into()],
-        n_parts: kin.n_parts,
-        n_joints: kin.n_joints(),
-        scale: 1.0,
-        kinematics: kin.clone(),
-        config_hash: cfg.identity_hash(),
-        step: 1,
-    };
-    let dir = write_checkpoint(tmp.path(), &header, &cfg, &serde_json::json!({}), &every, None).unwrap();
+    let run = tmp.path().join("run");
+    let mut o = options(d, &run, cfg);
+    o.stop_after = Some(2);
+    train_vae(&o).unwrap();
+    let (trained, info) = load_model(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
+    assert!(info.config.model.latent_every_layer);
+    let out = outputs(d, &trained, &device);
+    assert!(out.iter().all(|v| v.is_finite()));
+    let dir = write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None).unwrap();
     let (back, _) = load_model(&dir, None, &device).unwrap();
     assert_eq!(out, outputs(d, &back, &device));
 }
