@@ -53,7 +53,7 @@ impl<T> LogStep for LogLine<T> {
 pub struct LoopSpec<'a> {
     /// Run folder.
     pub out: &'a Path,
-    /// The resolved config (written beside every checkpoint).
+    /// The run's config; written beside every checkpoint resolved for the header's category.
     pub config: &'a RunConfig,
     /// Model kind (checkpoint headers).
     pub kind: &'a str,
@@ -117,7 +117,9 @@ pub fn run_loop<M: Module, T: LossTerms>(
         None => (fresh, 0, None),
     };
     let end_step = spec.stop_after.map_or(spec.steps, |s| s.min(spec.steps)).max(start_step);
-    write_text(&spec.out.join("config.toml"), &spec.config.to_toml()?)?;
+    // The category's own [model] and no other category's table, as `train vae` writes it.
+    let config = spec.config.for_category(&spec.header.category)?;
+    write_text(&spec.out.join("config.toml"), &config.to_toml()?)?;
     let log_path = spec.out.join("loss.jsonl");
     let mut log: Vec<LogLine<T>> = read_log(&log_path, start_step)?;
     rewrite_log(&log_path, &log)?;
@@ -163,7 +165,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
             let mut header = spec.header.clone();
             header.step = done;
             checkpoint =
-                Some(write_checkpoint_with(spec.out, &header, spec.config, &metrics, &model, Some(&optim), &spec.extra)?);
+                Some(write_checkpoint_with(spec.out, &header, &config, &metrics, &model, Some(&optim), &spec.extra)?);
             let series: Vec<(&str, Vec<(usize, f32)>)> =
                 T::series().into_iter().map(|(n, f)| (n, log.iter().map(|l| (l.step, f(&l.terms))).collect())).collect();
             plot_series(&spec.out.join("loss.png"), &spec.title, &series)?;

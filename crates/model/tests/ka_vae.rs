@@ -97,6 +97,10 @@ fn the_default_sdf_clamp_keeps_the_fingerprint_of_the_committed_models() {
     // models/stapler was trained with configs/cpu.toml before `sdf_clamp_mode` existed.
     let info = kinediff_model::checkpoint::read_checkpoint_info(&root.join("models/stapler/vae")).unwrap();
     assert_eq!(cpu.identity_hash(), info.header.config_hash);
+    // models/box was trained with the config's [category.box.model] table applied.
+    let bx = kinediff_model::checkpoint::read_checkpoint_info(&root.join("models/box/vae")).unwrap();
+    assert_eq!(cpu.for_category("box").unwrap().identity_hash(), bx.header.config_hash);
+    assert_ne!(cpu.identity_hash(), bx.header.config_hash);
     let text = std::fs::read_to_string(root.join("configs/cpu.toml")).unwrap();
     let with = |mode: &str| {
         let t = text.replacen("sign_weight = 1.0\n", &format!("sign_weight = 1.0\nsdf_clamp_mode = \"{mode}\"\n"), 1);

@@ -1,5 +1,6 @@
-//! Pose and joint module: the tiny run's loss falls, resumption is exact, kinematic chaining
-//! reproduces the generator's part poses, and bad clouds and foreign checkpoints are refused.
+//! Pose and joint module: the tiny run's loss falls, resumption is exact, the run's config is
+//! its category's, kinematic chaining reproduces the generator's part poses, and bad clouds and
+//! foreign checkpoints are refused.
 
 mod common;
 use common::*;
@@ -94,6 +95,27 @@ fn resume_continues_exactly_like_an_uninterrupted_run() {
     o.resume = true;
     let err = train_pose(&o).unwrap_err().to_string();
     assert!(err.contains("pose-score"), "{err}");
+}
+
+#[test]
+fn a_pose_run_writes_its_categorys_resolved_config() {
+    let ds = dataset("laptop");
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let tables = "[category.laptop.model]\nfourier_sigma = 2.5\n[category.box.model]\nfourier_sigma = 1.5\n";
+    let cfg = RunConfig::from_toml(&format!("{text}\n{tables}"), &path).unwrap();
+    let mut o = options(ds.path(), &run, cfg, PoseMethod::Regression);
+    o.stop_after = Some(1);
+    train_pose(&o).unwrap();
+    let checkpoint = std::fs::read_dir(run.join("checkpoints")).unwrap().next().unwrap().unwrap().path();
+    for written in [run.join("config.toml"), checkpoint.join("config.toml")] {
+        let back = RunConfig::load(&written).unwrap();
+        // The laptop's [model] as the KA-VAE beside it trains, and no other category's table.
+        assert_eq!(back.model.fourier_sigma, 2.5, "{}", written.display());
+        assert!(back.category.is_empty(), "{}", written.display());
+    }
 }
 
 #[test]
