@@ -282,7 +282,8 @@ fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Size
         let bar = Bar::new(&format!("  {cat}: data {}", out.file_name().unwrap_or_default().to_string_lossy()));
         generate(cfg, out, Existing::Resume, &bar).with_context(|| format!("generating {}", out.display()))?;
     }
-    let progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    // Bars on a terminal, a line per checkpoint in a log.
+    let progress = true;
     let run = |name: &str| dir.join(name);
     let pose_dir = |m: PoseMethod| if m == PoseMethod::Score { ours.pose.clone() } else { run(m.kind()) };
     let latent_dir = |m: LatentMethod| if m == LatentMethod::Diffusion { ours.latent.clone() } else { run(m.kind()) };

@@ -8,7 +8,6 @@ use kinediff_model::train_asdf::{AsdfTrainOptions, train_asdf};
 use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// Training commands.
@@ -132,7 +131,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 out: a.out.clone(),
                 config,
                 resume: a.resume,
-                progress: std::io::stderr().is_terminal(),
+                progress: true,
                 stop_after: None,
             };
             let s = train_vae(&opts).with_context(|| format!("training the KA-VAE on {}", a.data.display()))?;
@@ -169,7 +168,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 config,
                 method,
                 resume: a.resume,
-                progress: std::io::stderr().is_terminal(),
+                progress: true,
                 stop_after: None,
             };
             let s = train_pose(&opts).with_context(|| format!("training the pose model on {}", a.data.display()))?;
@@ -205,7 +204,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 config,
                 method,
                 resume: a.resume,
-                progress: std::io::stderr().is_terminal(),
+                progress: true,
                 stop_after: None,
             };
             let s = train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
@@ -232,7 +231,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 out: a.out.clone(),
                 config,
                 resume: a.resume,
-                progress: std::io::stderr().is_terminal(),
+                progress: true,
                 stop_after: None,
             };
             let s = train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;

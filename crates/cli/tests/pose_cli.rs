@@ -18,8 +18,11 @@ fn train_and_eval_both_pose_methods_and_refuse_bad_requests() {
     let tiny = tiny.to_str().unwrap();
     let score = tmp.path().join("score");
     let base = tmp.path().join("regression");
-    let out = ok(&kinediff(&["train", "pose", "--data", d, "--config", tiny, "--out", score.to_str().unwrap()]));
+    let o = kinediff(&["train", "pose", "--data", d, "--config", tiny, "--out", score.to_str().unwrap()]);
+    let out = ok(&o);
     assert!(out.contains("pose-score steps 0..30"), "{out}");
+    let log = String::from_utf8_lossy(&o.stderr);
+    assert!(log.contains("train pose-score: step 30/30, loss "), "{log}");
     ok(&kinediff(&[
         "train", "pose", "--data", d, "--config", tiny, "--method", "regression", "--out", base.to_str().unwrap(),
     ]));

@@ -1,4 +1,5 @@
-//! `kinediff train vae` as a user runs it: a tiny dataset, the tiny config, resume, refusals.
+//! `kinediff train vae` as a user runs it: a tiny dataset, the tiny config, progress lines in a
+//! log, resume, refusals.
 
 mod common;
 use common::*;
@@ -46,6 +47,10 @@ fn train_vae_tiny_then_resume_and_refuse() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{text}{}", String::from_utf8_lossy(&o.stderr));
     assert!(text.contains("steps 0..40") && text.contains("step_00000040"), "{text}");
+    // Stderr is not a terminal here: a line per checkpoint (tiny.toml: every 20 steps) says how far.
+    let log = String::from_utf8_lossy(&o.stderr);
+    assert!(log.contains("train vae: step 20/40, loss ") && log.contains("s left"), "{log}");
+    assert!(log.contains("train vae: step 40/40, loss "), "{log}");
     for f in ["config.toml", "loss.jsonl", "loss.png", "checkpoints/step_00000040/model.bpk"] {
         assert!(run.join(f).exists(), "{f} missing");
     }

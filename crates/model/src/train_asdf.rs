@@ -29,7 +29,7 @@ pub struct AsdfTrainOptions {
     pub config: RunConfig,
     /// Continue from the last checkpoint.
     pub resume: bool,
-    /// Draw a progress bar.
+    /// Draw a progress bar on stderr (a line per checkpoint where stderr is not a terminal).
     pub progress: bool,
     /// Stop after this many steps (`None`: `asdf.train.steps`).
     pub stop_after: Option<usize>,

@@ -169,8 +169,26 @@ pub fn run_loop<M: Module, T: LossTerms>(
             let series: Vec<(&str, Vec<(usize, f32)>)> =
                 T::series().into_iter().map(|(n, f)| (n, log.iter().map(|l| (l.step, f(&l.terms))).collect())).collect();
             plot_series(&spec.out.join("loss.png"), &spec.title, &series)?;
+            report_checkpoint(&bar, spec.progress, spec.kind, (done, spec.steps), median(&times), &terms.message());
         }
     }
     bar.finish_and_clear();
     Ok(LoopSummary { start_step, end_step, last, median_step_s: median(&times), checkpoint })
+}
+
+/// Writes one plain line per checkpoint to stderr where progress was asked for but the bar cannot
+/// draw (stderr is a log file, not a terminal), so that a long run in the background still
+/// says how far it is.
+pub(crate) fn report_checkpoint(bar: &ProgressBar, asked: bool, what: &str, (done, steps): (usize, usize), step_s: f64, msg: &str) {
+    if asked && bar.is_hidden() {
+        let left_s = steps.saturating_sub(done) as f64 * step_s;
+        let left = if done >= steps {
+            String::new()
+        } else if left_s < 90.0 {
+            format!(", about {left_s:.0} s left")
+        } else {
+            format!(", about {:.0} min left", left_s / 60.0)
+        };
+        eprintln!("train {what}: step {done}/{steps}, {msg}, {step_s:.2} s a step{left}");
+    }
 }

@@ -71,7 +71,7 @@ pub struct PoseTrainOptions {
     pub method: PoseMethod,
     /// Continue from the run folder's last checkpoint.
     pub resume: bool,
-    /// Draw a progress bar on stderr.
+    /// Draw a progress bar on stderr (a line per checkpoint where stderr is not a terminal).
     pub progress: bool,
     /// Stop after this many steps in total (`None`: `pose.train.steps`).
     pub stop_after: Option<usize>,

@@ -17,6 +17,7 @@ use crate::ka_vae::KaVae;
 use crate::loss::{LossSettings, LossTerms, ka_vae_loss};
 use crate::loss_curve::plot_loss_curve;
 use crate::run_folder::{LogStep, median, prepare_run_folder, read_log, rewrite_log, write_text};
+use crate::train_loop::report_checkpoint;
 use crate::vae_data::{Selection, VaeDataset};
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::prelude::*;
@@ -41,7 +42,7 @@ pub struct TrainOptions {
     pub config: RunConfig,
     /// Continue from the run folder's last checkpoint.
     pub resume: bool,
-    /// Draw a progress bar on stderr.
+    /// Draw a progress bar on stderr (a line per checkpoint where stderr is not a terminal).
     pub progress: bool,
     /// Stop after this many steps in total (as if killed right after that step's checkpoint
     /// point; for tests and time-boxed runs). `None`: run `train.steps`.
@@ -208,7 +209,8 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
             writeln!(log_file, "{text}").and_then(|_| log_file.flush()).map_err(|e| ModelError::io(&log_path, e))?;
             log.push(line);
         }
-        bar.set_message(format!("loss {:.4} sdf {:.4} kl {:.2}", terms.total, terms.sdf, terms.kl));
+        let msg = format!("loss {:.4} sdf {:.4} kl {:.2}", terms.total, terms.sdf, terms.kl);
+        bar.set_message(msg.clone());
         bar.set_position(done as u64);
         if done % t.checkpoint_every == 0 || done == end_step {
             let recent: Vec<f32> = log.iter().rev().take(10).map(|l| l.terms.total).collect();
@@ -221,6 +223,7 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
             checkpoint = Some(write_checkpoint(&opts.out, &header(done), cfg, &metrics, &model, Some(&optim))?);
             let curve: Vec<(usize, LossTerms)> = log.iter().map(|l| (l.step, l.terms)).collect();
             plot_loss_curve(&opts.out.join("loss.png"), &title, &curve)?;
+            report_checkpoint(&bar, opts.progress, "vae", (done, t.steps), median(&times), &msg);
         }
     }
     bar.finish_and_clear();
