@@ -332,7 +332,7 @@ fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Size
     std::fs::create_dir_all(&eval_dir)?;
     let vae = TrainedVae::load(&ours.vae)?;
     let vae_report: EvalVaeReport = report(&eval_dir.join("vae.json"), || {
-        let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test };
+        let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test, fit: Default::default() };
         Ok(eval_vae(&vae, &opts, &Bar::new(&format!("  {cat}: eval vae")))?)
     })?;
     let mut pose_reports = Vec::new();

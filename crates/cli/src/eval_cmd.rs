@@ -11,6 +11,7 @@ use kinediff_model::eval_pose::{EvalPoseOptions, EvalPoseReport, Stat, eval_pose
 use kinediff_model::eval_asdf::{EvalAsdfOptions, Ours, eval_asdf};
 use kinediff_model::trained_asdf::TrainedAsdf;
 use kinediff_model::trained_latent::{Sampler, TrainedLatent};
+use kinediff_model::trained_vae::LatentFit;
 use kinediff_model::pose_data::PoseSelection;
 use kinediff_model::trained_pose::TrainedPose;
 use std::path::PathBuf;
@@ -225,6 +226,17 @@ pub struct VaeArgs {
     /// Evaluate the train instances instead of the test ones (under-fitting or generalisation?).
     #[arg(long)]
     train_split: bool,
+    /// Refine each encoded latent with this many Adam steps so that the decoded surface passes
+    /// through the input cloud (the decoder fixed; generation decodes the fitted latent). 0: the
+    /// encoder's latent, the paper's protocol
+    #[arg(long, default_value_t = 0)]
+    fit_latent: usize,
+    /// Learning rate of --fit-latent
+    #[arg(long, default_value_t = LatentFit::default().lr)]
+    fit_lr: f32,
+    /// Weight of the pull of --fit-latent back to the encoder's latent (squared distance)
+    #[arg(long, default_value_t = LatentFit::default().pull)]
+    fit_pull: f32,
     #[command(flatten)]
     mesh: crate::mesh_args::MeshArgs,
 }
@@ -253,7 +265,11 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         },
         max_instances: a.instances,
         split: if a.train_split { Split::Train } else { Split::Test },
+        fit: LatentFit { iterations: a.fit_latent, lr: a.fit_lr, pull: a.fit_pull, ..LatentFit::default() },
     };
+    if !(a.fit_lr > 0.0 && a.fit_lr.is_finite() && a.fit_pull >= 0.0 && a.fit_pull.is_finite()) {
+        anyhow::bail!("--fit-lr must be positive and --fit-pull at least 0 (got {} and {})", a.fit_lr, a.fit_pull);
+    }
     let bar = Bar::new(&format!("evaluating the {} KA-VAE", vae.category()));
     let report = eval_vae(&vae, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
     drop(bar);
@@ -278,6 +294,10 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         report.mesh_nodes,
         report.samples
     );
+    if report.fit.iterations > 0 {
+        let f = &report.fit;
+        println!("latent fitted to the input cloud: {} Adam steps, lr {}, pull {}, {} points (in the encode time)", f.iterations, f.lr, f.pull, f.points);
+    }
     print_task("reconstruction", &report.reconstruction);
     match &report.generation {
         Some(g) => print_task("generation", g),
@@ -319,7 +339,7 @@ fn print_task(name: &str, s: &TaskSummary) {
         s.sdf_missed_inside * 100.0
     );
     println!(
-        "  joint state error {} {}, axis error (signed) {}, position error {}",
+        "  joint state error {} / {} (revolute / prismatic), axis error (signed) {}, position error {}",
         opt(s.joint_state_error_deg, "deg"),
         opt(s.joint_state_error_m, "m"),
         opt(s.joint_axis_error_deg, "deg"),

@@ -92,6 +92,13 @@ fn eval_and_generate_a_tiny_model_and_refuse_bad_requests() {
         text.contains("reconstruction: 3 shapes") && text.contains("CD-w") && text.contains("generation: 1 shapes"),
         "{text}"
     );
+    // With the latent fitted to the input cloud: the report says so; a zero rate is refused.
+    let (r, d) = (run.to_str().unwrap(), data.to_str().unwrap());
+    let base = ["eval", "vae", "--model", r, "--data", d, "--samples", "500", "--instances", "1"];
+    let text = ok(&kinediff(&[&base[..], &["--fit-latent", "3"]].concat()));
+    assert!(text.contains("latent fitted to the input cloud: 3 Adam steps, lr 0.02, pull 0.001"), "{text}");
+    let e = err(&kinediff(&[&base[..], &["--fit-latent", "3", "--fit-lr", "0"]].concat()));
+    assert!(e.contains("--fit-lr"), "{e}");
 
     // generate: two states and an interpolation towards another instance.
     let gen_dir = tmp.path().join("gen");

@@ -14,7 +14,7 @@
 
 use crate::error::{ModelError, Result};
 use crate::meshing::{PartField, PartMeshes};
-use crate::trained_vae::{DecodedField, TrainedVae};
+use crate::trained_vae::{DecodedField, LatentFit, TrainedVae};
 use crate::vae_data::{SampleSet, read_sdf};
 use glam::Vec3;
 use kinediff_data::ObjectInfo;
@@ -57,6 +57,8 @@ pub struct EvalVaeOptions {
     /// Which instances: the test split (the figures to report) or the train split (to tell
     /// under-fitting from poor generalisation).
     pub split: Split,
+    /// Test-time refinement of the encoded latent against the input cloud (off by default).
+    pub fit: LatentFit,
 }
 
 /// The two evaluation tasks.
@@ -135,7 +137,7 @@ pub struct ShapeEval {
     pub joint_axis_error_deg: Vec<f32>,
     /// Axis line distance per revolute joint (metres; `None` for prismatic joints).
     pub joint_position_error_m: Vec<Option<f32>>,
-    /// Seconds to encode the cloud.
+    /// Seconds to encode the cloud (and to fit the latent, when fitted).
     pub encode_s: f64,
     /// Seconds in the decoder while meshing.
     pub decode_s: f64,
@@ -180,7 +182,7 @@ pub struct TaskSummary {
     pub joint_axis_error_deg: Option<f64>,
     /// Mean joint position error of revolute joints (metres).
     pub joint_position_error_m: Option<f64>,
-    /// Mean encode time per shape (ms).
+    /// Mean encode (and latent fit) time per shape (ms).
     pub encode_ms: f64,
     /// Mean decoder time per shape while meshing (ms).
     pub decode_ms: f64,
@@ -209,6 +211,8 @@ pub struct EvalVaeReport {
     pub mesh_nodes: u64,
     /// Points sampled on each predicted mesh.
     pub samples: usize,
+    /// The latent refinement applied after encoding (0 iterations: none).
+    pub fit: LatentFit,
     /// Reconstruction figures.
     pub reconstruction: TaskSummary,
     /// Generation figures (`None` when the test instances have no held-out state).
@@ -318,6 +322,7 @@ pub fn eval_vae(vae: &TrainedVae, opts: &EvalVaeOptions, progress: &dyn Progress
         joints: opts.joints,
         mesh_nodes: vae.mesh_config().fine_nodes(),
         samples: opts.samples,
+        fit: opts.fit,
         reconstruction,
         generation,
         shapes,
@@ -335,12 +340,14 @@ fn eval_shape(
 ) -> Result<ShapeEval> {
     let t = Instant::now();
     let z = vae.encode(&input.points, seed)?;
-    let encode_s = t.elapsed().as_secs_f64();
     let predicted = vae.joints_from_latent(&z)?;
     let tree = match opts.joints {
         JointSource::Predicted => &predicted,
         JointSource::GroundTruth => gt_tree,
     };
+    // Fitted at the encoded state; generation then decodes the fitted latent at another.
+    let z = vae.fit_latent(&z, &input.points, &s1.q, tree, &opts.fit, seed)?.z;
+    let encode_s = t.elapsed().as_secs_f64();
     let field = vae.field(&z, &s2.q, tree)?;
     let meshes = vae.mesh(&field)?;
     let (cd_w, cd_s, cd_m) = compare_mesh(&meshes, truth, opts.samples, seed)

@@ -19,6 +19,7 @@ pub mod eval_asdf;
 pub mod eval_latent;
 pub mod eval_pose;
 pub mod eval_vae;
+pub(crate) mod host_adam;
 pub mod ka_vae;
 pub mod kinematics;
 pub mod latent_config;

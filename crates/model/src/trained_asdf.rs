@@ -12,6 +12,7 @@ use crate::checkpoint::{ASDF_KIND, CheckpointInfo, load_weights, read_checkpoint
 use crate::config::{DeviceChoice, MeshConfig};
 use crate::device::{host, inference_device};
 use crate::error::{ModelError, Result};
+use crate::host_adam::HostAdam;
 use crate::kinematics::Kinematics;
 use crate::latent_data::subsample;
 use crate::meshing::{PartField, PartMeshes, mesh_parts};
@@ -177,7 +178,7 @@ impl TrainedAsdf {
         }
         let start = best;
         let mut params: Vec<f32> = code.iter().chain(&a).copied().collect();
-        let mut adam = Adam::new(params.len(), f.lr as f32);
+        let mut adam = HostAdam::new(params.len(), f.lr as f32);
         for _ in 0..f.iterations {
             let (_, gc, gs) = objective(&params[..dz], &params[dz..], true)?;
             let gs = if known_a.is_some() { vec![0.0; gs.len()] } else { gs };
@@ -242,30 +243,5 @@ impl PartField for AsdfField<'_> {
         let v: Vec<f32> = points.iter().flat_map(|p| p.to_array()).collect();
         let x = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.model.device);
         host(self.model.net.forward(x, self.code.clone(), self.a.clone()))
-    }
-}
-
-/// Adam on a host vector (a few dozen unknowns: no tensors needed).
-struct Adam {
-    m: Vec<f32>,
-    v: Vec<f32>,
-    t: i32,
-    lr: f32,
-}
-
-impl Adam {
-    fn new(n: usize, lr: f32) -> Self {
-        Self { m: vec![0.0; n], v: vec![0.0; n], t: 0, lr }
-    }
-
-    fn step(&mut self, x: &mut [f32], g: &[f32]) {
-        let (b1, b2, eps) = (0.9f32, 0.999f32, 1e-8f32);
-        self.t += 1;
-        let (c1, c2) = (1.0 - b1.powi(self.t), 1.0 - b2.powi(self.t));
-        for i in 0..x.len().min(g.len()) {
-            self.m[i] = b1 * self.m[i] + (1.0 - b1) * g[i];
-            self.v[i] = b2 * self.v[i] + (1.0 - b2) * g[i] * g[i];
-            x[i] -= self.lr * (self.m[i] / c1) / ((self.v[i] / c2).sqrt() + eps);
-        }
     }
 }

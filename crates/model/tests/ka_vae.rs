@@ -18,6 +18,7 @@ use kinediff_model::train_vae::{LogLine, run_identity};
 use kinediff_model::vae_data::{Selection, VaeDataset};
 use kinediff_model::config::SdfClampMode;
 use kinediff_model::loss::clamp_prediction;
+use kinediff_model::trained_vae::LatentFit;
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
@@ -555,4 +556,27 @@ fn axis_loss_turns_an_opposite_axis_around() {
     assert!(fixed[1] > 0.99, "the raw-output loss should reach +y, got {fixed:?}");
     let old = descend(true);
     assert!(old[1] < -0.9, "the normalised L1 was expected to stay near -y, got {old:?}");
+}
+
+#[test]
+fn fitting_the_latent_brings_the_decoded_surface_to_the_cloud() {
+    let ds = dataset();
+    let d = ds.path();
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    train_vae(&options(d, &run, tiny_config())).unwrap();
+    let vae = kinediff_model::TrainedVae::load(&run).unwrap();
+    let manifest = Manifest::load(d).unwrap();
+    let st = &manifest.instances[0].states[0];
+    let cloud = kinediff_model::eval_vae::read_truth(d, st).unwrap().points;
+    let z = vae.encode(&cloud, 0).unwrap();
+    let joints = vae.joints_from_latent(&z).unwrap();
+    let fit = LatentFit { iterations: 30, lr: 0.02, pull: 0.0, ..LatentFit::default() };
+    let fitted = vae.fit_latent(&z, &cloud, &st.q, &joints, &fit, 0).unwrap();
+    let [before, after] = fitted.mean_abs_sdf_m;
+    assert!(after < 0.9 * before, "mean |SDF| at the cloud {before} -> {after}");
+    // No iterations: the encoder's latent as it is. An empty cloud is refused.
+    assert_eq!(vae.fit_latent(&z, &cloud, &st.q, &joints, &LatentFit::default(), 0).unwrap().z, z);
+    let err = vae.fit_latent(&z, &[], &st.q, &joints, &fit, 0).unwrap_err().to_string();
+    assert!(err.contains("latent fit") && err.contains("empty"), "{err}");
 }
