@@ -253,6 +253,10 @@ pub fn run(cmd: EvalCommand) -> Result<()> {
 }
 
 fn run_vae(a: VaeArgs) -> Result<()> {
+    // Refused before the model is loaded.
+    if !(a.fit_lr > 0.0 && a.fit_lr.is_finite() && a.fit_pull >= 0.0 && a.fit_pull.is_finite()) {
+        anyhow::bail!("--fit-lr must be positive and --fit-pull at least 0 (got {} and {})", a.fit_lr, a.fit_pull);
+    }
     let mut vae = TrainedVae::load(&a.model).with_context(|| format!("loading the KA-VAE {}", a.model.display()))?;
     a.mesh.apply(&mut vae)?;
     let opts = EvalVaeOptions {
@@ -267,9 +271,6 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         split: if a.train_split { Split::Train } else { Split::Test },
         fit: LatentFit { iterations: a.fit_latent, lr: a.fit_lr, pull: a.fit_pull, ..LatentFit::default() },
     };
-    if !(a.fit_lr > 0.0 && a.fit_lr.is_finite() && a.fit_pull >= 0.0 && a.fit_pull.is_finite()) {
-        anyhow::bail!("--fit-lr must be positive and --fit-pull at least 0 (got {} and {})", a.fit_lr, a.fit_pull);
-    }
     let bar = Bar::new(&format!("evaluating the {} KA-VAE", vae.category()));
     let report = eval_vae(&vae, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
     drop(bar);
