@@ -92,16 +92,26 @@ fn configs_parse_and_typos_are_refused() {
 }
 
 #[test]
-fn the_default_sdf_clamp_keeps_the_fingerprint_of_the_committed_models() {
+fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let cpu = RunConfig::load(&root.join("configs/cpu.toml")).unwrap();
-    // models/stapler was trained with configs/cpu.toml before `sdf_clamp_mode` existed.
-    let info = kinediff_model::checkpoint::read_checkpoint_info(&root.join("models/stapler/vae")).unwrap();
-    assert_eq!(cpu.identity_hash(), info.header.config_hash);
-    // models/box was trained with the config's [category.box.model] table applied.
-    let bx = kinediff_model::checkpoint::read_checkpoint_info(&root.join("models/box/vae")).unwrap();
-    assert_eq!(cpu.for_category("box").unwrap().identity_hash(), bx.header.config_hash);
-    assert_ne!(cpu.identity_hash(), bx.header.config_hash);
+    // Each committed KA-VAE was trained with configs/cpu.toml resolved for its category, so
+    // `models/make.sh` and the bench resume it rather than refuse it.
+    let mut checked = Vec::new();
+    for entry in std::fs::read_dir(root.join("models")).unwrap() {
+        let dir = entry.unwrap().path().join("vae");
+        if !dir.join("header.json").is_file() {
+            continue;
+        }
+        let info = kinediff_model::checkpoint::read_checkpoint_info(&dir).unwrap();
+        let cat = info.header.category.clone();
+        assert_eq!(cpu.for_category(&cat).unwrap().identity_hash(), info.header.config_hash, "{}", dir.display());
+        checked.push(cat);
+    }
+    assert!(checked.iter().any(|c| c == "laptop") && checked.iter().any(|c| c == "stapler"), "{checked:?}");
+    // The stapler keeps sigma 4 through its category table; the laptop trains with [model] as is.
+    assert_ne!(cpu.for_category("stapler").unwrap().identity_hash(), cpu.identity_hash());
+    assert_eq!(cpu.for_category("laptop").unwrap().identity_hash(), cpu.identity_hash());
     let text = std::fs::read_to_string(root.join("configs/cpu.toml")).unwrap();
     let with = |mode: &str| {
         let t = text.replacen("sign_weight = 1.0\n", &format!("sign_weight = 1.0\nsdf_clamp_mode = \"{mode}\"\n"), 1);
