@@ -4,17 +4,18 @@
 //! `<out>/<suite>.md` and `.json`.
 //!
 //! The long stages resume: datasets continue, trainings resume from their last checkpoint (a
-//! finished one is a no-op). Evaluations are rerun each time (minutes against the trainings'
-//! hours), so an interrupted bench continues where it stopped.
+//! finished one is a no-op), and a category's reports are reused while every checkpoint they
+//! were computed from is unchanged, so an interrupted bench continues where it stopped and a
+//! suite run after its categories were benched one by one only writes the tables.
 
 use crate::progress::Bar;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use kinediff_data::dataset::{Existing, GenerateConfig, Split, generate};
-use kinediff_data::files::write_json;
+use kinediff_data::files::{read_json, write_json};
 use kinediff_data::sensor_noise::SensorNoise;
 use kinediff_model::RunConfig;
-use kinediff_model::checkpoint::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, POSE_SCORE_KIND, config_hash_for, read_checkpoint_info_of};
+use kinediff_model::checkpoint::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, POSE_SCORE_KIND, config_hash_for, read_checkpoint_info_of, resolve_checkpoint};
 use kinediff_model::TrainedVae;
 use kinediff_model::eval_asdf::{EvalAsdfOptions, EvalAsdfReport, Ours, eval_asdf};
 use kinediff_model::eval_latent::{EvalLatentOptions, EvalLatentReport, eval_latent};
@@ -30,7 +31,7 @@ use kinediff_model::trained_pose::TrainedPose;
 use kinediff_model::{TrainOptions, train_vae};
 use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, ReconRow, eval_recon};
 use kinediff_recon::{ModelSet, ReconConfig};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -94,6 +95,10 @@ pub struct BenchArgs {
     /// Train every model here, ignoring pretrained ones.
     #[arg(long, conflicts_with = "pretrained")]
     retrain: bool,
+    /// Evaluate again even where a category's reports from the same checkpoints and views are
+    /// saved (`<runs>/<suite>/<category>/reports.json`).
+    #[arg(long)]
+    reevaluate: bool,
 }
 
 /// Dataset sizes of one bench flavour.
@@ -186,7 +191,7 @@ fn pretrained_matches(dir: &Path, cat: &str, kind: &str, steps: usize, config: &
 }
 
 /// Every report of one category.
-#[derive(Serialize)]
+#[derive(Serialize, Deserialize)]
 struct CategoryReports {
     category: String,
     /// Our modules taken pretrained instead of trained by this bench (their folders).
@@ -241,7 +246,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         // With its `[category.<cat>]` changes, which the pretrained models' fingerprints carry.
         let config = config.for_category(cat)?;
         let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config);
-        let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views)?;
+        let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views, a.reevaluate)?;
         all.push(r);
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
@@ -266,7 +271,17 @@ pub fn run(a: BenchArgs) -> Result<()> {
 }
 
 /// One category end to end; every stage resumes.
-fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Sizes, noise: bool, views: usize) -> Result<CategoryReports> {
+#[allow(clippy::too_many_arguments)]
+fn category(
+    cat: &str,
+    dir: &Path,
+    ours: &OursDirs,
+    config: &RunConfig,
+    s: &Sizes,
+    noise: bool,
+    views: usize,
+    reevaluate: bool,
+) -> Result<CategoryReports> {
     let data = dir.join("data");
     let pose_data = dir.join("pose-data");
     let mut shape = GenerateConfig::new(cat, s.instances, s.states, s.views, 2);
@@ -328,6 +343,17 @@ fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Size
         })?;
     }
 
+    let mut evaluated = vec![ours.vae.clone(), pose_dir(PoseMethod::Score), pose_dir(PoseMethod::Regression), ours.latent.clone()];
+    evaluated.push(latent_dir(LatentMethod::Regression));
+    if config.asdf.is_some() {
+        evaluated.push(run("asdf"));
+    }
+    let key = ReportsKey::of(&evaluated, views)?;
+    let saved = dir.join("reports.json");
+    if !reevaluate && let Some(r) = saved_reports(&saved, &key) {
+        println!("  {cat}: reports reused ({}: same checkpoints and views; --reevaluate to redo)", saved.display());
+        return Ok(r);
+    }
     let eval_dir = dir.join("eval");
     std::fs::create_dir_all(&eval_dir)?;
     let vae = TrainedVae::load(&ours.vae)?;
@@ -378,7 +404,7 @@ fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Size
         })?),
         None => None,
     };
-    Ok(CategoryReports {
+    let r = CategoryReports {
         category: cat.to_string(),
         pretrained: ours.labels.clone(),
         vae: vae_report,
@@ -387,7 +413,51 @@ fn category(cat: &str, dir: &Path, ours: &OursDirs, config: &RunConfig, s: &Size
         recon: recon_ours,
         recon_baselines: recon_base,
         asdf,
-    })
+    };
+    write_json(&saved, &serde_json::json!({ "key": key, "reports": r }))?;
+    Ok(r)
+}
+
+/// What a category's reports were computed from: the checkpoints evaluated and the views.
+#[derive(Serialize, Deserialize, PartialEq, Debug)]
+struct ReportsKey {
+    generator: String,
+    views: usize,
+    /// Per checkpoint folder: its path and each file's name, length and modification time.
+    checkpoints: Vec<(PathBuf, Vec<(String, u64, u64)>)>,
+}
+
+impl ReportsKey {
+    /// The key of the checkpoints in (or latest under) `dirs`, evaluated on `views` views.
+    fn of(dirs: &[PathBuf], views: usize) -> Result<Self> {
+        let mut checkpoints = Vec::new();
+        for d in dirs {
+            let ckpt = resolve_checkpoint(d, "kinediff bench")?;
+            let mut files = Vec::new();
+            for e in std::fs::read_dir(&ckpt).with_context(|| format!("reading {}", ckpt.display()))? {
+                let e = e?;
+                let m = e.metadata()?;
+                let mtime = m.modified()?.duration_since(std::time::UNIX_EPOCH).map_or(0, |t| t.as_secs());
+                files.push((e.file_name().to_string_lossy().into_owned(), m.len(), mtime));
+            }
+            files.sort();
+            checkpoints.push((ckpt, files));
+        }
+        Ok(Self { generator: concat!("kinediff ", env!("CARGO_PKG_VERSION")).into(), views, checkpoints })
+    }
+}
+
+/// A category's reports with the key they were computed under, as `category` writes them.
+#[derive(Deserialize)]
+struct SavedReports {
+    key: ReportsKey,
+    reports: CategoryReports,
+}
+
+/// The reports saved at `path` if they were computed under `key`.
+fn saved_reports(path: &Path, key: &ReportsKey) -> Option<CategoryReports> {
+    let saved: SavedReports = read_json(path).ok()?;
+    (saved.key == *key).then_some(saved.reports)
 }
 
 fn stage(cat: &str, what: &str, f: impl FnOnce() -> kinediff_model::Result<()>) -> Result<()> {

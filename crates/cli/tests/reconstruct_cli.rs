@@ -180,8 +180,9 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
     assert!((lid - lid_true).abs() < 10.0, "lid angle {lid} vs {lid_true}: {line}");
 }
 
-/// `bench --quick` on one category: every stage runs, the tables and the JSON are written, and a
-/// second run resumes the trainings instead of redoing them.
+/// `bench --quick` on one category: every stage runs, the tables and the JSON are written, a
+/// second run resumes the trainings instead of redoing them, and a third on the same
+/// checkpoints reuses the reports.
 #[test]
 fn bench_quick_writes_the_three_tables_and_resumes() {
     let tmp = tempfile::tempdir().unwrap();
@@ -226,6 +227,11 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     assert!(again.contains("asdf trained (0 s this run)"), "{again}");
     let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
     assert!(md.contains("laptop: pretrained, not trained by this run:"), "{md}");
+    assert!(!again.contains("reports reused"), "another KA-VAE must be evaluated again: {again}");
+    // A third run on the same checkpoints takes the saved reports and writes the same tables.
+    let third = ok(&kinediff(&[&args[..], &["--pretrained", pre.to_str().unwrap()]].concat()));
+    assert!(third.contains("laptop: reports reused"), "{third}");
+    assert_eq!(std::fs::read_to_string(out.join("artimage-quick.md")).unwrap(), md);
     let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
     assert!(e.contains("not in the artimage suite"), "{e}");
 }

@@ -14,7 +14,7 @@ use crate::trained_latent::{Sampler, TrainedLatent};
 use crate::trained_vae::TrainedVae;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use kinediff_geom::{JointKind, Vec3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -33,7 +33,7 @@ pub struct EvalAsdfOptions {
 }
 
 /// One view under one method.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViewAsdfEval {
     /// View id.
     pub id: String,
@@ -54,7 +54,7 @@ pub struct ViewAsdfEval {
 }
 
 /// Mean figures of one method.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AsdfRow {
     /// Method and protocol.
     pub method: String,
@@ -81,7 +81,7 @@ pub struct AsdfRow {
 }
 
 /// `kinediff eval asdf`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EvalAsdfReport {
     /// Category.
     pub category: String,

@@ -16,7 +16,7 @@ use crate::pose_data::PoseSelection;
 use crate::trained_latent::{Sampler, TrainedLatent};
 use crate::trained_vae::TrainedVae;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -44,7 +44,7 @@ pub struct EvalLatentOptions {
 }
 
 /// One view under one method.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViewLatentEval {
     /// View id.
     pub id: String,
@@ -65,7 +65,7 @@ pub struct ViewLatentEval {
 }
 
 /// Figures of one visible-ratio bucket.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BucketSummary {
     /// Visible-ratio range.
     pub range: [f32; 2],
@@ -82,7 +82,7 @@ pub struct BucketSummary {
 }
 
 /// One row of the table.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LatentRow {
     /// What produced the latents.
     pub method: String,
@@ -101,7 +101,7 @@ pub struct LatentRow {
 }
 
 /// `kinediff eval latent`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EvalLatentReport {
     /// Category.
     pub category: String,

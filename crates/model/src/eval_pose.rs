@@ -19,7 +19,7 @@ use kinediff_data::dataset::{Progress, derive_seed};
 use kinediff_geom::JointKind;
 use kinediff_geom::joint_error::{axis_angle_error_deg, line_distance};
 use kinediff_geom::transform::geodesic_angle;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 /// Settings of an evaluation.
@@ -37,7 +37,7 @@ pub struct EvalPoseOptions {
 }
 
 /// Mean and median of a figure over views (and joints).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Stat {
     /// Mean.
     pub mean: f32,
@@ -58,7 +58,7 @@ impl Stat {
 }
 
 /// One view's errors.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViewPoseErrors {
     /// View id.
     pub id: String,
@@ -87,7 +87,7 @@ pub struct ViewPoseErrors {
 }
 
 /// The figures of one model over the views.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PoseSummary {
     /// Per-part rotation error (degrees).
     pub rotation_deg: Option<Stat>,
@@ -114,7 +114,7 @@ pub struct PoseSummary {
 }
 
 /// `kinediff eval pose` for one model.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EvalPoseReport {
     /// Category.
     pub category: String,

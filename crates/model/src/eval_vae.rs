@@ -27,12 +27,12 @@ use kinediff_geom::sampling::sample_surface;
 use kinediff_geom::{JointKind, KinematicTree};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Where the decoder's part frames come from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum JointSource {
     /// The joint-parameter head's reading of Z (what generation from a latent alone uses).
@@ -62,7 +62,7 @@ pub struct EvalVaeOptions {
 }
 
 /// The two evaluation tasks.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Task {
     /// Decode at the encoded state.
@@ -72,7 +72,7 @@ pub enum Task {
 }
 
 /// A Chamfer pair x1000 (unit-sphere units).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Cd {
     /// CD-L1 x1000 (the paper's text).
     pub l1: f64,
@@ -94,7 +94,7 @@ pub const FREE_SPACE_MIN: f32 = 0.03;
 const SIGN_SAMPLES: usize = 4096;
 
 /// Sign errors of a decoded object SDF at the SDF samples of the decoded state.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SignErrors {
     /// Share of free-space samples (true SDF above [`FREE_SPACE_MIN`]) decoded inside: where
     /// the mesh grows floating surfaces.
@@ -104,7 +104,7 @@ pub struct SignErrors {
 }
 
 /// The figures of one decoded shape.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct ShapeEval {
     /// Reconstruction or generation.
     pub task: Task,
@@ -148,7 +148,7 @@ pub struct ShapeEval {
 }
 
 /// Means over the shapes of one task.
-#[derive(Clone, Debug, Default, Serialize)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct TaskSummary {
     /// Shapes evaluated.
     pub shapes: usize,
@@ -191,7 +191,7 @@ pub struct TaskSummary {
 }
 
 /// The whole evaluation.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EvalVaeReport {
     /// Category.
     pub category: String,

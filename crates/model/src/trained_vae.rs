@@ -19,7 +19,7 @@ use kinediff_data::dataset::derive_seed;
 use kinediff_geom::{Joint, KinematicTree};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// A KA-VAE checkpoint on the inference device, and on its autodiff twin for latent fits.
@@ -34,7 +34,7 @@ pub struct TrainedVae {
 }
 
 /// Test-time refinement of an encoded latent against its own input cloud (the decoder fixed).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LatentFit {
     /// Adam iterations on Z (0: the encoder's latent as it is).
     pub iterations: usize,

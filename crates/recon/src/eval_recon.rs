@@ -17,7 +17,7 @@ use kinediff_geom::transform::geodesic_angle;
 use kinediff_model::eval_pose::Stat;
 use kinediff_model::eval_vae::{Cd, Truth, labelled_samples, mean, mean_cd, read_truth};
 use kinediff_model::pose_data::{PoseDataset, PoseSample, PoseSelection};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
 /// What to evaluate.
@@ -34,7 +34,7 @@ pub struct EvalReconOptions {
 }
 
 /// Errors of one view after some rounds.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RoundErrors {
     /// Rounds of refinement done (0: none).
     pub round: usize,
@@ -55,7 +55,7 @@ pub struct RoundErrors {
 }
 
 /// One view's evaluation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ViewRecon {
     /// View id.
     pub id: String,
@@ -68,7 +68,7 @@ pub struct ViewRecon {
 }
 
 /// Mean figures over views at one round count (or in one bucket).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ReconRow {
     /// Label: `round N` or a visible-ratio bucket.
     pub label: String,
@@ -93,7 +93,7 @@ pub struct ReconRow {
 }
 
 /// `kinediff eval recon`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EvalReconReport {
     /// Category.
     pub category: String,
