@@ -88,6 +88,9 @@ pub struct ReconArgs {
     /// Refinement rounds (rows 0..=N are reported).
     #[arg(long, default_value_t = 5)]
     rounds: usize,
+    /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`).
+    #[arg(long, default_value_t = 1)]
+    pose_modes: usize,
     /// Evaluate at most this many views (spread evenly).
     #[arg(long)]
     views: Option<usize>,
@@ -550,6 +553,7 @@ fn run_recon(a: ReconArgs) -> Result<()> {
     let mut recon = kinediff_recon::ReconConfig::for_models(&models);
     recon.rounds = a.rounds;
     recon.seed = a.seed;
+    recon.pose_modes = a.pose_modes.max(1);
     let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
     let report = eval_recon(&models, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
@@ -594,6 +598,11 @@ fn run_recon(a: ReconArgs) -> Result<()> {
     report.by_round.iter().for_each(line);
     println!("visible ratio (after {} rounds):", a.rounds);
     report.by_visibility.iter().for_each(line);
+    if a.pose_modes > 1 {
+        let tried = report.per_view.iter().filter(|v| v.modes.len() > 1).count();
+        let kept = report.per_view.iter().filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds) > 0).count();
+        println!("pose modes: {tried} of {} views had a further mode to try; {kept} kept one", report.per_view.len());
+    }
     let t = &report.times;
     println!(
         "time per view: {:.0} ms (pose {:.0}, latent {:.0}, refinement {:.0}, meshing {:.0})",

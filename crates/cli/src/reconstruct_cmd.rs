@@ -57,6 +57,11 @@ pub struct ReconstructArgs {
     /// Refinement rounds (0: the modules' first answer).
     #[arg(long, default_value_t = 5)]
     pub rounds: usize,
+    /// Pose modes reconstructed: the pose hypotheses' densest rotation modes (each with at least
+    /// 1/8 of them) are each completed and refined, and the best fit is kept (1: the densest
+    /// only; 2 also tries a nearly symmetric object's flip).
+    #[arg(long, default_value_t = 1)]
+    pub pose_modes: usize,
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]
     pub sampler: SamplerArg,
@@ -108,6 +113,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     let mut cfg = ReconConfig::for_models(&models);
     cfg.rounds = a.rounds;
     cfg.seed = a.seed;
+    cfg.pose_modes = a.pose_modes.max(1);
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);
     }
@@ -305,6 +311,7 @@ fn result_json(
         },
         "rounds": rec.rounds,
         "converged_after_round": rec.converged_after,
+        "pose_modes": rec.modes,
         "times_ms": {
             "load_models": load_ms,
             "pose": rec.times.pose_ms,

@@ -121,6 +121,26 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     for v in full["per_view"].as_array().unwrap() {
         let obj: Vec<f64> = v["rounds"].as_array().unwrap().iter().map(|r| r["objective"].as_f64().unwrap()).collect();
         assert!(obj.windows(2).all(|w| w[1] <= w[0]), "the kept objective rose: {obj:?}");
+        assert_eq!(v["modes"].as_array().unwrap().len(), 1, "one pose mode unless asked");
+    }
+
+    // With every pose mode tried, each refined round keeps the mode that fits best, and round 0
+    // the densest.
+    let report = tmp.path().join("recon-modes.json");
+    let text = ok(&kinediff(&[
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000",
+        "--pose-modes", "8", "--report", report.to_str().unwrap(),
+    ]));
+    assert!(text.contains("pose modes:"), "{text}");
+    let full: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    for v in full["per_view"].as_array().unwrap() {
+        let modes = v["modes"].as_array().unwrap();
+        assert!(!modes.is_empty() && modes.len() <= 8, "{modes:?}");
+        for (r, round) in v["rounds"].as_array().unwrap().iter().enumerate() {
+            let each: Vec<f64> = modes.iter().map(|m| m["objective_after"][r].as_f64().unwrap()).collect();
+            let min = if r == 0 { each[0] } else { each.iter().copied().fold(f64::INFINITY, f64::min) };
+            assert!((round["objective"].as_f64().unwrap() - min).abs() <= 1e-9 * min.max(1.0), "round {r} kept {round} of {each:?}");
+        }
     }
 
     // Refusals: clear errors, no output folder.

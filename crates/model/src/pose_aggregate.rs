@@ -29,13 +29,49 @@ pub struct PoseSpread {
 
 /// The estimate of a set of hypotheses and their spread (`hyps` must not be empty).
 pub fn aggregate(hyps: &[ArticulatedPose], mode_angle_deg: f32) -> (ArticulatedPose, PoseSpread) {
-    let thr = mode_angle_deg.to_radians();
     let n = hyps.len();
-    let close = |a: usize, b: usize| geodesic_angle(&hyps[a].base.rot, &hyps[b].base.rot) < thr;
-    let counts: Vec<usize> = (0..n).map(|i| (0..n).filter(|&j| close(i, j)).count()).collect();
-    let anchor = (0..n).max_by_key(|&i| (counts[i], std::cmp::Reverse(i))).unwrap_or(0);
-    let mode: Vec<&ArticulatedPose> = (0..n).filter(|&j| close(anchor, j)).map(|j| &hyps[j]).collect();
+    let (anchor, mode) = densest_mode(hyps, &(0..n).collect::<Vec<_>>(), mode_angle_deg);
+    let (est, joint_spread) = mode_estimate(hyps, anchor, &mode);
+    let rot_dev: Vec<f32> = hyps.iter().map(|h| geodesic_angle(&h.base.rot, &est.base.rot).to_degrees()).collect();
+    let trans_dev: Vec<f32> = hyps.iter().map(|h| (h.base.trans - est.base.trans).length()).collect();
+    let spread = PoseSpread {
+        hypotheses: n,
+        mode_fraction: mode.len() as f32 / n.max(1) as f32,
+        rotation_deg: median(&rot_dev),
+        translation_m: median(&trans_dev),
+        joint_state: joint_spread,
+    };
+    (est, spread)
+}
 
+/// Every rotation mode of `hyps`, densest first: each mode's estimate (as [`aggregate`] makes
+/// it) and its share of the hypotheses. The first is [`aggregate`]'s estimate; the others are
+/// found the same way among the hypotheses left over.
+pub fn modes(hyps: &[ArticulatedPose], mode_angle_deg: f32) -> Vec<(ArticulatedPose, f32)> {
+    let mut left: Vec<usize> = (0..hyps.len()).collect();
+    let mut out = Vec::new();
+    while !left.is_empty() {
+        let (anchor, mode) = densest_mode(hyps, &left, mode_angle_deg);
+        out.push((mode_estimate(hyps, anchor, &mode).0, mode.len() as f32 / hyps.len() as f32));
+        left.retain(|i| !mode.contains(i));
+    }
+    out
+}
+
+/// Among the hypotheses `among`, the one with most others within `mode_angle_deg` of its
+/// rotation (the lowest index on ties) and those others, itself included.
+fn densest_mode(hyps: &[ArticulatedPose], among: &[usize], mode_angle_deg: f32) -> (usize, Vec<usize>) {
+    let thr = mode_angle_deg.to_radians();
+    let close = |a: usize, b: usize| geodesic_angle(&hyps[a].base.rot, &hyps[b].base.rot) < thr;
+    let count = |i: usize| among.iter().filter(|&&j| close(i, j)).count();
+    let anchor = among.iter().copied().max_by_key(|&i| (count(i), std::cmp::Reverse(i))).unwrap_or(0);
+    (anchor, among.iter().copied().filter(|&j| close(anchor, j)).collect())
+}
+
+/// The estimate of the mode `members` around `anchor`, and per joint the median absolute
+/// deviation of its members' states.
+fn mode_estimate(hyps: &[ArticulatedPose], anchor: usize, members: &[usize]) -> (ArticulatedPose, Vec<f32>) {
+    let mode: Vec<&ArticulatedPose> = members.iter().map(|&j| &hyps[j]).collect();
     let qa = Quat::from_mat3(&hyps[anchor].base.rot);
     let qsum = mode.iter().fold(glam::Vec4::ZERO, |acc, h| {
         let q = Quat::from_mat3(&h.base.rot);
@@ -59,16 +95,7 @@ pub fn aggregate(hyps: &[ArticulatedPose], mode_angle_deg: f32) -> (ArticulatedP
         let sum = mode.iter().map(|h| h.tree.joints[k].axis).fold(Vec3::ZERO, |acc, a| acc + if a.dot(a0) < 0.0 { -a } else { a });
         joint.axis = sum.try_normalize().unwrap_or(a0);
     }
-    let rot_dev: Vec<f32> = hyps.iter().map(|h| geodesic_angle(&h.base.rot, &rot).to_degrees()).collect();
-    let trans_dev: Vec<f32> = hyps.iter().map(|h| (h.base.trans - trans).length()).collect();
-    let spread = PoseSpread {
-        hypotheses: n,
-        mode_fraction: mode.len() as f32 / n.max(1) as f32,
-        rotation_deg: median(&rot_dev),
-        translation_m: median(&trans_dev),
-        joint_state: joint_spread,
-    };
-    (est, spread)
+    (est, joint_spread)
 }
 
 /// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
@@ -111,5 +138,13 @@ mod tests {
         assert!((est.base.trans - Vec3::new(0.0, 0.0, 1.025)).length() < 1e-4);
         assert!((spread.mode_fraction - 0.6).abs() < 1e-6);
         assert!(spread.rotation_deg > 1.0 && spread.rotation_deg < 10.0);
+        // The flip is the second mode, densest first, with the first mode equal to aggregate's.
+        let m = modes(&hyps, 15.0);
+        assert_eq!(m.len(), 2);
+        assert_eq!(m[0].0, est);
+        assert!((m[0].1 - 0.6).abs() < 1e-6 && (m[1].1 - 0.4).abs() < 1e-6, "{:?}", m.iter().map(|m| m.1).collect::<Vec<_>>());
+        let flip = Mat3::from_axis_angle(Vec3::Z, 201.5f32.to_radians());
+        assert!(geodesic_angle(&m[1].0.base.rot, &flip).to_degrees() < 0.5);
+        assert!((m[1].0.base.trans - Vec3::new(0.5, 0.0, 1.0)).length() < 1e-6);
     }
 }

@@ -10,7 +10,7 @@ use crate::config::DeviceChoice;
 use crate::device::{host, inference_device};
 use crate::error::{ModelError, Result};
 use crate::pf_ode::{PfOdeOptions, sample_pf_ode};
-use crate::pose_aggregate::{PoseSpread, aggregate};
+use crate::pose_aggregate::{PoseSpread, aggregate, modes};
 use crate::pose_config::{PoseConfig, PoseSampleConfig};
 use crate::pose_data::prepare_cloud;
 use crate::pose_net::{RegressionNet, ScoreNet};
@@ -53,12 +53,26 @@ pub struct PoseResult {
     pub part_poses: Vec<Pose>,
     /// How far the hypotheses spread (score model only).
     pub spread: Option<PoseSpread>,
+    /// The hypotheses' other rotation modes, densest first, each with its share of them (score
+    /// model only; empty when every hypothesis is in the estimate's mode). A symmetric object
+    /// seen end on gives its flip here.
+    #[serde(default)]
+    pub other_modes: Vec<PoseMode>,
     /// Score evaluations of the solve (0 for the baseline).
     pub nfe: usize,
     /// Time of the condition encoder (ms).
     pub encode_ms: f64,
     /// Time of sampling or regression and aggregation (ms).
     pub sample_ms: f64,
+}
+
+/// One further rotation mode of the pose hypotheses.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoseMode {
+    /// The mode's estimate.
+    pub estimate: ArticulatedPose,
+    /// Its share of the hypotheses.
+    pub fraction: f32,
 }
 
 impl TrainedPose {
@@ -128,10 +142,10 @@ impl TrainedPose {
         let (cloud, centroid) = prepare_cloud(points, n, self.layout.scale, &mut rng);
         let cloud = Tensor::<3>::from_data(TensorData::new(cloud, [1, n, 3]), &self.device);
         let t0 = Instant::now();
-        let (estimate, spread, nfe, encode_ms) = match &self.net {
+        let (estimate, spread, other_modes, nfe, encode_ms) = match &self.net {
             PoseNet::Regression(net) => {
                 let x: Vec<f32> = host(net.forward(cloud))?;
-                (self.layout.decode(&x, centroid), None, 0, 0.0)
+                (self.layout.decode(&x, centroid), None, Vec::new(), 0, 0.0)
             }
             PoseNet::Score(net) => {
                 let cond = net.condition(cloud);
@@ -142,7 +156,9 @@ impl TrainedPose {
                 let hyps: Vec<ArticulatedPose> =
                     hyps.chunks_exact(self.layout.dim()).map(|x| self.layout.decode(x, centroid)).collect();
                 let (est, spread) = aggregate(&hyps, self.pose.sample.mode_angle_deg);
-                (est, Some(spread), nfe, encode_ms)
+                let others = modes(&hyps, self.pose.sample.mode_angle_deg).into_iter().skip(1);
+                let others = others.map(|(estimate, fraction)| PoseMode { estimate, fraction }).collect();
+                (est, Some(spread), others, nfe, encode_ms)
             }
         };
         let total_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -150,6 +166,7 @@ impl TrainedPose {
             part_poses: estimate.part_poses(),
             estimate,
             spread,
+            other_modes,
             nfe,
             encode_ms,
             sample_ms: total_ms - encode_ms,

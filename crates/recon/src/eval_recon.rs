@@ -8,7 +8,7 @@
 
 use crate::error::{ReconError, Result};
 use crate::model_set::ModelSet;
-use crate::pipeline::{Estimate, ReconConfig, StageTimes, mesh_estimate, reconstruct};
+use crate::pipeline::{Estimate, ModeLog, ReconConfig, StageTimes, mesh_estimate, reconstruct};
 use glam::Vec3;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use kinediff_geom::JointKind;
@@ -65,6 +65,9 @@ pub struct ViewRecon {
     pub rounds: Vec<RoundErrors>,
     /// Stage times of the full run (meshing of the final estimate included).
     pub times: StageTimes,
+    /// The pose modes reconstructed (`ReconConfig::pose_modes`) and their objectives.
+    #[serde(default)]
+    pub modes: Vec<ModeLog>,
 }
 
 /// Mean figures over views at one round count (or in one bucket).
@@ -160,7 +163,7 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
             mesh_ms = ms;
         }
         rec.times.mesh_ms = mesh_ms;
-        per_view.push(ViewRecon { id: s.id.clone(), visible_ratio: s.visible_ratio, rounds, times: rec.times });
+        per_view.push(ViewRecon { id: s.id.clone(), visible_ratio: s.visible_ratio, rounds, times: rec.times, modes: rec.modes });
         progress.tick();
     }
     let rounds = opts.recon.rounds;

@@ -19,4 +19,4 @@ pub mod urdf_export;
 
 pub use error::{ReconError, Result};
 pub use model_set::ModelSet;
-pub use pipeline::{Estimate, ReconConfig, ReconMesh, Reconstruction, mesh_estimate, reconstruct};
+pub use pipeline::{Estimate, ModeLog, ReconConfig, ReconMesh, Reconstruction, kept_mode, mesh_estimate, reconstruct};

@@ -34,6 +34,19 @@ pub struct ReconConfig {
     pub seed: u64,
     /// The pose step of each round.
     pub refine: RefineConfig,
+    /// Rotation modes of the pose hypotheses reconstructed, densest first: each one holding at
+    /// least [`MIN_MODE_FRACTION`] of the hypotheses is completed and refined, and after every
+    /// refined round the one that fits the cloud best is kept (1: the densest mode only). A nearly
+    /// symmetric object (a cutter, a stapler) seen end on puts its flip in a second mode.
+    #[serde(default = "one")]
+    pub pose_modes: usize,
+}
+
+/// The least share of the pose hypotheses a further mode needs to be reconstructed (4 of 32).
+pub const MIN_MODE_FRACTION: f32 = 0.125;
+
+fn one() -> usize {
+    1
 }
 
 impl ReconConfig {
@@ -46,6 +59,7 @@ impl ReconConfig {
             samples: s.samples.max(1),
             seed: 0,
             refine: RefineConfig::default(),
+            pose_modes: 1,
         }
     }
 }
@@ -129,10 +143,34 @@ pub struct Reconstruction {
     /// The round after which nothing changed any more (the later rounds, identical, were not
     /// run); `None` when every round moved the pose.
     pub converged_after: Option<usize>,
-    /// Stage times (meshing is filled by [`mesh_estimate`]'s caller).
+    /// Stage times (meshing is filled by [`mesh_estimate`]'s caller), summed over the modes.
     pub times: StageTimes,
     /// Observed points given.
     pub n_points: usize,
+    /// Per reconstructed pose mode (densest first), its share of the hypotheses and its
+    /// objective after every round; `best_after[r]` is the mode [`kept_mode`] picks at round `r`.
+    pub modes: Vec<ModeLog>,
+}
+
+/// One pose mode's reconstruction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ModeLog {
+    /// Share of the pose hypotheses in the mode.
+    pub fraction: f32,
+    /// The best objective after 0..=rounds rounds.
+    pub objective_after: Vec<f32>,
+}
+
+/// Which of `modes` is kept after `round` rounds: the one that fits best (ties to the denser),
+/// and before any refinement the densest. Unrefined, a flipped mode often fits a few-degree-off
+/// densest one better (on the cutter, 5 of 48 views flipped against 3; docs/RESULTS.md), so
+/// round 0 stays the modules' first answer.
+pub fn kept_mode(modes: &[ModeLog], round: usize) -> usize {
+    if round == 0 {
+        return 0;
+    }
+    let obj = |m: &ModeLog| m.objective_after.get(round).copied().unwrap_or(f32::INFINITY);
+    (0..modes.len()).min_by(|&a, &b| obj(&modes[a]).total_cmp(&obj(&modes[b])).then(a.cmp(&b))).unwrap_or(0)
 }
 
 impl Reconstruction {
@@ -183,28 +221,68 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
     if let Some(i) = points.iter().position(|p| !p.is_finite()) {
         return Err(ReconError::Invalid(format!("observed point {i} is not finite ({})", points[i])));
     }
-    let vae = &models.vae;
-    let kin = vae.kinematics();
     let mut times = StageTimes::default();
-
     let t = Instant::now();
     let initial = models.pose.estimate(points, derive_seed(cfg.seed, &[0x9057]))?;
     times.pose_ms = ms(t);
 
-    let t = Instant::now();
-    let q0: Vec<f32> = initial.estimate.q.iter().zip(&kin.joints).map(|(v, j)| v.clamp(j.limits[0], j.limits[1])).collect();
     let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(cfg.seed, &[0x5E1]));
     let fit_points = subsample(points, cfg.refine.points.min(points.len()), &mut rng);
+    let share = initial.spread.as_ref().map_or(1.0, |s| s.mode_fraction);
+    let mut starts = vec![(initial.estimate.base, initial.estimate.q.clone(), share)];
+    let others = initial.other_modes.iter().filter(|m| m.fraction >= MIN_MODE_FRACTION);
+    starts.extend(others.take(cfg.pose_modes.saturating_sub(1)).map(|m| (m.estimate.base, m.estimate.q.clone(), m.fraction)));
+    let mut runs = Vec::with_capacity(starts.len());
+    for (base, q, fraction) in starts {
+        let run = refine_mode(models, points, &fit_points, base, &q, cfg)?;
+        times.latent_ms += run.latent_ms;
+        times.refine_ms += run.refine_ms;
+        runs.push((run, fraction));
+    }
+    // Per round, the mode that fits best; the rounds' log and convergence are that of the mode
+    // kept at the end.
+    let modes: Vec<ModeLog> = runs
+        .iter()
+        .map(|(run, fraction)| ModeLog { fraction: *fraction, objective_after: run.best_after.iter().map(|e| e.objective).collect() })
+        .collect();
+    let best_after = (0..=cfg.rounds).map(|r| runs[kept_mode(&modes, r)].0.best_after[r].clone()).collect();
+    let last = &runs[kept_mode(&modes, cfg.rounds)];
+    Ok(Reconstruction {
+        best_after,
+        rounds: last.0.rounds.clone(),
+        converged_after: last.0.converged_after,
+        initial,
+        times,
+        n_points: points.len(),
+        modes,
+    })
+}
+
+/// One pose mode's completion and refinement rounds.
+struct ModeRun {
+    best_after: Vec<Estimate>,
+    rounds: Vec<RoundLog>,
+    converged_after: Option<usize>,
+    latent_ms: f64,
+    refine_ms: f64,
+}
+
+/// Completes the shape at the pose `(base, q)` and runs the refinement rounds from there.
+fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Pose, q: &[f32], cfg: &ReconConfig) -> Result<ModeRun> {
+    let vae = &models.vae;
+    let kin = vae.kinematics();
+    let t = Instant::now();
+    let q0: Vec<f32> = q.iter().zip(&kin.joints).map(|(v, j)| v.clamp(j.limits[0], j.limits[1])).collect();
     let latent_seed = derive_seed(cfg.seed, &[0x1A7]);
     let complete = |base: &Pose, q: Vec<f32>| -> Result<Estimate> {
         let c = canonicalise(points, base, vae.scale());
         let z = models.latent.complete(&c, cfg.sampler, cfg.samples, latent_seed)?.mean;
         let joints = vae.joints_from_latent(&z)?;
-        let obj = objective(&LatentShape::new(vae, &z, &joints), &fit_points, base, &q, cfg.refine.outlier_m)?;
+        let obj = objective(&LatentShape::new(vae, &z, &joints), fit_points, base, &q, cfg.refine.outlier_m)?;
         Ok(Estimate { base: *base, q, z, joints, objective: obj })
     };
-    let start = complete(&initial.estimate.base, q0)?;
-    times.latent_ms = ms(t);
+    let start = complete(&base, q0)?;
+    let latent_ms = ms(t);
 
     let t_all = Instant::now();
     let mut best_after = vec![start];
@@ -215,7 +293,7 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
         let t = Instant::now();
         let best = best_after.last().expect("non-empty").clone();
         let shape = LatentShape::new(vae, &current.z, &current.joints);
-        let r = refine(&shape, kin, &fit_points, current.base, &current.q, &cfg.refine)?;
+        let r = refine(&shape, kin, fit_points, current.base, &current.q, &cfg.refine)?;
         let refined = Estimate { base: r.base, q: r.q.clone(), objective: r.objective, ..current.clone() };
         let regenerated = complete(&r.base, r.q)?;
         let mut kept = best.clone();
@@ -247,8 +325,7 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
             break;
         }
     }
-    times.refine_ms = ms(t_all);
-    Ok(Reconstruction { initial, best_after, rounds, converged_after, times, n_points: points.len() })
+    Ok(ModeRun { best_after, rounds, converged_after, latent_ms, refine_ms: ms(t_all) })
 }
 
 /// A meshed estimate: the parts in the canonical frame at the estimate's state, and each part
