@@ -89,7 +89,7 @@ pub struct ReconArgs {
     #[arg(long, default_value_t = 5)]
     rounds: usize,
     /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 2)]
     pose_modes: usize,
     /// Evaluate at most this many views (spread evenly).
     #[arg(long)]

@@ -60,7 +60,7 @@ pub struct ReconstructArgs {
     /// Pose modes reconstructed: the pose hypotheses' densest rotation modes (each with at least
     /// 1/8 of them) are each completed and refined, and the best fit is kept (1: the densest
     /// only; 2 also tries a nearly symmetric object's flip).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 2)]
     pub pose_modes: usize,
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]

@@ -121,7 +121,7 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     for v in full["per_view"].as_array().unwrap() {
         let obj: Vec<f64> = v["rounds"].as_array().unwrap().iter().map(|r| r["objective"].as_f64().unwrap()).collect();
         assert!(obj.windows(2).all(|w| w[1] <= w[0]), "the kept objective rose: {obj:?}");
-        assert_eq!(v["modes"].as_array().unwrap().len(), 1, "one pose mode unless asked");
+        assert!((1..=2).contains(&v["modes"].as_array().unwrap().len()), "two pose modes at most by default");
     }
 
     // With every pose mode tried, each refined round keeps the mode that fits best, and round 0

@@ -38,6 +38,7 @@ pub struct ReconConfig {
     /// least [`MIN_MODE_FRACTION`] of the hypotheses is completed and refined, and after every
     /// refined round the one that fits the cloud best is kept (1: the densest mode only). A nearly
     /// symmetric object (a cutter, a stapler) seen end on puts its flip in a second mode.
+    /// Reports written before this setting existed ran with 1.
     #[serde(default = "one")]
     pub pose_modes: usize,
 }
@@ -50,7 +51,8 @@ fn one() -> usize {
 }
 
 impl ReconConfig {
-    /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count.
+    /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count,
+    /// two pose modes (docs/RESULTS.md, "Two pose modes").
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
         Self {
@@ -59,7 +61,7 @@ impl ReconConfig {
             samples: s.samples.max(1),
             seed: 0,
             refine: RefineConfig::default(),
-            pose_modes: 1,
+            pose_modes: 2,
         }
     }
 }
