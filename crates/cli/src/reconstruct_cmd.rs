@@ -62,6 +62,10 @@ pub struct ReconstructArgs {
     /// only; 2 also tries a nearly symmetric object's flip).
     #[arg(long, default_value_t = 2)]
     pub pose_modes: usize,
+    /// Trust region of the refinement: the base rotation stays within this many degrees of the
+    /// pose module's estimate (default: unbounded).
+    #[arg(long)]
+    pub max_rotation_deg: Option<f32>,
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]
     pub sampler: SamplerArg,
@@ -85,6 +89,14 @@ pub struct ReconstructArgs {
     pub mesh: crate::mesh_args::MeshArgs,
 }
 
+/// `--max-rotation-deg`, refused unless a finite angle of at least 0 degrees.
+pub fn trust_region(deg: Option<f32>) -> Result<Option<f32>> {
+    match deg {
+        Some(d) if !(d.is_finite() && d >= 0.0) => bail!("--max-rotation-deg must be an angle of 0 degrees or more, not {d}"),
+        d => Ok(d),
+    }
+}
+
 /// Loads the models of `a` (refusing another category), checking before anything is written.
 pub fn load_models(category: &str, models: Option<&Path>) -> Result<ModelSet> {
     let dir = models.map(Path::to_path_buf).unwrap_or_else(|| default_models_dir(category));
@@ -102,6 +114,7 @@ pub fn load_models(category: &str, models: Option<&Path>) -> Result<ModelSet> {
 /// Runs the command.
 pub fn run(a: ReconstructArgs) -> Result<()> {
     let t0 = Instant::now();
+    let max_rotation_deg = trust_region(a.max_rotation_deg)?;
     let mut models = load_models(&a.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
     let load_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -114,6 +127,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     cfg.rounds = a.rounds;
     cfg.seed = a.seed;
     cfg.pose_modes = a.pose_modes.max(1);
+    cfg.refine.max_rotation_deg = max_rotation_deg;
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);
     }

@@ -164,6 +164,7 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     refuse(&write("junk.ply", "this is not a ply file"), &[], "junk.ply");
     refuse(&png, &[], "intrinsics");
     refuse(&tmp.path().join("missing.ply"), &[], "no such file");
+    refuse(&view, &["--max-rotation-deg", "nan"], "--max-rotation-deg");
     let e = err(&kinediff(&[
         "reconstruct", "--category", "eyeglasses", "--models", &m, "--input", view.to_str().unwrap(), "--out",
         tmp.path().join("refused").to_str().unwrap(),

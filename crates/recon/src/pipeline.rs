@@ -287,6 +287,7 @@ fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Po
     let latent_ms = ms(t);
 
     let t_all = Instant::now();
+    let anchor = start.base;
     let mut best_after = vec![start];
     let mut rounds = Vec::with_capacity(cfg.rounds);
     let mut current = best_after[0].clone();
@@ -295,7 +296,7 @@ fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Po
         let t = Instant::now();
         let best = best_after.last().expect("non-empty").clone();
         let shape = LatentShape::new(vae, &current.z, &current.joints);
-        let r = refine(&shape, kin, fit_points, current.base, &current.q, &cfg.refine)?;
+        let r = refine(&shape, kin, fit_points, current.base, &current.q, &anchor, &cfg.refine)?;
         let refined = Estimate { base: r.base, q: r.q.clone(), objective: r.objective, ..current.clone() };
         let regenerated = complete(&r.base, r.q)?;
         let mut kept = best.clone();
@@ -373,4 +374,24 @@ pub fn peak_rss_mb() -> Option<f64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     let kb: f64 = s.lines().find(|l| l.starts_with("VmHWM:"))?.split_whitespace().nth(1)?.parse().ok()?;
     Some(kb / 1024.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mode(fraction: f32, objective_after: &[f32]) -> ModeLog {
+        ModeLog { fraction, objective_after: objective_after.to_vec() }
+    }
+
+    #[test]
+    fn the_kept_mode_is_the_densest_unrefined_and_the_best_fit_after() {
+        let modes = [mode(0.6, &[2.0, 1.5, 1.5]), mode(0.4, &[1.0, 1.8, 0.5])];
+        assert_eq!(kept_mode(&modes, 0), 0, "round 0 keeps the modules' first answer even where a flip fits better");
+        assert_eq!(kept_mode(&modes, 1), 0);
+        assert_eq!(kept_mode(&modes, 2), 1);
+        let tied = [mode(0.6, &[1.0, 1.0]), mode(0.4, &[1.0, 1.0])];
+        assert_eq!(kept_mode(&tied, 1), 0, "ties go to the denser mode");
+        assert_eq!(kept_mode(&modes[..1], 2), 0);
+    }
 }

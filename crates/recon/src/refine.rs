@@ -53,11 +53,16 @@ pub struct RefineConfig {
     pub damping: f32,
     /// Refine the joint states as well as the base pose.
     pub joints: bool,
+    /// A trust region: the refined base rotation stays within this angle (degrees) of the pose
+    /// the rounds started from (the pose module's estimate); steps beyond it are refused. `None`
+    /// (the default): unbounded. Where the decoded shape is wrong (the drawer's cabinet), the fit
+    /// turns a right pose to suit it (docs/RESULTS.md, "A trust region for the refinement").
+    pub max_rotation_deg: Option<f32>,
 }
 
 impl Default for RefineConfig {
     fn default() -> Self {
-        Self { points: 512, iterations: 6, outlier_m: 0.05, step_m: 1e-3, step_rad: 1e-2, damping: 1e-3, joints: true }
+        Self { points: 512, iterations: 6, outlier_m: 0.05, step_m: 1e-3, step_rad: 1e-2, damping: 1e-3, joints: true, max_rotation_deg: None }
     }
 }
 
@@ -69,6 +74,7 @@ impl RefineConfig {
             && self.step_m > 0.0
             && self.step_rad > 0.0
             && self.damping >= 0.0
+            && self.max_rotation_deg.is_none_or(|m| m.is_finite() && m >= 0.0)
             && [self.outlier_m, self.step_m, self.step_rad, self.damping].iter().all(|v| v.is_finite());
         if ok { Ok(()) } else { Err(ReconError::Invalid(format!("unusable refinement settings {self:?}"))) }
     }
@@ -138,13 +144,15 @@ fn moved(base: &Pose, delta: &[f32]) -> Pose {
 }
 
 /// Refines `(base, q)` against `field` for the camera-frame `points` (already subsampled).
-/// `kinematics` gives the joint kinds and limits; the states stay within the limits.
+/// `kinematics` gives the joint kinds and limits; the states stay within the limits, and the
+/// rotation within `cfg.max_rotation_deg` of `anchor`'s.
 pub fn refine(
     field: &dyn ArticulatedField,
     kinematics: &Kinematics,
     points: &[Vec3],
     base: Pose,
     q: &[f32],
+    anchor: &Pose,
     cfg: &RefineConfig,
 ) -> Result<Refined> {
     cfg.validate()?;
@@ -233,8 +241,24 @@ pub fn refine(
                 lambda = lambda.max(1e-3) * 10.0;
                 continue;
             };
-            let step: Vec<f32> = step.iter().map(|v| *v as f32).collect();
-            let nb = moved(&base, &step[..6]);
+            let mut step: Vec<f32> = step.iter().map(|v| *v as f32).collect();
+            let mut nb = moved(&base, &step[..6]);
+            if let Some(m) = cfg.max_rotation_deg {
+                // Outside the trust region: halve the step back toward the current pose, which
+                // is inside; refused if 12 halvings do not get there (it sits on the boundary).
+                let outside = |p: &Pose| p.rotation_angle_to(anchor).to_degrees() > m;
+                for _ in 0..12 {
+                    if !outside(&nb) {
+                        break;
+                    }
+                    step.iter_mut().for_each(|v| *v *= 0.5);
+                    nb = moved(&base, &step[..6]);
+                }
+                if outside(&nb) {
+                    lambda = lambda.max(1e-3) * 10.0;
+                    continue;
+                }
+            }
             let mut nq = q.clone();
             for j in 0..nj {
                 let lim = kinematics.joints[j].limits;
@@ -382,7 +406,7 @@ mod tests {
         let start = moved(&truth, &[0.06, -0.04, 0.05, 0.01, -0.008, 0.012]);
         let q0 = [1.05f32];
         let cfg = RefineConfig { iterations: 20, ..Default::default() };
-        let r = refine(&field, &kin, &pts, start, &q0, &cfg).unwrap();
+        let r = refine(&field, &kin, &pts, start, &q0, &start, &cfg).unwrap();
         let rot_err = r.base.rotation_angle_to(&truth).to_degrees();
         let trans_err = (r.base.trans - truth.trans).length();
         assert!(r.objective < r.objective_before * 1e-2, "objective {} -> {}", r.objective_before, r.objective);
@@ -399,12 +423,32 @@ mod tests {
         let pts = surface_points(&field, &[2.5], &truth);
         // Started far away (outside the outlier distance for most points): no step may raise it.
         let start = moved(&truth, &[0.9, 0.3, -0.5, 0.08, 0.05, 0.1]);
-        let r = refine(&field, &kin, &pts, start, &[2.4], &RefineConfig::default()).unwrap();
+        let r = refine(&field, &kin, &pts, start, &[2.4], &start, &RefineConfig::default()).unwrap();
         assert!(r.objective <= r.objective_before);
         assert!(r.q[0] <= 2.5 && r.q[0] >= 0.0);
-        assert!(refine(&field, &kin, &[], start, &[2.4], &RefineConfig::default()).is_err());
+        assert!(refine(&field, &kin, &[], start, &[2.4], &start, &RefineConfig::default()).is_err());
         let bad = RefineConfig { outlier_m: f32::NAN, ..Default::default() };
-        assert!(refine(&field, &kin, &pts, start, &[2.4], &bad).is_err());
+        assert!(refine(&field, &kin, &pts, start, &[2.4], &start, &bad).is_err());
+    }
+
+    #[test]
+    fn the_trust_region_holds_the_rotation_near_the_anchor() {
+        let field = Hinged::new();
+        let kin = Kinematics::from_tree(&field.tree);
+        let truth = Pose::new(Mat3::from_rotation_y(0.4), Vec3::new(0.0, 0.0, 0.8));
+        let pts = surface_points(&field, &[1.2], &truth);
+        // 7.3 degrees off the truth; a 2-degree region stops the fit short of it.
+        let start = moved(&truth, &[0.1, -0.05, 0.06, 0.0, 0.0, 0.0]);
+        let cfg = RefineConfig { iterations: 20, max_rotation_deg: Some(2.0), ..Default::default() };
+        let bounded = refine(&field, &kin, &pts, start, &[1.2], &start, &cfg).unwrap();
+        let moved_deg = bounded.base.rotation_angle_to(&start).to_degrees();
+        assert!(moved_deg <= 2.0 + 1e-3, "moved {moved_deg} deg");
+        assert!(bounded.objective < bounded.objective_before, "it still fits within the region");
+        let free = refine(&field, &kin, &pts, start, &[1.2], &start, &RefineConfig { max_rotation_deg: None, ..cfg.clone() }).unwrap();
+        assert!(free.base.rotation_angle_to(&truth).to_degrees() < 0.5);
+        assert!(free.objective < bounded.objective);
+        let bad = RefineConfig { max_rotation_deg: Some(-1.0), ..Default::default() };
+        assert!(bad.validate().is_err());
     }
 
     #[test]
