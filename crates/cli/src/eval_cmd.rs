@@ -92,7 +92,7 @@ pub struct ReconArgs {
     #[arg(long, default_value_t = 2)]
     pose_modes: usize,
     /// Trust region of the refinement in degrees (`kinediff reconstruct --max-rotation-deg`).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::reconstruct_cmd::parse_max_rotation_deg)]
     max_rotation_deg: Option<f32>,
     /// Evaluate at most this many views (spread evenly).
     #[arg(long)]
@@ -550,7 +550,6 @@ fn run_asdf(a: AsdfArgs) -> Result<()> {
 
 fn run_recon(a: ReconArgs) -> Result<()> {
     use kinediff_recon::eval_recon::{EvalReconOptions, ReconRow, eval_recon};
-    let max_rotation_deg = crate::reconstruct_cmd::trust_region(a.max_rotation_deg)?;
     let manifest = kinediff_data::dataset::Manifest::load(&a.data).with_context(|| format!("reading {}", a.data.display()))?;
     let mut models = crate::reconstruct_cmd::load_models(&manifest.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
@@ -558,7 +557,7 @@ fn run_recon(a: ReconArgs) -> Result<()> {
     recon.rounds = a.rounds;
     recon.seed = a.seed;
     recon.pose_modes = a.pose_modes.max(1);
-    recon.refine.max_rotation_deg = max_rotation_deg;
+    recon.refine.max_rotation_deg = a.max_rotation_deg;
     let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
     let report = eval_recon(&models, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;

@@ -64,7 +64,7 @@ pub struct ReconstructArgs {
     pub pose_modes: usize,
     /// Trust region of the refinement: the base rotation stays within this many degrees of the
     /// pose module's estimate (default: unbounded).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_max_rotation_deg)]
     pub max_rotation_deg: Option<f32>,
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]
@@ -89,11 +89,11 @@ pub struct ReconstructArgs {
     pub mesh: crate::mesh_args::MeshArgs,
 }
 
-/// `--max-rotation-deg`, refused unless a finite angle of at least 0 degrees.
-pub fn trust_region(deg: Option<f32>) -> Result<Option<f32>> {
-    match deg {
-        Some(d) if !(d.is_finite() && d >= 0.0) => bail!("--max-rotation-deg must be an angle of 0 degrees or more, not {d}"),
-        d => Ok(d),
+/// `--max-rotation-deg`: a finite angle of at least 0 degrees.
+pub fn parse_max_rotation_deg(text: &str) -> std::result::Result<f32, String> {
+    match text.parse::<f32>() {
+        Ok(d) if d.is_finite() && d >= 0.0 => Ok(d),
+        _ => Err(format!("expected an angle of 0 degrees or more, not '{text}'")),
     }
 }
 
@@ -114,7 +114,6 @@ pub fn load_models(category: &str, models: Option<&Path>) -> Result<ModelSet> {
 /// Runs the command.
 pub fn run(a: ReconstructArgs) -> Result<()> {
     let t0 = Instant::now();
-    let max_rotation_deg = trust_region(a.max_rotation_deg)?;
     let mut models = load_models(&a.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
     let load_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -127,7 +126,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     cfg.rounds = a.rounds;
     cfg.seed = a.seed;
     cfg.pose_modes = a.pose_modes.max(1);
-    cfg.refine.max_rotation_deg = max_rotation_deg;
+    cfg.refine.max_rotation_deg = a.max_rotation_deg;
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);
     }

@@ -54,7 +54,8 @@ pub struct RefineConfig {
     /// Refine the joint states as well as the base pose.
     pub joints: bool,
     /// A trust region: the refined base rotation stays within this angle (degrees) of the pose
-    /// the rounds started from (the pose module's estimate); steps beyond it are refused. `None`
+    /// the rounds started from (the pose module's estimate); a step beyond it is shortened back
+    /// into it, or refused. `None`
     /// (the default): unbounded. Where the decoded shape is wrong (the drawer's cabinet), the fit
     /// turns a right pose to suit it (docs/RESULTS.md, "A trust region for the refinement").
     pub max_rotation_deg: Option<f32>,
