@@ -8,6 +8,7 @@
 //! were computed from is unchanged, so an interrupted bench continues where it stopped and a
 //! suite run after its categories were benched one by one only writes the tables.
 
+use crate::paper_numbers;
 use crate::progress::Bar;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
@@ -478,6 +479,11 @@ fn cd(c: &Option<Cd>) -> String {
     c.map(|c| format!("{:.2} / {:.3}", c.l1, c.l2)).unwrap_or_else(|| "-".into())
 }
 
+/// One of the paper's figures, "-" where it reports none.
+fn paper_figure(v: Option<f32>) -> String {
+    v.map(|v| format!("{v:.2}")).unwrap_or_else(|| "-".into())
+}
+
 fn stat(s: &Option<kinediff_model::eval_pose::Stat>, scale: f32, digits: usize) -> String {
     s.map(|s| format!("{:.*}", digits, s.mean * scale)).unwrap_or_else(|| "-".into())
 }
@@ -499,6 +505,7 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
     }
     let _ = writeln!(t, "## Table 1: reconstruction and generation (CD-w, CD-s, CD-m)\n");
     let _ = writeln!(t, "Generation decodes the input's shape at a joint state held out from training. A-SDF models one SDF without parts: it has no CD-s / CD-m.\n");
+    let _ = writeln!(t, "The `paper:` rows are the paper's published numbers on its own data, for reference (Table 1 for ArtImage, Table 4 for ReArtMix): one figure a cell, which its text calls Chamfer-L1 and whose scale is that of our L2.\n");
     let _ = writeln!(t, "| category | method | task | input | views | CD-w | CD-s | CD-m |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         let r = &c.vae.reconstruction;
@@ -522,8 +529,14 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
                 let _ = writeln!(t, "| {} | {name} | reconstruction | partial view, estimated pose | {} | {} | {} | {} |", c.category, last.views, cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m));
             }
         }
+        for p in paper_numbers::shape_rows(suite.name(), &c.category) {
+            for (task, [w, s, m]) in [("reconstruction", p.reconstruction), ("generation", p.generation)] {
+                let _ = writeln!(t, "| {} | paper: {} | {task} | its data | - | {} | {} | {} |", c.category, p.method, paper_figure(w), paper_figure(s), paper_figure(m));
+            }
+        }
     }
     let _ = writeln!(t, "\n## Table 2: pose and joints (means)\n");
+    let _ = writeln!(t, "The `paper:` rows: the paper's Table 2 (ArtImage) or Table 4 (ReArtMix, rotation and translation only), on its data.\n");
     let _ = writeln!(t, "| category | method | rotation (deg) | translation (cm) | joint state (deg / cm) | axis (deg) | position (cm) | ms / cloud |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         for p in &c.pose {
@@ -560,6 +573,15 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
                 _ => "-".into(),
             };
             let _ = writeln!(t, "| {} | A-SDF, joint state fitted (true pose given) | - | - | {state} | - | - | {:.0} |", c.category, row.fit_ms);
+        }
+        for p in paper_numbers::pose_rows(suite.name(), &c.category) {
+            let state = match p.joint_state {
+                Some(paper_numbers::JointStateError::Deg(d)) => format!("{d:.2}"),
+                Some(paper_numbers::JointStateError::M(m)) => format!("{:.2} cm", m * 100.0),
+                None => "-".into(),
+            };
+            let cm = |m: Option<f32>| m.map(|m| format!("{:.2}", m * 100.0)).unwrap_or_else(|| "-".into());
+            let _ = writeln!(t, "| {} | paper: {} (its data) | {:.2} | {} | {state} | {} | {} | - |", c.category, p.method, p.rotation_deg, cm(Some(p.translation_m)), paper_figure(p.axis_deg), cm(p.position_m));
         }
     }
     let _ = writeln!(t, "\n## Table 3: ablations (ours, end to end)\n");

@@ -40,6 +40,10 @@ pub enum EvalCommand {
     /// reconstruction at the view's state and generation at a held-out state (CD-w for A-SDF,
     /// CD-w/s/m for ours), joint-state error and times.
     Asdf(AsdfArgs),
+    /// One table across categories from the reports `models/make.sh` wrote
+    /// (`<models>/<category>/eval/{vae,pose,recon}.json`), with the paper's published numbers
+    /// beside ours; evaluates nothing.
+    Summary(crate::eval_summary::SummaryArgs),
 }
 
 /// Arguments of `eval asdf`.
@@ -255,6 +259,7 @@ pub fn run(cmd: EvalCommand) -> Result<()> {
         EvalCommand::Latent(a) => run_latent(a),
         EvalCommand::Recon(a) => run_recon(a),
         EvalCommand::Asdf(a) => run_asdf(a),
+        EvalCommand::Summary(a) => crate::eval_summary::run(a),
     }
 }
 

@@ -97,3 +97,29 @@ fn missing_urdf_names_the_file() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("/nonexistent/mobility.urdf"));
     assert!(!out.exists());
 }
+
+/// `eval summary` on the committed models: a row per category in both tables, the figures read
+/// from the reports (older report versions included), the paper's beside them; an empty folder
+/// is refused by name.
+#[test]
+fn eval_summary_tables_every_committed_category_beside_the_paper() {
+    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("summary.md");
+    let o = ok(&kinediff(&["eval", "summary", "--models", models.to_str().unwrap(), "--out", out.to_str().unwrap()]));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), o);
+    let (shape, pose) = o.split_once("## Pose").expect("two tables");
+    for cat in std::fs::read_dir(&models).unwrap().map(|e| e.unwrap().path()).filter(|p| p.join("eval").is_dir()) {
+        let name = cat.file_name().unwrap().to_str().unwrap();
+        let row = |table: &str| table.lines().find(|l| l.starts_with(&format!("| {name} |"))).map(str::to_string);
+        let s = row(shape).unwrap_or_else(|| panic!("{name} missing from:\n{o}"));
+        assert!(row(pose).is_some(), "{name} missing from:\n{o}");
+        // The KA-VAE's reconstruction CD-w (L2) as its report has it.
+        let vae: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(cat.join("eval/vae.json")).unwrap()).unwrap();
+        let cd_w = vae["reconstruction"]["cd_w"]["l2"].as_f64().unwrap();
+        assert!(s.starts_with(&format!("| {name} | {cd_w:.2} / ")), "{s}");
+    }
+    assert!(o.contains("| 1.81 / 2.21 / 1.34 | 2.36 / 2.13 / 2.58 | 4.28 / 6.17 |"), "the laptop's paper figures:\n{o}");
+    let e = err(&kinediff(&["eval", "summary", "--models", tmp.path().to_str().unwrap()]));
+    assert!(e.contains("no <category>/eval/ folder"), "{e}");
+}

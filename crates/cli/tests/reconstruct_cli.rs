@@ -224,6 +224,10 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
         "| laptop | A-SDF, code fitted (true pose and joint state) | generation |",
         "| laptop | ours: latent diffusion (strided",
         "| laptop | A-SDF, joint state fitted (true pose given) |",
+        // The paper's own numbers beside ours (its Tables 1 and 2).
+        "| laptop | paper: KineDiff3D | reconstruction | its data | - | 1.81 | 2.21 | 1.34 |",
+        "| laptop | paper: A-SDF | generation | its data | - | 6.17 | - | - |",
+        "| laptop | paper: GenPose (its data) | 4.70 | 6.40 | 3.40 | 3.80 | 3.00 | - |",
     ] {
         assert!(md.contains(want), "'{want}' missing from:\n{md}");
     }
