@@ -6,7 +6,8 @@
 //! The long stages resume: datasets continue, trainings resume from their last checkpoint (a
 //! finished one is a no-op), and a category's reports are reused while every checkpoint they
 //! were computed from is unchanged, so an interrupted bench continues where it stopped and a
-//! suite run after its categories were benched one by one only writes the tables.
+//! suite run after its categories were benched one by one only writes the tables. A run on some
+//! categories (`--category`) keeps the others' still-valid saved reports in the tables.
 
 use crate::paper_numbers;
 use crate::progress::Bar;
@@ -140,31 +141,50 @@ impl OursDirs {
     /// `pretrained/<cat>/{vae,pose,latent}` where each matches `config`, else `dir`'s runs;
     /// `pretrained` is the folder and its name in the tables.
     fn resolve(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig) -> Self {
+        let (dirs, lines) = Self::resolve_quietly(cat, dir, pretrained, config);
+        for l in lines {
+            println!("{l}");
+        }
+        dirs
+    }
+
+    /// `resolve` with its lines (which module is taken, which trains and why) returned.
+    fn resolve_quietly(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig) -> (Self, Vec<String>) {
         // (checkpoint kind, pretrained sub-folder, bench run folder, configured steps)
         let modules = [
             (KA_VAE_KIND, "vae", "vae", config.train.steps),
             (POSE_SCORE_KIND, "pose", POSE_SCORE_KIND, config.pose.as_ref().map_or(0, |p| p.train.steps)),
             (LATENT_DIFFUSION_KIND, "latent", LATENT_DIFFUSION_KIND, config.latent.as_ref().map_or(0, |l| l.train.steps)),
         ];
-        let (mut found, mut labels) = (Vec::new(), Vec::new());
+        let (mut found, mut labels, mut lines) = (Vec::new(), Vec::new(), Vec::new());
         let [vae, pose, latent] = modules.map(|(kind, sub, run, steps)| {
             let run_dir = dir.join(run);
             let Some((root, label)) = pretrained else { return run_dir };
             let (pre, label) = (root.join(cat).join(sub), label.join(cat).join(sub));
             match pretrained_matches(&pre, cat, kind, steps, config) {
                 Ok(()) => {
-                    println!("  {cat}: {kind} pretrained ({})", label.display());
+                    lines.push(format!("  {cat}: {kind} pretrained ({})", label.display()));
                     found.push(pre.clone());
                     labels.push(label);
                     pre
                 }
                 Err(why) => {
-                    println!("  {cat}: {kind} trains here ({}: {why})", label.display());
+                    lines.push(format!("  {cat}: {kind} trains here ({}: {why})", label.display()));
                     run_dir
                 }
             }
         });
-        Self { vae, pose, latent, pretrained: found, labels }
+        (Self { vae, pose, latent, pretrained: found, labels }, lines)
+    }
+
+    /// Every checkpoint folder a category's reports are computed from: ours, the two regression
+    /// baselines and A-SDF (when the config has one), under the bench's run folder `dir`.
+    fn evaluated(&self, dir: &Path, config: &RunConfig) -> Vec<PathBuf> {
+        let mut d = vec![self.vae.clone(), self.pose.clone(), dir.join(PoseMethod::Regression.kind()), self.latent.clone(), dir.join(LatentMethod::Regression.kind())];
+        if config.asdf.is_some() {
+            d.push(dir.join("asdf"));
+        }
+        d
     }
 
     /// Whether the module in `dir` is trained by the bench (not taken pretrained).
@@ -241,14 +261,25 @@ pub fn run(a: BenchArgs) -> Result<()> {
             None => (root.join("models"), PathBuf::from("models")),
         }),
     };
-    let mut all = Vec::new();
+    let mut benched = Vec::new();
     for (i, cat) in cats.iter().enumerate() {
         println!("[{}/{}] {cat}", i + 1, cats.len());
         // With its `[category.<cat>]` changes, which the pretrained models' fingerprints carry.
         let config = config.for_category(cat)?;
         let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config);
         let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views, a.reevaluate)?;
-        all.push(r);
+        benched.push(r);
+    }
+    // The tables hold the suite's other categories benched before, so that benching one at a
+    // time does not drop the others from them.
+    let mut all = Vec::new();
+    for cat in a.suite.categories() {
+        if let Some(i) = benched.iter().position(|r| r.category == *cat) {
+            all.push(benched.swap_remove(i));
+        } else if let Some(r) = earlier_reports(cat, &runs.join(cat), pretrained.as_ref(), &config, views) {
+            println!("{cat}: earlier reports kept in the tables ({})", runs.join(cat).join("reports.json").display());
+            all.push(r);
+        }
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let json = a.out.join(format!("{tag}.json"));
@@ -344,12 +375,7 @@ fn category(
         })?;
     }
 
-    let mut evaluated = vec![ours.vae.clone(), pose_dir(PoseMethod::Score), pose_dir(PoseMethod::Regression), ours.latent.clone()];
-    evaluated.push(latent_dir(LatentMethod::Regression));
-    if config.asdf.is_some() {
-        evaluated.push(run("asdf"));
-    }
-    let key = ReportsKey::of(&evaluated, views)?;
+    let key = ReportsKey::of(&ours.evaluated(dir, config), views)?;
     let saved = dir.join("reports.json");
     if !reevaluate && let Some(r) = saved_reports(&saved, &key) {
         println!("  {cat}: reports reused ({}: same checkpoints and views; --reevaluate to redo)", saved.display());
@@ -453,6 +479,15 @@ impl ReportsKey {
 struct SavedReports {
     key: ReportsKey,
     reports: CategoryReports,
+}
+
+/// A category's saved reports, if its checkpoints are where a bench with `config` takes them
+/// and unchanged since; it trains and evaluates nothing.
+fn earlier_reports(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, views: usize) -> Option<CategoryReports> {
+    let config = config.for_category(cat).ok()?;
+    let (ours, _) = OursDirs::resolve_quietly(cat, dir, pretrained, &config);
+    let key = ReportsKey::of(&ours.evaluated(dir, &config), views).ok()?;
+    saved_reports(&dir.join("reports.json"), &key)
 }
 
 /// The reports saved at `path` if they were computed under `key`.

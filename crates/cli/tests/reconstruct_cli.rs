@@ -202,8 +202,8 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
 }
 
 /// `bench --quick` on one category: every stage runs, the tables and the JSON are written, a
-/// second run resumes the trainings instead of redoing them, and a third on the same
-/// checkpoints reuses the reports.
+/// second run resumes the trainings instead of redoing them, a third on the same checkpoints
+/// reuses the reports, and a fourth on another category keeps the first one in the tables.
 #[test]
 fn bench_quick_writes_the_three_tables_and_resumes() {
     let tmp = tempfile::tempdir().unwrap();
@@ -257,6 +257,13 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     let third = ok(&kinediff(&[&args[..], &["--pretrained", pre.to_str().unwrap()]].concat()));
     assert!(third.contains("laptop: reports reused"), "{third}");
     assert_eq!(std::fs::read_to_string(out.join("artimage-quick.md")).unwrap(), md);
+    // Another category benched on its own: the tables keep the laptop's saved reports.
+    let other: Vec<&str> = [&args[..], &["--pretrained", pre.to_str().unwrap()]].concat().into_iter().map(|a| if a == "laptop" { "eyeglasses" } else { a }).collect();
+    let fourth = ok(&kinediff(&other));
+    assert!(fourth.contains("laptop: earlier reports kept in the tables"), "{fourth}");
+    let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
+    assert!(md.contains("| laptop | pose-score |") && md.contains("| eyeglasses | pose-score |"), "{md}");
+    assert!(md.find("| laptop | pose-score |") < md.find("| eyeglasses | pose-score |"), "suite order: {md}");
     let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
     assert!(e.contains("not in the artimage suite"), "{e}");
 }
