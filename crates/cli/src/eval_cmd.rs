@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use kinediff_data::dataset::Split;
 use kinediff_model::TrainedVae;
-use kinediff_model::eval_vae::{Cd, EvalVaeOptions, JointSource, TaskSummary, eval_vae};
+use kinediff_model::eval_vae::{Cd, EvalVaeOptions, JointSource, ShapeEval, Task, TaskSummary, eval_vae};
 use kinediff_model::eval_latent::{BucketSummary, EvalLatentOptions, eval_latent};
 use kinediff_model::eval_pose::{EvalPoseOptions, EvalPoseReport, Stat, eval_pose};
 use kinediff_model::eval_asdf::{EvalAsdfOptions, Ours, eval_asdf};
@@ -311,8 +311,12 @@ fn run_vae(a: VaeArgs) -> Result<()> {
         println!("latent fitted to the input cloud: {} Adam steps, lr {}, pull {}, {} points (in the encode time)", f.iterations, f.lr, f.pull, f.points);
     }
     print_task("reconstruction", &report.reconstruction);
+    print_per_instance(&report.shapes, Task::Reconstruction);
     match &report.generation {
-        Some(g) => print_task("generation", g),
+        Some(g) => {
+            print_task("generation", g);
+            print_per_instance(&report.shapes, Task::Generation);
+        }
         None => println!("generation: the test instances have no held-out joint state"),
     }
     if let Some(path) = &a.report {
@@ -327,6 +331,21 @@ fn cd(c: &Option<Cd>) -> String {
 
 fn opt(v: Option<f64>, unit: &str) -> String {
     v.map(|v| format!("{v:.3} {unit}")).unwrap_or_else(|| "-".into())
+}
+
+/// Each instance's mean CD-w (L2) over its shapes of `task`: one instance outside the training
+/// range can carry most of the mean.
+fn print_per_instance(shapes: &[ShapeEval], task: Task) {
+    let mut by: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
+    for s in shapes.iter().filter(|s| s.task == task) {
+        if let Some(c) = s.cd_w {
+            by.entry(s.instance).or_default().push(c.l2);
+        }
+    }
+    let rows: Vec<String> = by.iter().map(|(i, v)| format!("i{i:04} {:.3}", v.iter().sum::<f64>() / v.len() as f64)).collect();
+    if !rows.is_empty() {
+        println!("  CD-w L2 per instance: {}", rows.join(", "));
+    }
 }
 
 fn print_task(name: &str, s: &TaskSummary) {
