@@ -146,10 +146,10 @@ fn paper_suite(category: &str) -> &'static str {
 
 /// CD-w / CD-s / CD-m, L2 x1000.
 fn l2(f: &ShapeFigures) -> String {
-    [f.cd_w, f.cd_s, f.cd_m].iter().map(|c| c.map(|c| format!("{:.2}", c.l2)).unwrap_or_else(|| "-".into())).collect::<Vec<_>>().join(" / ")
+    figures([f.cd_w, f.cd_s, f.cd_m].map(|c| c.map(|c| c.l2 as f32)))
 }
 
-/// The paper's figures, " / " between them.
+/// Figures with two decimals, " / " between them, "-" for a missing one.
 fn figures<const N: usize>(v: [Option<f32>; N]) -> String {
     v.iter().map(|v| v.map(|v| format!("{v:.2}")).unwrap_or_else(|| "-".into())).collect::<Vec<_>>().join(" / ")
 }
