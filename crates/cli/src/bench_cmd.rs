@@ -639,7 +639,7 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
         }
     }
     let _ = writeln!(t, "\n## Time and memory per reconstruction (ms, means; this machine)\n");
-    let _ = writeln!(t, "Memory: the evaluating process's peak resident set (models and dataset included), an upper bound for one reconstruction.\n");
+    let _ = writeln!(t, "Memory: the evaluating process's peak resident set during that evaluation (models and dataset included), an upper bound for one reconstruction.\n");
     let _ = writeln!(t, "| category | method | pose | latent | refinement | meshing | total | peak memory (MB) |\n|---|---|---|---|---|---|---|---|");
     for c in all {
         for (name, r) in [("ours", &c.recon), ("baselines", &c.recon_baselines)] {

@@ -114,8 +114,10 @@ pub struct EvalReconReport {
     pub by_visibility: Vec<ReconRow>,
     /// Mean stage times (ms).
     pub times: StageTimes,
-    /// Peak resident memory of the evaluating process (MB; an upper bound for one
-    /// reconstruction, the models and the dataset included).
+    /// Peak resident memory of the evaluating process during this evaluation (MB; an upper
+    /// bound for one reconstruction, the models and the dataset included). The peak is reset
+    /// when the evaluation starts, so earlier work of the same process (the bench's trainings)
+    /// does not count.
     pub peak_rss_mb: Option<f64>,
     /// Every view.
     pub per_view: Vec<ViewRecon>,
@@ -123,6 +125,8 @@ pub struct EvalReconReport {
 
 /// Runs the evaluation, ticking `progress` once per view.
 pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Progress) -> Result<EvalReconReport> {
+    // Where it cannot be reset, the field's doc still holds as an upper bound.
+    let _ = crate::pipeline::reset_peak_rss();
     let data = PoseDataset::load(&opts.data, PoseSelection::Test, models.pose.min_points())?;
     models.check_category(&data.category).map_err(|_| {
         ReconError::Invalid(format!(
