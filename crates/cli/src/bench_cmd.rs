@@ -90,8 +90,10 @@ pub struct BenchArgs {
     /// Pretrained models to evaluate instead of training ours (a folder of
     /// `<category>/{vae,pose,latent}` as `models/make.sh` writes them, which trains on the
     /// bench's own datasets and seeds); default: the repository's `models/`. A model is taken
-    /// only when its category, config fingerprint and steps match the run config, and never for
-    /// the sensor-noise suite, whose data it was not trained on. The baselines always train.
+    /// only when its category, config fingerprint and steps match the run config. In the
+    /// sensor-noise suite only the KA-VAE is taken: the noise changes the depth views the pose
+    /// and latent modules train on, not the SDF samples and complete clouds the KA-VAE trains
+    /// on. The baselines always train.
     #[arg(long)]
     pretrained: Option<PathBuf>,
     /// Train every model here, ignoring pretrained ones.
@@ -139,9 +141,10 @@ struct OursDirs {
 
 impl OursDirs {
     /// `pretrained/<cat>/{vae,pose,latent}` where each matches `config`, else `dir`'s runs;
-    /// `pretrained` is the folder and its name in the tables.
-    fn resolve(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig) -> Self {
-        let (dirs, lines) = Self::resolve_quietly(cat, dir, pretrained, config);
+    /// `pretrained` is the folder and its name in the tables. With `noise` (views with the
+    /// sensor noise) the pose and latent modules, which train on views, always train here.
+    fn resolve(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, noise: bool) -> Self {
+        let (dirs, lines) = Self::resolve_quietly(cat, dir, pretrained, config, noise);
         for l in lines {
             println!("{l}");
         }
@@ -149,17 +152,21 @@ impl OursDirs {
     }
 
     /// `resolve` with its lines (which module is taken, which trains and why) returned.
-    fn resolve_quietly(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig) -> (Self, Vec<String>) {
-        // (checkpoint kind, pretrained sub-folder, bench run folder, configured steps)
+    fn resolve_quietly(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, noise: bool) -> (Self, Vec<String>) {
+        // (checkpoint kind, pretrained sub-folder, bench run folder, configured steps, trains on views)
         let modules = [
-            (KA_VAE_KIND, "vae", "vae", config.train.steps),
-            (POSE_SCORE_KIND, "pose", POSE_SCORE_KIND, config.pose.as_ref().map_or(0, |p| p.train.steps)),
-            (LATENT_DIFFUSION_KIND, "latent", LATENT_DIFFUSION_KIND, config.latent.as_ref().map_or(0, |l| l.train.steps)),
+            (KA_VAE_KIND, "vae", "vae", config.train.steps, false),
+            (POSE_SCORE_KIND, "pose", POSE_SCORE_KIND, config.pose.as_ref().map_or(0, |p| p.train.steps), true),
+            (LATENT_DIFFUSION_KIND, "latent", LATENT_DIFFUSION_KIND, config.latent.as_ref().map_or(0, |l| l.train.steps), true),
         ];
         let (mut found, mut labels, mut lines) = (Vec::new(), Vec::new(), Vec::new());
-        let [vae, pose, latent] = modules.map(|(kind, sub, run, steps)| {
+        let [vae, pose, latent] = modules.map(|(kind, sub, run, steps, reads_views)| {
             let run_dir = dir.join(run);
             let Some((root, label)) = pretrained else { return run_dir };
+            if noise && reads_views {
+                lines.push(format!("  {cat}: {kind} trains here (on views with the sensor noise)"));
+                return run_dir;
+            }
             let (pre, label) = (root.join(cat).join(sub), label.join(cat).join(sub));
             match pretrained_matches(&pre, cat, kind, steps, config) {
                 Ok(()) => {
@@ -249,24 +256,20 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let sizes = Sizes::for_run(a.quick);
     let views = a.views.unwrap_or(if a.quick { 4 } else { 48 });
     let noise = matches!(a.suite, Suite::Reartmix);
-    let pretrained = match (a.retrain, noise) {
-        (true, _) => None,
-        (false, true) => {
-            println!("pretrained models: not used (they were trained without the sensor noise of this suite)");
-            None
-        }
-        // Named in the tables as given, or as `models` for the repository's own.
-        (false, false) => Some(match &a.pretrained {
-            Some(p) => (p.clone(), p.clone()),
-            None => (root.join("models"), PathBuf::from("models")),
-        }),
-    };
+    if noise && !a.retrain {
+        println!("pretrained models: the KA-VAE only (the pose and latent modules train on depth views, which this suite's sensor noise changes)");
+    }
+    // Named in the tables as given, or as `models` for the repository's own.
+    let pretrained = (!a.retrain).then(|| match &a.pretrained {
+        Some(p) => (p.clone(), p.clone()),
+        None => (root.join("models"), PathBuf::from("models")),
+    });
     let mut benched = Vec::new();
     for (i, cat) in cats.iter().enumerate() {
         println!("[{}/{}] {cat}", i + 1, cats.len());
         // With its `[category.<cat>]` changes, which the pretrained models' fingerprints carry.
         let config = config.for_category(cat)?;
-        let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config);
+        let ours = OursDirs::resolve(cat, &runs.join(cat), pretrained.as_ref(), &config, noise);
         let r = category(cat, &runs.join(cat), &ours, &config, &sizes, noise, views, a.reevaluate)?;
         benched.push(r);
     }
@@ -276,7 +279,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     for cat in a.suite.categories() {
         if let Some(i) = benched.iter().position(|r| r.category == *cat) {
             all.push(benched.swap_remove(i));
-        } else if let Some(r) = earlier_reports(cat, &runs.join(cat), pretrained.as_ref(), &config, views) {
+        } else if let Some(r) = earlier_reports(cat, &runs.join(cat), pretrained.as_ref(), &config, views, noise) {
             println!("{cat}: earlier reports kept in the tables ({})", runs.join(cat).join("reports.json").display());
             all.push(r);
         }
@@ -483,9 +486,9 @@ struct SavedReports {
 
 /// A category's saved reports, if its checkpoints are where a bench with `config` takes them
 /// and unchanged since; it trains and evaluates nothing.
-fn earlier_reports(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, views: usize) -> Option<CategoryReports> {
+fn earlier_reports(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, views: usize, noise: bool) -> Option<CategoryReports> {
     let config = config.for_category(cat).ok()?;
-    let (ours, _) = OursDirs::resolve_quietly(cat, dir, pretrained, &config);
+    let (ours, _) = OursDirs::resolve_quietly(cat, dir, pretrained, &config, noise);
     let key = ReportsKey::of(&ours.evaluated(dir, &config), views).ok()?;
     saved_reports(&dir.join("reports.json"), &key)
 }
@@ -661,5 +664,30 @@ fn joint(r: &ReconRow) -> String {
         (Some(d), None) => format!("{:.2} deg", d.mean),
         (None, Some(m)) => format!("{:.2} cm", m.mean * 100.0),
         _ => "-".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// With the sensor noise the committed KA-VAE is still taken; the pose and latent modules,
+    /// which train on the noisy views, train in the bench's folder instead.
+    #[test]
+    fn the_noise_suite_takes_the_pretrained_ka_vae_only() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let config = RunConfig::load(&root.join("configs/cpu.toml")).unwrap().for_category("stapler").unwrap();
+        let pre = (root.join("models"), PathBuf::from("models"));
+        let dir = Path::new("runs/bench/reartmix/stapler");
+        let (clean, _) = OursDirs::resolve_quietly("stapler", dir, Some(&pre), &config, false);
+        assert_eq!(clean.labels, ["vae", "pose", "latent"].map(|m| PathBuf::from("models/stapler").join(m)));
+        let (noisy, lines) = OursDirs::resolve_quietly("stapler", dir, Some(&pre), &config, true);
+        assert_eq!(lines[0], "  stapler: ka-vae pretrained (models/stapler/vae)");
+        for (l, kind) in lines[1..].iter().zip([POSE_SCORE_KIND, LATENT_DIFFUSION_KIND]) {
+            assert_eq!(l, &format!("  stapler: {kind} trains here (on views with the sensor noise)"));
+        }
+        assert_eq!(noisy.vae, root.join("models/stapler/vae"));
+        assert_eq!((&noisy.pose, &noisy.latent), (&dir.join(POSE_SCORE_KIND), &dir.join(LATENT_DIFFUSION_KIND)));
+        assert!(noisy.trains(&noisy.pose) && !noisy.trains(&noisy.vae));
     }
 }

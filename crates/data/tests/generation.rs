@@ -107,6 +107,34 @@ fn same_seed_gives_a_byte_identical_dataset_and_another_seed_differs() {
     assert!(report.problems.is_empty(), "{:?}", report.problems);
 }
 
+/// The bench's sensor-noise suite takes the pretrained KA-VAE, whose training reads only the
+/// SDF samples and surface clouds: the noise must change the views and nothing else.
+#[test]
+fn sensor_noise_changes_the_views_and_leaves_the_samples_byte_identical() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (clean, noisy) = (tmp.path().join("clean"), tmp.path().join("noisy"));
+    let mut cfg = tiny("stapler", 3);
+    cfg.instances = 2;
+    cfg.states = 2;
+    generate(&cfg, &clean, Existing::Refuse, &Silent).unwrap();
+    cfg.view.noise = Some(kinediff_data::sensor_noise::SensorNoise::default());
+    generate(&cfg, &noisy, Existing::Refuse, &Silent).unwrap();
+    let (fc, fn_) = (files_of(&clean), files_of(&noisy));
+    assert_eq!(fc.iter().map(|f| &f.0).collect::<Vec<_>>(), fn_.iter().map(|f| &f.0).collect::<Vec<_>>());
+    let (mut samples, mut views_differ) = (0, 0);
+    for ((name, a), (_, b)) in fc.iter().zip(&fn_) {
+        // A state's `.state.json` lists its views (with their point counts), so it may differ.
+        if name.starts_with("samples") && name.ends_with(".npz") || name.starts_with("objects") {
+            assert!(a == b, "{name} differs with the sensor noise on");
+            samples += 1;
+        } else if name.starts_with("views") && name.ends_with(".depth.png") {
+            views_differ += (a != b) as usize;
+        }
+    }
+    assert!(samples >= 8, "only {samples} sample files compared");
+    assert!(views_differ > 0, "the noise changed no depth image");
+}
+
 #[test]
 fn held_out_states_lie_in_the_held_out_bands() {
     let tmp = tempfile::tempdir().unwrap();
