@@ -647,15 +647,19 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
     for c in all {
         for (name, r) in [("ours", &c.recon), ("baselines", &c.recon_baselines)] {
             let s = &r.times;
-            let mem = r.peak_rss_mb.map(|m| format!("{m:.0}")).unwrap_or_else(|| "-".into());
-            let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {mem} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms());
+            let _ = writeln!(t, "| {} | {name} | {:.0} | {:.0} | {:.0} | {:.0} | {:.0} | {} |", c.category, s.pose_ms, s.latent_ms, s.refine_ms, s.mesh_ms, s.total_ms(), mb(r.peak_rss_mb));
         }
         // A-SDF is given the pose; its fit takes the latent's column, one mesh the meshing one.
         for row in c.asdf.iter().flat_map(|a| &a.rows).filter(|r| r.method.starts_with("A-SDF")) {
-            let _ = writeln!(t, "| {} | {} | - | {:.0} | - | {:.0} | {:.0} | - |", c.category, row.method, row.fit_ms, row.mesh_ms, row.fit_ms + row.mesh_ms);
+            let _ = writeln!(t, "| {} | {} | - | {:.0} | - | {:.0} | {:.0} | {} |", c.category, row.method, row.fit_ms, row.mesh_ms, row.fit_ms + row.mesh_ms, mb(row.peak_rss_mb));
         }
     }
     t
+}
+
+/// A peak memory in MB, "-" where none was measured.
+fn mb(m: Option<f64>) -> String {
+    m.map(|m| format!("{m:.0}")).unwrap_or_else(|| "-".into())
 }
 
 fn joint(r: &ReconRow) -> String {

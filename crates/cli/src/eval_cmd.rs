@@ -557,7 +557,8 @@ fn run_asdf(a: AsdfArgs) -> Result<()> {
         report.data.display()
     );
     for r in &report.rows {
-        println!("{}: fit {:.0} ms, mesh {:.0} ms a shape", r.method, r.fit_ms, r.mesh_ms);
+        let mem = r.peak_rss_mb.map(|m| format!(", peak memory {m:.0} MB")).unwrap_or_default();
+        println!("{}: fit {:.0} ms, mesh {:.0} ms a shape{mem}", r.method, r.fit_ms, r.mesh_ms);
         let [w, s, m] = &r.reconstruction;
         println!("  reconstruction {:>3} views  CD-w {}  CD-s {}  CD-m {}{}", r.views, cd(w), cd(s), cd(m), if r.empty > 0 { format!("  ({} empty)", r.empty) } else { String::new() });
         let [w, s, m] = &r.generation;

@@ -334,7 +334,7 @@ fn result_json(
             "write": write_ms,
             "reconstruction": rec.times.total_ms(),
         },
-        "peak_rss_mb": kinediff_recon::pipeline::peak_rss_mb(),
+        "peak_rss_mb": kinediff_model::peak_memory::peak_rss_mb(),
         "meshing": mesh.canonical.stats,
         "files": {
             "observed": "observed.ply",

@@ -284,6 +284,8 @@ fn train_and_eval_asdf_give_three_rows_and_refuse_bad_inputs() {
     assert_eq!(rows.len(), 3, "{j}");
     assert!(rows[2]["method"].as_str().unwrap().starts_with("ours"), "{j}");
     assert!(rows[2]["reconstruction"][1].is_object() && rows[0]["reconstruction"][1].is_null(), "{j}");
+    // Each method's own peak memory (Linux's /proc, which the CI has).
+    assert!(rows.iter().all(|r| r["peak_rss_mb"].as_f64().is_some_and(|m| m > 10.0)), "{j}");
     let e = err(&kinediff(&["eval", "asdf", "--model", &format!("{m}/vae"), "--data", &d]));
     assert!(e.contains("asdf"), "{e}");
     let text = std::fs::read_to_string(&tiny).unwrap();

@@ -76,6 +76,11 @@ pub struct AsdfRow {
     pub fit_ms: f64,
     /// Mean meshing time of one shape (ms).
     pub mesh_ms: f64,
+    /// The process's peak resident memory while this method ran (MB; the loaded models and
+    /// the test views included, so an upper bound for one reconstruction); `None` off Linux
+    /// and in reports from before it was measured.
+    #[serde(default)]
+    pub peak_rss_mb: Option<f64>,
     /// Every view.
     pub per_view: Vec<ViewAsdfEval>,
 }
@@ -171,6 +176,8 @@ pub fn eval_asdf(asdf: &TrainedAsdf, ours: Option<&Ours<'_>>, opts: &EvalAsdfOpt
     progress.start(picks.len() * methods.len(), 0);
     let mut rows = Vec::new();
     for (name, method) in &methods {
+        // Each method's own peak, not the one before it.
+        crate::peak_memory::reset_peak_rss();
         let mut per_view = Vec::with_capacity(picks.len());
         for (k, &i) in picks.iter().enumerate() {
             let s = &data.samples[i];
@@ -237,7 +244,7 @@ pub fn eval_asdf(asdf: &TrainedAsdf, ours: Option<&Ours<'_>>, opts: &EvalAsdfOpt
             });
             progress.tick();
         }
-        rows.push(summarise(name, &per_view, &kinds));
+        rows.push(summarise(name, &per_view, &kinds, crate::peak_memory::peak_rss_mb()));
     }
     Ok(EvalAsdfReport {
         category: data.category.clone(),
@@ -248,7 +255,7 @@ pub fn eval_asdf(asdf: &TrainedAsdf, ours: Option<&Ours<'_>>, opts: &EvalAsdfOpt
     })
 }
 
-fn summarise(name: &str, v: &[ViewAsdfEval], kinds: &[JointKind]) -> AsdfRow {
+fn summarise(name: &str, v: &[ViewAsdfEval], kinds: &[JointKind], peak_rss_mb: Option<f64>) -> AsdfRow {
     let recon_col = |c: usize| mean_cd(v.iter().filter_map(move |e| e.reconstruction[c].as_ref()));
     let gen_col = |c: usize| mean_cd(v.iter().filter_map(move |e| e.generation[c].as_ref()));
     let joint = |kind: JointKind, unit: f64| {
@@ -266,6 +273,7 @@ fn summarise(name: &str, v: &[ViewAsdfEval], kinds: &[JointKind]) -> AsdfRow {
         joint_state_cm: joint(JointKind::Prismatic, 100.0),
         fit_ms: mean(v.iter().map(|e| e.fit_ms)).unwrap_or(0.0),
         mesh_ms: v.iter().map(|e| e.mesh_ms).sum::<f64>() / meshes as f64,
+        peak_rss_mb,
         per_view: v.to_vec(),
     }
 }

@@ -31,6 +31,7 @@ pub mod loss_curve;
 pub mod meshing;
 pub mod mlp;
 pub mod part_frames;
+pub mod peak_memory;
 pub mod pf_ode;
 pub mod pointnet;
 pub mod pointnet2;

@@ -126,7 +126,7 @@ pub struct EvalReconReport {
 /// Runs the evaluation, ticking `progress` once per view.
 pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Progress) -> Result<EvalReconReport> {
     // Where it cannot be reset, the field's doc still holds as an upper bound.
-    let _ = crate::pipeline::reset_peak_rss();
+    let _ = kinediff_model::peak_memory::reset_peak_rss();
     let data = PoseDataset::load(&opts.data, PoseSelection::Test, models.pose.min_points())?;
     models.check_category(&data.category).map_err(|_| {
         ReconError::Invalid(format!(
@@ -205,7 +205,7 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         by_round,
         by_visibility,
         times,
-        peak_rss_mb: crate::pipeline::peak_rss_mb(),
+        peak_rss_mb: kinediff_model::peak_memory::peak_rss_mb(),
         per_view,
     })
 }
