@@ -268,6 +268,28 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     assert!(e.contains("not in the artimage suite"), "{e}");
 }
 
+/// `bench --quick` on the sensor-noise suite: its datasets have noisy views, the pose and latent
+/// modules train on them whatever is pretrained, and the tables carry the paper's Table 4 rows.
+#[test]
+fn bench_quick_reartmix_trains_on_noisy_views_with_table_4_beside() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (runs, out) = (tmp.path().join("runs"), tmp.path().join("bench"));
+    let log = ok(&kinediff(&["bench", "--suite", "reartmix", "--quick", "--category", "stapler", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()]));
+    for want in ["pretrained models: the KA-VAE only", "pose-score trains here (on views with the sensor noise)", "latent-diffusion trains here (on views with the sensor noise)"] {
+        assert!(log.contains(want), "'{want}' missing from:\n{log}");
+    }
+    let view: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(runs.join("reartmix-quick/stapler/data/views/i0000_s00_v00.json")).unwrap()).unwrap();
+    assert_eq!(view["noisy"], true);
+    let md = std::fs::read_to_string(out.join("reartmix-quick.md")).unwrap();
+    for want in [
+        "| stapler | paper: KineDiff3D | reconstruction | its data | - | 2.00 | 2.54 | 2.31 |",
+        "| stapler | paper: KineDiff3D (its data) | 2.90 | 2.90 | - | - | - | - |",
+        "| stapler | A-SDF, code fitted (true pose and joint state) | - |",
+    ] {
+        assert!(md.contains(want), "'{want}' missing from:\n{md}");
+    }
+}
+
 /// `train asdf` and `eval asdf`: the three rows (two A-SDF protocols and ours), and clear
 /// refusals for a checkpoint of another kind and a config without an [asdf] section.
 #[test]
