@@ -33,6 +33,7 @@ use kinediff_model::trained_pose::TrainedPose;
 use kinediff_model::{TrainOptions, train_vae};
 use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, ReconRow, eval_recon};
 use kinediff_recon::{ModelSet, ReconConfig};
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -100,7 +101,8 @@ pub struct BenchArgs {
     #[arg(long, conflicts_with = "pretrained")]
     retrain: bool,
     /// Evaluate again even where a category's reports from the same checkpoints and views are
-    /// saved (`<runs>/<suite>/<category>/reports.json`).
+    /// saved (`<runs>/<suite>/<category>/reports.json`), and from scratch where an interrupted
+    /// evaluation left some of its reports (`<category>/eval/`).
     #[arg(long)]
     reevaluate: bool,
 }
@@ -385,21 +387,21 @@ fn category(
         return Ok(r);
     }
     let eval_dir = dir.join("eval");
-    std::fs::create_dir_all(&eval_dir)?;
+    let resume = resume_evaluation(&eval_dir, &key, reevaluate)?;
     let vae = TrainedVae::load(&ours.vae)?;
-    let vae_report: EvalVaeReport = report(&eval_dir.join("vae.json"), || {
+    let vae_report: EvalVaeReport = report(cat, &eval_dir.join("vae.json"), resume, || {
         let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test, fit: Default::default() };
         Ok(eval_vae(&vae, &opts, &Bar::new(&format!("  {cat}: eval vae")))?)
     })?;
     let mut pose_reports = Vec::new();
     for m in [PoseMethod::Score, PoseMethod::Regression] {
-        pose_reports.push(report(&eval_dir.join(format!("{}.json", m.kind())), || {
+        pose_reports.push(report(cat, &eval_dir.join(format!("{}.json", m.kind())), resume, || {
             let model = TrainedPose::load(&pose_dir(m))?;
             let opts = EvalPoseOptions { data: pose_data.clone(), max_views: None, seed: 0, selection: PoseSelection::Test };
             Ok(eval_pose(&model, &opts, &Bar::new(&format!("  {cat}: eval {}", m.kind())))?)
         })?);
     }
-    let latent_report: EvalLatentReport = report(&eval_dir.join("latent.json"), || {
+    let latent_report: EvalLatentReport = report(cat, &eval_dir.join("latent.json"), resume, || {
         let diff = TrainedLatent::load(&ours.latent)?;
         let reg = TrainedLatent::load(&latent_dir(LatentMethod::Regression))?;
         let cfg = diff.config().sample.clone();
@@ -415,7 +417,7 @@ fn category(
         Ok(eval_latent(&vae, &[&diff, &reg], &opts, &Bar::new(&format!("  {cat}: eval latent")))?)
     })?;
     let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
-        report(&eval_dir.join(file), || {
+        report(cat, &eval_dir.join(file), resume, || {
             let set = ModelSet::from_dirs(&pose_dir(pose), &ours.vae, &latent_dir(latent))?;
             let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
             Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
@@ -424,7 +426,7 @@ fn category(
     let recon_ours = recon(PoseMethod::Score, LatentMethod::Diffusion, "recon.json")?;
     let recon_base = recon(PoseMethod::Regression, LatentMethod::Regression, "recon-baselines.json")?;
     let asdf = match config.asdf {
-        Some(_) => Some(report(&eval_dir.join("asdf.json"), || {
+        Some(_) => Some(report(cat, &eval_dir.join("asdf.json"), resume, || {
             let asdf = TrainedAsdf::load(&run("asdf"))?;
             let latent = TrainedLatent::load(&ours.latent)?;
             let cfg = latent.config().sample.clone();
@@ -506,8 +508,28 @@ fn stage(cat: &str, what: &str, f: impl FnOnce() -> kinediff_model::Result<()>) 
     Ok(())
 }
 
-/// `f()`'s report, also written to `path`.
-fn report<T: Serialize>(path: &Path, f: impl FnOnce() -> Result<T>) -> Result<T> {
+/// Whether the reports already in `eval_dir` were computed under `key` and can be kept, so that
+/// an interrupted evaluation resumes after its last finished report. Otherwise the folder is
+/// emptied and stamped with `key` before anything is evaluated into it.
+fn resume_evaluation(eval_dir: &Path, key: &ReportsKey, reevaluate: bool) -> Result<bool> {
+    let stamp = eval_dir.join("key.json");
+    if !reevaluate && read_json::<ReportsKey>(&stamp).is_ok_and(|k| k == *key) {
+        return Ok(true);
+    }
+    if eval_dir.exists() {
+        std::fs::remove_dir_all(eval_dir).with_context(|| format!("emptying {}", eval_dir.display()))?;
+    }
+    std::fs::create_dir_all(eval_dir).with_context(|| format!("creating {}", eval_dir.display()))?;
+    write_json(&stamp, key)?;
+    Ok(false)
+}
+
+/// `f()`'s report, also written to `path`; with `resume`, the one already at `path` if it reads.
+fn report<T: Serialize + DeserializeOwned>(cat: &str, path: &Path, resume: bool, f: impl FnOnce() -> Result<T>) -> Result<T> {
+    if resume && let Ok(r) = read_json(path) {
+        println!("  {cat}: {} kept from the interrupted evaluation", path.display());
+        return Ok(r);
+    }
     let r = f()?;
     write_json(path, &r)?;
     Ok(r)

@@ -203,7 +203,8 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
 
 /// `bench --quick` on one category: every stage runs, the tables and the JSON are written, a
 /// second run resumes the trainings instead of redoing them, a third on the same checkpoints
-/// reuses the reports, and a fourth on another category keeps the first one in the tables.
+/// reuses the reports, an interrupted evaluation resumes, and another category keeps the first
+/// one in the tables.
 #[test]
 fn bench_quick_writes_the_three_tables_and_resumes() {
     let tmp = tempfile::tempdir().unwrap();
@@ -257,6 +258,22 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     let third = ok(&kinediff(&[&args[..], &["--pretrained", pre.to_str().unwrap()]].concat()));
     assert!(third.contains("laptop: reports reused"), "{third}");
     assert_eq!(std::fs::read_to_string(out.join("artimage-quick.md")).unwrap(), md);
+    // An evaluation interrupted before its last report: a rerun keeps the finished reports and
+    // computes the missing one, with the same figures.
+    let laptop = runs.join("artimage-quick/laptop");
+    std::fs::remove_file(laptop.join("reports.json")).unwrap();
+    std::fs::remove_file(laptop.join("eval/asdf.json")).unwrap();
+    let resumed = ok(&kinediff(&[&args[..], &["--pretrained", pre.to_str().unwrap()]].concat()));
+    for kept in ["vae.json", "pose-score.json", "latent.json", "recon-baselines.json"] {
+        assert!(resumed.contains(&format!("{kept} kept from the interrupted evaluation")), "{kept}: {resumed}");
+    }
+    assert!(!resumed.contains("asdf.json kept") && laptop.join("eval/asdf.json").exists(), "{resumed}");
+    // Tables 1 and 3 hold no timings.
+    let timeless = |md: &str| {
+        let (t1, rest) = md.split_once("## Table 2").unwrap();
+        (t1.to_string(), rest.split_once("## Table 3").unwrap().1.split("## Time and memory").next().unwrap().to_string())
+    };
+    assert_eq!(timeless(&std::fs::read_to_string(out.join("artimage-quick.md")).unwrap()), timeless(&md));
     // Another category benched on its own: the tables keep the laptop's saved reports.
     let other: Vec<&str> = [&args[..], &["--pretrained", pre.to_str().unwrap()]].concat().into_iter().map(|a| if a == "laptop" { "eyeglasses" } else { a }).collect();
     let fourth = ok(&kinediff(&other));
