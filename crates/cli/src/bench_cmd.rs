@@ -9,6 +9,7 @@
 //! suite run after its categories were benched one by one only writes the tables. A run on some
 //! categories (`--category`) keeps the others' still-valid saved reports in the tables.
 
+use crate::paired_views::PairedDifference;
 use crate::paper_numbers;
 use crate::progress::Bar;
 use anyhow::{Context, Result};
@@ -661,6 +662,18 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
                 stat(&r.translation_m, 100.0, 2),
                 joint(r)
             );
+        }
+    }
+    let _ = writeln!(t, "\n## Ours against the baselines, view by view (end to end)\n");
+    let _ = writeln!(t, "CD-w L2 of ours minus that of the regression baselines on the same views (negative: ours better), with the standard error of that mean; a gap within about two standard errors is within the spread of the views.\n");
+    let _ = writeln!(t, "| category | rounds | views | ours − baselines | standard error | views where ours is better |\n|---|---|---|---|---|---|");
+    for c in all {
+        let last = c.recon.by_round.len().saturating_sub(1);
+        for round in [0, last] {
+            if let Some(p) = PairedDifference::cd_w_l2(&c.recon, &c.recon_baselines, round) {
+                let se = p.standard_error.map(|e| format!("{e:.2}")).unwrap_or_else(|| "-".into());
+                let _ = writeln!(t, "| {} | {round} | {} | {:+.2} | {se} | {} of {} |", c.category, p.views, p.mean, p.a_better, p.views);
+            }
         }
     }
     let _ = writeln!(t, "\n## Time and memory per reconstruction (ms, means; this machine)\n");

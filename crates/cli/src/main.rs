@@ -8,6 +8,7 @@ mod eval_cmd;
 mod eval_summary;
 mod generate_cmd;
 mod mesh_args;
+mod paired_views;
 mod paper_numbers;
 mod progress;
 mod reconstruct_canonical_cmd;

@@ -225,6 +225,10 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
         "| laptop | A-SDF, code fitted (true pose and joint state) | generation |",
         "| laptop | ours: latent diffusion (strided",
         "| laptop | A-SDF, joint state fitted (true pose given) |",
+        // The two end-to-end methods paired by view, before and after refinement.
+        "## Ours against the baselines, view by view",
+        "| laptop | 0 | 4 | ",
+        "| laptop | 5 | 4 | ",
         // The paper's own numbers beside ours (its Tables 1 and 2).
         "| laptop | paper: KineDiff3D | reconstruction | its data | - | 1.81 | 2.21 | 1.34 |",
         "| laptop | paper: A-SDF | generation | its data | - | 6.17 | - | - |",
