@@ -669,7 +669,8 @@ fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> 
     let _ = writeln!(t, "| category | rounds | views | ours − baselines | standard error | views where ours is better |\n|---|---|---|---|---|---|");
     for c in all {
         let last = c.recon.by_round.len().saturating_sub(1);
-        for round in [0, last] {
+        // Round 0 and the last; one row when there is no refinement.
+        for round in (0..=last).filter(|&r| r == 0 || r == last) {
             if let Some(p) = PairedDifference::cd_w_l2(&c.recon, &c.recon_baselines, round) {
                 let se = p.standard_error.map(|e| format!("{e:.2}")).unwrap_or_else(|| "-".into());
                 let _ = writeln!(t, "| {} | {round} | {} | {:+.2} | {se} | {} of {} |", c.category, p.views, p.mean, p.a_better, p.views);
