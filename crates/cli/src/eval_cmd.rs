@@ -95,6 +95,10 @@ pub struct ReconArgs {
     /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`).
     #[arg(long, default_value_t = 2)]
     pose_modes: usize,
+    /// A further pose mode is kept only where it fits below this share of the densest mode's
+    /// objective (`kinediff reconstruct --mode-switch-ratio`).
+    #[arg(long, default_value_t = 1.0, value_parser = crate::reconstruct_cmd::parse_mode_switch_ratio)]
+    mode_switch_ratio: f32,
     /// Trust region of the refinement in degrees (`kinediff reconstruct --max-rotation-deg`).
     #[arg(long, value_parser = crate::reconstruct_cmd::parse_max_rotation_deg)]
     max_rotation_deg: Option<f32>,
@@ -582,6 +586,7 @@ fn run_recon(a: ReconArgs) -> Result<()> {
     recon.rounds = a.rounds;
     recon.seed = a.seed;
     recon.pose_modes = a.pose_modes.max(1);
+    recon.mode_switch_ratio = a.mode_switch_ratio;
     recon.refine.max_rotation_deg = a.max_rotation_deg;
     let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
@@ -629,7 +634,7 @@ fn run_recon(a: ReconArgs) -> Result<()> {
     report.by_visibility.iter().for_each(line);
     if a.pose_modes > 1 {
         let tried = report.per_view.iter().filter(|v| v.modes.len() > 1).count();
-        let kept = report.per_view.iter().filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds) > 0).count();
+        let kept = report.per_view.iter().filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds, a.mode_switch_ratio) > 0).count();
         println!("pose modes: {tried} of {} views had a further mode to try; {kept} kept one", report.per_view.len());
     }
     let t = &report.times;

@@ -62,6 +62,11 @@ pub struct ReconstructArgs {
     /// only; 2 also tries a nearly symmetric object's flip).
     #[arg(long, default_value_t = 2)]
     pub pose_modes: usize,
+    /// A further pose mode replaces the densest only where its fit's objective is below this
+    /// share of the densest's (1: whichever fits best; 0.9 keeps the first answer unless a
+    /// flip fits at least 10 % better).
+    #[arg(long, default_value_t = 1.0, value_parser = parse_mode_switch_ratio)]
+    pub mode_switch_ratio: f32,
     /// Trust region of the refinement: the base rotation stays within this many degrees of the
     /// pose module's estimate (default: unbounded).
     #[arg(long, value_parser = parse_max_rotation_deg)]
@@ -87,6 +92,14 @@ pub struct ReconstructArgs {
     #[command(flatten)]
     #[serde(skip)]
     pub mesh: crate::mesh_args::MeshArgs,
+}
+
+/// `--mode-switch-ratio`: a share in (0, 1].
+pub fn parse_mode_switch_ratio(text: &str) -> std::result::Result<f32, String> {
+    match text.parse::<f32>() {
+        Ok(r) if r > 0.0 && r <= 1.0 => Ok(r),
+        _ => Err(format!("expected a ratio above 0 and at most 1, not '{text}'")),
+    }
 }
 
 /// `--max-rotation-deg`: a finite angle of at least 0 degrees.
@@ -126,6 +139,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     cfg.rounds = a.rounds;
     cfg.seed = a.seed;
     cfg.pose_modes = a.pose_modes.max(1);
+    cfg.mode_switch_ratio = a.mode_switch_ratio;
     cfg.refine.max_rotation_deg = a.max_rotation_deg;
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);

@@ -165,6 +165,8 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     refuse(&png, &[], "intrinsics");
     refuse(&tmp.path().join("missing.ply"), &[], "no such file");
     refuse(&view, &["--max-rotation-deg", "nan"], "--max-rotation-deg");
+    refuse(&view, &["--mode-switch-ratio", "1.5"], "--mode-switch-ratio");
+    refuse(&view, &["--mode-switch-ratio", "0"], "--mode-switch-ratio");
     let e = err(&kinediff(&[
         "reconstruct", "--category", "eyeglasses", "--models", &m, "--input", view.to_str().unwrap(), "--out",
         tmp.path().join("refused").to_str().unwrap(),

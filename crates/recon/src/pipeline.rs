@@ -41,6 +41,11 @@ pub struct ReconConfig {
     /// Reports written before this setting existed ran with 1.
     #[serde(default = "one")]
     pub pose_modes: usize,
+    /// A further mode replaces the densest only where its objective is below this share of the
+    /// densest's (1: whichever fits best). Below 1 it keeps the first answer where a nearly
+    /// symmetric object's flip fits hardly better (docs/RESULTS.md, "A margin for switching pose modes").
+    #[serde(default = "unit_ratio")]
+    pub mode_switch_ratio: f32,
 }
 
 /// The least share of the pose hypotheses a further mode needs to be reconstructed (4 of 32).
@@ -48,6 +53,10 @@ pub const MIN_MODE_FRACTION: f32 = 0.125;
 
 fn one() -> usize {
     1
+}
+
+fn unit_ratio() -> f32 {
+    1.0
 }
 
 impl ReconConfig {
@@ -62,6 +71,7 @@ impl ReconConfig {
             seed: 0,
             refine: RefineConfig::default(),
             pose_modes: 2,
+            mode_switch_ratio: 1.0,
         }
     }
 }
@@ -163,16 +173,19 @@ pub struct ModeLog {
     pub objective_after: Vec<f32>,
 }
 
-/// Which of `modes` is kept after `round` rounds: the one that fits best (ties to the denser),
-/// and before any refinement the densest. Unrefined, a flipped mode often fits a few-degree-off
+/// Which of `modes` is kept after `round` rounds: the densest, unless a further mode's objective
+/// is below `switch_ratio` times its own, then the best-fitting such mode (ties to the denser).
+/// Before any refinement the densest: unrefined, a flipped mode often fits a few-degree-off
 /// densest one better (on the cutter, 5 of 48 views flipped against 3; docs/RESULTS.md), so
 /// round 0 stays the modules' first answer.
-pub fn kept_mode(modes: &[ModeLog], round: usize) -> usize {
-    if round == 0 {
-        return 0;
-    }
+pub fn kept_mode(modes: &[ModeLog], round: usize, switch_ratio: f32) -> usize {
     let obj = |m: &ModeLog| m.objective_after.get(round).copied().unwrap_or(f32::INFINITY);
-    (0..modes.len()).min_by(|&a, &b| obj(&modes[a]).total_cmp(&obj(&modes[b])).then(a.cmp(&b))).unwrap_or(0)
+    let Some(densest) = modes.first().filter(|_| round > 0) else { return 0 };
+    let bar = obj(densest) * switch_ratio;
+    (1..modes.len())
+        .filter(|&i| obj(&modes[i]) < bar)
+        .min_by(|&a, &b| obj(&modes[a]).total_cmp(&obj(&modes[b])).then(a.cmp(&b)))
+        .unwrap_or(0)
 }
 
 impl Reconstruction {
@@ -217,6 +230,9 @@ impl ArticulatedField for LatentShape<'_> {
 /// Reconstructs the camera-frame cloud `points` (metres) with `models`.
 pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Result<Reconstruction> {
     cfg.refine.validate()?;
+    if !(cfg.mode_switch_ratio > 0.0 && cfg.mode_switch_ratio <= 1.0) {
+        return Err(ReconError::Invalid(format!("mode_switch_ratio must be in (0, 1], not {}", cfg.mode_switch_ratio)));
+    }
     if points.is_empty() {
         return Err(ReconError::Invalid("the observed cloud is empty".into()));
     }
@@ -247,8 +263,8 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
         .iter()
         .map(|(run, fraction)| ModeLog { fraction: *fraction, objective_after: run.best_after.iter().map(|e| e.objective).collect() })
         .collect();
-    let best_after = (0..=cfg.rounds).map(|r| runs[kept_mode(&modes, r)].0.best_after[r].clone()).collect();
-    let last = &runs[kept_mode(&modes, cfg.rounds)];
+    let best_after = (0..=cfg.rounds).map(|r| runs[kept_mode(&modes, r, cfg.mode_switch_ratio)].0.best_after[r].clone()).collect();
+    let last = &runs[kept_mode(&modes, cfg.rounds, cfg.mode_switch_ratio)];
     Ok(Reconstruction {
         best_after,
         rounds: last.0.rounds.clone(),
@@ -379,11 +395,22 @@ mod tests {
     #[test]
     fn the_kept_mode_is_the_densest_unrefined_and_the_best_fit_after() {
         let modes = [mode(0.6, &[2.0, 1.5, 1.5]), mode(0.4, &[1.0, 1.8, 0.5])];
-        assert_eq!(kept_mode(&modes, 0), 0, "round 0 keeps the modules' first answer even where a flip fits better");
-        assert_eq!(kept_mode(&modes, 1), 0);
-        assert_eq!(kept_mode(&modes, 2), 1);
+        assert_eq!(kept_mode(&modes, 0, 1.0), 0, "round 0 keeps the modules' first answer even where a flip fits better");
+        assert_eq!(kept_mode(&modes, 1, 1.0), 0);
+        assert_eq!(kept_mode(&modes, 2, 1.0), 1);
         let tied = [mode(0.6, &[1.0, 1.0]), mode(0.4, &[1.0, 1.0])];
-        assert_eq!(kept_mode(&tied, 1), 0, "ties go to the denser mode");
-        assert_eq!(kept_mode(&modes[..1], 2), 0);
+        assert_eq!(kept_mode(&tied, 1, 1.0), 0, "ties go to the denser mode");
+        assert_eq!(kept_mode(&modes[..1], 2, 1.0), 0);
+        assert_eq!(kept_mode(&[], 2, 1.0), 0);
+    }
+
+    #[test]
+    fn a_further_mode_must_beat_the_densest_by_the_switch_ratio() {
+        let modes = [mode(0.5, &[1.0, 1.0]), mode(0.3, &[1.0, 0.92]), mode(0.2, &[1.0, 0.95])];
+        assert_eq!(kept_mode(&modes, 1, 1.0), 1, "without a margin the best fit is kept");
+        assert_eq!(kept_mode(&modes, 1, 0.9), 0, "8 % better is not enough under a 10 % margin");
+        assert_eq!(kept_mode(&modes, 1, 0.93), 1, "of the modes past the margin, the best fit");
+        let flip_far_better = [mode(0.5, &[1.0, 1.0]), mode(0.5, &[1.0, 0.3])];
+        assert_eq!(kept_mode(&flip_far_better, 1, 0.9), 1);
     }
 }
