@@ -143,6 +143,23 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         }
     }
 
+    // With a switch ratio, a further mode is kept only where it fits below that share of the densest.
+    let report = tmp.path().join("recon-ratio.json");
+    ok(&kinediff(&[
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000",
+        "--pose-modes", "8", "--mode-switch-ratio", "0.5", "--report", report.to_str().unwrap(),
+    ]));
+    let full: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    for v in full["per_view"].as_array().unwrap() {
+        let modes = v["modes"].as_array().unwrap();
+        for (r, round) in v["rounds"].as_array().unwrap().iter().enumerate() {
+            let each: Vec<f64> = modes.iter().map(|m| m["objective_after"][r].as_f64().unwrap()).collect();
+            let better = each[1..].iter().copied().filter(|&o| r > 0 && o < 0.5 * each[0]).fold(f64::INFINITY, f64::min);
+            let want = if better.is_finite() { better } else { each[0] };
+            assert!((round["objective"].as_f64().unwrap() - want).abs() <= 1e-6 * want.max(1e-12), "round {r} kept {round} of {each:?}");
+        }
+    }
+
     // Refusals: clear errors, no output folder.
     let refuse = |input: &Path, extra: &[&str], want: &str| {
         let o = tmp.path().join("refused");
