@@ -74,6 +74,16 @@ impl ReconConfig {
             mode_switch_ratio: 1.0,
         }
     }
+
+    /// Refuses settings the pipeline cannot use (the refinement's, and a switch ratio outside (0, 1]).
+    pub fn validate(&self) -> Result<()> {
+        self.refine.validate()?;
+        if self.mode_switch_ratio > 0.0 && self.mode_switch_ratio <= 1.0 {
+            Ok(())
+        } else {
+            Err(ReconError::Invalid(format!("mode_switch_ratio must be in (0, 1], not {}", self.mode_switch_ratio)))
+        }
+    }
 }
 
 /// One state of the reconstruction: where the object is, how it is articulated, what it is.
@@ -229,10 +239,7 @@ impl ArticulatedField for LatentShape<'_> {
 
 /// Reconstructs the camera-frame cloud `points` (metres) with `models`.
 pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Result<Reconstruction> {
-    cfg.refine.validate()?;
-    if !(cfg.mode_switch_ratio > 0.0 && cfg.mode_switch_ratio <= 1.0) {
-        return Err(ReconError::Invalid(format!("mode_switch_ratio must be in (0, 1], not {}", cfg.mode_switch_ratio)));
-    }
+    cfg.validate()?;
     if points.is_empty() {
         return Err(ReconError::Invalid("the observed cloud is empty".into()));
     }
@@ -402,6 +409,15 @@ mod tests {
         assert_eq!(kept_mode(&tied, 1, 1.0), 0, "ties go to the denser mode");
         assert_eq!(kept_mode(&modes[..1], 2, 1.0), 0);
         assert_eq!(kept_mode(&[], 2, 1.0), 0);
+    }
+
+    #[test]
+    fn a_switch_ratio_outside_zero_to_one_is_refused() {
+        let cfg = |r: f32| ReconConfig { rounds: 1, sampler: Sampler::Strided(20), samples: 1, seed: 0, refine: RefineConfig::default(), pose_modes: 2, mode_switch_ratio: r };
+        assert!(cfg(1.0).validate().is_ok() && cfg(0.9).validate().is_ok());
+        for bad in [0.0, -0.5, 1.5, f32::NAN] {
+            assert!(cfg(bad).validate().is_err(), "{bad} was accepted");
+        }
     }
 
     #[test]
