@@ -25,7 +25,7 @@ use kinediff_geom::articulated_glb::articulated_glb_nodes;
 use kinediff_geom::mesh_io::{write_glb, write_ply};
 use kinediff_geom::{KinematicTree, TriMesh};
 use kinediff_model::TrainedVae;
-use kinediff_model::meshing::MeshStats;
+use kinediff_model::shape_prior::meshing::MeshStats;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

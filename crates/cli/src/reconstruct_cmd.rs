@@ -11,7 +11,7 @@ use kinediff_data::preview::{framing, hstack, part_color, part_rgba, shaded, thr
 use kinediff_geom::articulated_glb::articulated_glb_nodes;
 use kinediff_geom::mesh_io::{write_glb, write_ply, write_point_cloud_ply};
 use kinediff_geom::{JointKind, Pose, TriMesh};
-use kinediff_model::trained_latent::Sampler;
+use kinediff_model::latent::inference::Sampler;
 use kinediff_recon::model_set::default_models_dir;
 use kinediff_recon::observation::{PinholeParams, Source, read_observation};
 use kinediff_recon::pipeline::{Estimate, ReconMesh, Reconstruction};
@@ -348,7 +348,7 @@ fn result_json(
             "write": write_ms,
             "reconstruction": rec.times.total_ms(),
         },
-        "peak_rss_mb": kinediff_model::peak_memory::peak_rss_mb(),
+        "peak_rss_mb": kinediff_model::training::peak_memory::peak_rss_mb(),
         "meshing": mesh.canonical.stats,
         "files": {
             "observed": "observed.ply",

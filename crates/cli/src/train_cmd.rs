@@ -4,9 +4,9 @@
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
-use kinediff_model::train_asdf::{AsdfTrainOptions, train_asdf};
-use kinediff_model::train_latent::{LatentMethod, LatentTrainOptions, train_latent};
-use kinediff_model::train_pose::{PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::baselines::asdf::train::{AsdfTrainOptions, train_asdf};
+use kinediff_model::latent::train::{LatentMethod, LatentTrainOptions, train_latent};
+use kinediff_model::pose::train::{PoseMethod, PoseTrainOptions, train_pose};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use std::path::PathBuf;
 

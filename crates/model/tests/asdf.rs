@@ -6,9 +6,9 @@ mod common;
 use common::*;
 use kinediff_data::dataset::Silent;
 use kinediff_geom::Vec3;
-use kinediff_model::eval_asdf::{EvalAsdfOptions, eval_asdf};
-use kinediff_model::train_asdf::{AsdfLogLine, AsdfTrainOptions, train_asdf};
-use kinediff_model::trained_asdf::TrainedAsdf;
+use kinediff_model::baselines::asdf::eval::{EvalAsdfOptions, eval_asdf};
+use kinediff_model::baselines::asdf::train::{AsdfLogLine, AsdfTrainOptions, train_asdf};
+use kinediff_model::baselines::asdf::inference::TrainedAsdf;
 use kinediff_model::RunConfig;
 use std::path::Path;
 
@@ -39,9 +39,9 @@ fn tiny_run_learns_fits_meshes_and_resumes() {
 
     // Fitting to a test view with the true pose lowers the objective; the mesh is not empty.
     let model = TrainedAsdf::load(&run).unwrap();
-    let views = kinediff_model::pose_data::PoseDataset::load(&data, kinediff_model::pose_data::PoseSelection::Test, 16).unwrap();
+    let views = kinediff_model::pose::data::PoseDataset::load(&data, kinediff_model::pose::data::PoseSelection::Test, 16).unwrap();
     let s = &views.samples[0];
-    let c = kinediff_model::latent_data::canonicalise(&s.points, &s.truth.base, views.scale);
+    let c = kinediff_model::latent::data::canonicalise(&s.points, &s.truth.base, views.scale);
     let camera = s.truth.base.inverse().apply(Vec3::ZERO) / views.scale;
     let fit = model.fit(&c, camera, None, 1).unwrap();
     assert!(fit.objective[1] < fit.objective[0], "objective {:?}", fit.objective);

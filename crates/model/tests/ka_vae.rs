@@ -9,16 +9,16 @@ use kinediff_data::dataset::Manifest;
 use kinediff_data::files::read_json;
 use kinediff_geom::{Joint, JointKind, KinematicTree};
 use kinediff_model::burn::prelude::*;
-use kinediff_model::checkpoint::{
+use kinediff_model::training::checkpoint::{
     CheckpointHeader, RunIdentity, latest_checkpoint, load_model, read_checkpoint_info, write_checkpoint,
 };
-use kinediff_model::kinematics::Kinematics;
-use kinediff_model::part_frames::{JointParams, part_frames};
-use kinediff_model::train_vae::{LogLine, run_identity};
-use kinediff_model::vae_data::{Selection, VaeDataset};
-use kinediff_model::config::SdfClampMode;
-use kinediff_model::loss::clamp_prediction;
-use kinediff_model::trained_vae::LatentFit;
+use kinediff_model::nn::kinematics::Kinematics;
+use kinediff_model::nn::part_frames::{JointParams, part_frames};
+use kinediff_model::shape_prior::train::{LogLine, run_identity};
+use kinediff_model::shape_prior::data::{Selection, VaeDataset};
+use kinediff_model::shape_prior::config::SdfClampMode;
+use kinediff_model::shape_prior::loss::clamp_prediction;
+use kinediff_model::shape_prior::inference::LatentFit;
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
@@ -103,7 +103,7 @@ fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it
         if !dir.join("header.json").is_file() {
             continue;
         }
-        let info = kinediff_model::checkpoint::read_checkpoint_info(&dir).unwrap();
+        let info = kinediff_model::training::checkpoint::read_checkpoint_info(&dir).unwrap();
         let cat = info.header.category.clone();
         assert_eq!(cpu.for_category(&cat).unwrap().identity_hash(), info.header.config_hash, "{}", dir.display());
         checked.push(cat);
@@ -199,7 +199,7 @@ fn the_one_sided_clamp_counts_a_prediction_beyond_delta_where_the_truth_is_insid
 #[cfg(not(feature = "gpu"))]
 #[test]
 fn gpu_device_without_the_feature_is_a_clear_error() {
-    let err = kinediff_model::device::training_device(kinediff_model::DeviceChoice::Gpu).unwrap_err().to_string();
+    let err = kinediff_model::training::device::training_device(kinediff_model::DeviceChoice::Gpu).unwrap_err().to_string();
     assert!(err.contains("--features gpu"), "{err}");
 }
 
@@ -546,8 +546,8 @@ fn part_frames_invert_the_joint_transforms() {
 /// which is how the scissors' pivot axis ended at -y.
 #[test]
 fn axis_loss_turns_an_opposite_axis_around() {
-    use kinediff_model::articulation_decoder::unit_axes;
-    use kinediff_model::loss::joint_axis_l1;
+    use kinediff_model::shape_prior::articulation_decoder::unit_axes;
+    use kinediff_model::shape_prior::loss::joint_axis_l1;
     let device = Device::flex().autodiff();
     let target = Tensor::<3>::from_data(TensorData::new(vec![0.0f32, 1.0, 0.0], [1, 1, 3]), &device);
     let descend = |through_unit: bool| -> Vec<f32> {
@@ -578,7 +578,7 @@ fn fitting_the_latent_brings_the_decoded_surface_to_the_cloud() {
     let vae = kinediff_model::TrainedVae::load(&run).unwrap();
     let manifest = Manifest::load(d).unwrap();
     let st = &manifest.instances[0].states[0];
-    let cloud = kinediff_model::eval_vae::read_truth(d, st).unwrap().points;
+    let cloud = kinediff_model::shape_prior::eval::read_truth(d, st).unwrap().points;
     let z = vae.encode(&cloud, 0).unwrap();
     let joints = vae.joints_from_latent(&z).unwrap();
     let fit = LatentFit { iterations: 30, lr: 0.02, pull: 0.0, ..LatentFit::default() };

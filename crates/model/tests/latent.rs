@@ -2,7 +2,7 @@
 
 mod common;
 use common::*;
-use kinediff_model::train_latent::{LatentLogLine, LatentMethod, LatentTrainOptions, train_latent};
+use kinediff_model::latent::train::{LatentLogLine, LatentMethod, LatentTrainOptions, train_latent};
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use std::path::Path;
 

@@ -7,10 +7,10 @@ use common::*;
 use kinediff_data::dataset::Silent;
 use kinediff_geom::Vec3;
 use kinediff_model::RunConfig;
-use kinediff_model::eval_pose::{EvalPoseOptions, eval_pose};
-use kinediff_model::pose_data::{PoseDataset, PoseSelection};
-use kinediff_model::train_pose::{PoseLogLine, PoseMethod, PoseTrainOptions, train_pose};
-use kinediff_model::trained_pose::TrainedPose;
+use kinediff_model::pose::eval::{EvalPoseOptions, eval_pose};
+use kinediff_model::pose::data::{PoseDataset, PoseSelection};
+use kinediff_model::pose::train::{PoseLogLine, PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::pose::inference::TrainedPose;
 use std::path::Path;
 
 /// A 4-instance, 3-state, 3-view dataset of `category` (small images; well under a second).

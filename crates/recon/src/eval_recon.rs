@@ -14,9 +14,9 @@ use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use kinediff_geom::JointKind;
 use kinediff_geom::part_chamfer::{LabelledPoints, part_chamfer};
 use kinediff_geom::transform::geodesic_angle;
-use kinediff_model::eval_pose::Stat;
-use kinediff_model::eval_vae::{Cd, Truth, labelled_samples, mean, mean_cd, read_truth};
-use kinediff_model::pose_data::{PoseDataset, PoseSample, PoseSelection};
+use kinediff_model::pose::eval::Stat;
+use kinediff_model::shape_prior::eval::{Cd, Truth, labelled_samples, mean, mean_cd, read_truth};
+use kinediff_model::pose::data::{PoseDataset, PoseSample, PoseSelection};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -126,7 +126,7 @@ pub struct EvalReconReport {
 /// Runs the evaluation, ticking `progress` once per view.
 pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Progress) -> Result<EvalReconReport> {
     // Where it cannot be reset, the field's doc still holds as an upper bound.
-    let _ = kinediff_model::peak_memory::reset_peak_rss();
+    let _ = kinediff_model::training::peak_memory::reset_peak_rss();
     let data = PoseDataset::load(&opts.data, PoseSelection::Test, models.pose.min_points())?;
     models.check_category(&data.category).map_err(|_| {
         ReconError::Invalid(format!(
@@ -205,7 +205,7 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         by_round,
         by_visibility,
         times,
-        peak_rss_mb: kinediff_model::peak_memory::peak_rss_mb(),
+        peak_rss_mb: kinediff_model::training::peak_memory::peak_rss_mb(),
         per_view,
     })
 }

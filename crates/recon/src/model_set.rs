@@ -4,8 +4,8 @@
 
 use crate::error::{ReconError, Result};
 use kinediff_model::TrainedVae;
-use kinediff_model::trained_latent::TrainedLatent;
-use kinediff_model::trained_pose::TrainedPose;
+use kinediff_model::latent::inference::TrainedLatent;
+use kinediff_model::pose::inference::TrainedPose;
 use std::path::{Path, PathBuf};
 
 /// Sub-folders of a model set.

@@ -12,10 +12,10 @@ use glam::Vec3;
 use kinediff_data::dataset::derive_seed;
 use kinediff_geom::{KinematicTree, Pose, TriMesh};
 use kinediff_model::TrainedVae;
-use kinediff_model::latent_data::{canonicalise, subsample};
-use kinediff_model::meshing::PartMeshes;
-use kinediff_model::trained_latent::Sampler;
-use kinediff_model::trained_pose::PoseResult;
+use kinediff_model::latent::data::{canonicalise, subsample};
+use kinediff_model::shape_prior::meshing::PartMeshes;
+use kinediff_model::latent::inference::Sampler;
+use kinediff_model::pose::inference::PoseResult;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -229,7 +229,7 @@ impl ArticulatedField for LatentShape<'_> {
     }
 
     fn part_sdf(&self, q: &[f32], x: &[Vec3], k: usize) -> Result<Vec<f32>> {
-        use kinediff_model::meshing::PartField;
+        use kinediff_model::shape_prior::meshing::PartField;
         let s = self.vae.scale();
         let norm: Vec<Vec3> = x.iter().map(|p| *p / s).collect();
         let f = self.vae.field(self.z, q, self.tree)?;

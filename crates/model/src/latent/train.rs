@@ -1,0 +1,242 @@
+//! Training of the latent module (`kinediff train latent`): the Z0-predicting denoiser on DDPM
+//! noised KA-VAE latents, `|| eps_theta(Z_t, t, Gamma(C)) - Z0 ||^2` with `t ~ U{1..T}`, or the
+//! one-shot regression baseline. Conditions are single views canonicalised with the
+//! ground-truth pose plus small pose noise. Run conventions as the other trainers; every
+//! checkpoint carries `z_stats.json` (the standardisation) and `vae.json` (which KA-VAE).
+
+use crate::training::checkpoint::{
+    CheckpointHeader, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, RunIdentity, config_hash_for,
+};
+use crate::shape_prior::config::RunConfig;
+use crate::training::device::training_device;
+use crate::error::{ModelError, Result};
+use crate::latent::config::LatentConfig;
+use crate::latent::data::{LatentBatch, LatentDataset, ZStats};
+use crate::latent::model::{LatentDiffusionNet, LatentRegressionNet};
+use crate::pose::data::PoseSelection;
+use crate::training::run_folder::prepare_run_folder;
+use crate::training::train_loop::{LogLine, LoopSpec, LossTerms, run_loop};
+use crate::shape_prior::inference::TrainedVae;
+use burn::prelude::*;
+use kinediff_data::dataset::derive_seed;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::StandardNormal;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// Which latent estimator a run trains.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LatentMethod {
+    /// The DDPM denoiser (the paper's).
+    Diffusion,
+    /// The one-shot regression baseline.
+    Regression,
+}
+
+impl LatentMethod {
+    /// The model kind of checkpoint headers.
+    pub fn kind(self) -> &'static str {
+        match self {
+            LatentMethod::Diffusion => LATENT_DIFFUSION_KIND,
+            LatentMethod::Regression => LATENT_REGRESSION_KIND,
+        }
+    }
+}
+
+/// The KA-VAE a latent run was trained against (`vae.json` of every checkpoint).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VaeReference {
+    /// The KA-VAE checkpoint folder used in training.
+    pub checkpoint: PathBuf,
+    /// Its config hash.
+    pub config_hash: String,
+    /// Its training steps.
+    pub step: usize,
+}
+
+/// What `kinediff train latent` asks for.
+#[derive(Clone, Debug)]
+pub struct LatentTrainOptions {
+    /// The KA-VAE run (or checkpoint) giving the targets.
+    pub vae: PathBuf,
+    /// Dataset folder.
+    pub data: PathBuf,
+    /// Run folder.
+    pub out: PathBuf,
+    /// The run config (its `[latent]` section is used).
+    pub config: RunConfig,
+    /// Diffusion or baseline.
+    pub method: LatentMethod,
+    /// Continue from the last checkpoint.
+    pub resume: bool,
+    /// Draw a progress bar on stderr (a line per checkpoint where stderr is not a terminal).
+    pub progress: bool,
+    /// Stop after this many steps (`None`: `latent.train.steps`).
+    pub stop_after: Option<usize>,
+}
+
+/// Loss of one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LatentTerms {
+    /// Mean squared error of the standardised Z0.
+    pub total: f32,
+}
+
+impl LossTerms for LatentTerms {
+    fn total(&self) -> f32 {
+        self.total
+    }
+    fn series() -> Vec<(&'static str, fn(&Self) -> f32)> {
+        vec![("Z0 MSE", |t| t.total)]
+    }
+    fn message(&self) -> String {
+        format!("loss {:.4}", self.total)
+    }
+}
+
+/// One line of a latent run's `loss.jsonl`.
+pub type LatentLogLine = LogLine<LatentTerms>;
+
+/// What a latent training call did.
+#[derive(Clone, Debug)]
+pub struct LatentTrainSummary {
+    /// Step the session started from.
+    pub start_step: usize,
+    /// Steps done.
+    pub end_step: usize,
+    /// Last loss.
+    pub last: LatentTerms,
+    /// Median step time (seconds).
+    pub median_step_s: f64,
+    /// Last checkpoint.
+    pub checkpoint: Option<PathBuf>,
+    /// Training views.
+    pub n_views: usize,
+    /// Training (instance, state) targets.
+    pub n_targets: usize,
+}
+
+/// The `[latent]` section of a config, or a message naming what is missing.
+pub fn latent_section(config: &RunConfig) -> Result<&LatentConfig> {
+    config.latent.as_ref().ok_or_else(|| {
+        ModelError::config("<config>", "has no [latent.model] / [latent.train] section (see configs/cpu.toml)")
+    })
+}
+
+/// Trains (or resumes) a latent model. Inputs, output folder and checkpoint are checked first.
+pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
+    let cfg = &opts.config;
+    cfg.validate().map_err(|what| ModelError::config("<config>", what))?;
+    let l = latent_section(cfg)?;
+    let vae = TrainedVae::load(&opts.vae)?;
+    let data = LatentDataset::load(&opts.data, PoseSelection::Training, l.train.min_points, &vae)?;
+    let stats = data.stats();
+    let kind = opts.method.kind();
+    let identity = RunIdentity {
+        category: data.views.category.clone(),
+        n_parts: data.views.kinematics.n_parts,
+        n_joints: data.views.kinematics.n_joints(),
+        scale: data.views.scale,
+        config_hash: Some(config_hash_for(kind, cfg)),
+    };
+    let device = training_device(l.train.device)?;
+    let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, kind)?;
+    let vae_ref = VaeReference {
+        checkpoint: vae.info.dir.clone(),
+        config_hash: vae.info.header.config_hash.clone(),
+        step: vae.info.header.step,
+    };
+    let t = &l.train;
+    let spec = LoopSpec {
+        out: &opts.out,
+        config: cfg,
+        kind,
+        header: CheckpointHeader::for_run(kind, &data.views.category, &data.views.part_names, &data.views.kinematics, data.views.scale, cfg),
+        steps: t.steps,
+        stop_after: opts.stop_after,
+        lr: (t.lr, t.lr_decay, t.lr_decay_every),
+        checkpoint_every: t.checkpoint_every,
+        log_every: t.log_every,
+        title: format!("latent {} {} ({} views, {} targets)", opts.method.kind(), data.views.category, data.views.samples.len(), data.targets.len()),
+        progress: opts.progress,
+        extra: vec![("z_stats.json", json_bytes(&stats)?), ("vae.json", json_bytes(&vae_ref)?)],
+    };
+    let d = vae.latent_dim();
+    let batch = |step: usize| data.batch(t.seed, step as u64, t.batch_size, l.model.points, (t.pose_noise_deg, t.pose_noise_m), &stats);
+    let s = match opts.method {
+        LatentMethod::Diffusion => {
+            let fresh = LatentDiffusionNet::new(&l.model, d, t.seed, &device);
+            let ddpm = l.schedule();
+            run_loop(spec, resume_from, fresh, |net, step| {
+                diffusion_loss(net, &batch(step), &ddpm, d, derive_seed(t.seed, &[0x1A8, step as u64]), &device)
+            })?
+        }
+        LatentMethod::Regression => {
+            let fresh = LatentRegressionNet::new(&l.model, d, t.seed, &device);
+            run_loop(spec, resume_from, fresh, |net, step| regression_loss(net, &batch(step), d, &device))?
+        }
+    };
+    Ok(LatentTrainSummary {
+        start_step: s.start_step,
+        end_step: s.end_step,
+        last: s.last,
+        median_step_s: s.median_step_s,
+        checkpoint: s.checkpoint,
+        n_views: data.views.samples.len(),
+        n_targets: data.targets.len(),
+    })
+}
+
+/// JSON bytes of a serialisable value.
+fn json_bytes<T: Serialize>(v: &T) -> Result<Vec<u8>> {
+    serde_json::to_vec_pretty(v).map_err(|e| ModelError::Invalid(e.to_string()))
+}
+
+fn mse(pred: Tensor<2>, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
+    let n = b.clouds.len();
+    let target = Tensor::<2>::from_data(TensorData::new(b.target.clone(), [n, d]), device);
+    let loss = (pred - target).powi_scalar(2).mean();
+    let v: Vec<f32> = loss.clone().detach().try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN]);
+    (loss, LatentTerms { total: v.first().copied().unwrap_or(f32::NAN) })
+}
+
+/// The paper's loss at uniformly drawn timesteps.
+pub fn diffusion_loss(
+    net: &LatentDiffusionNet,
+    b: &LatentBatch,
+    ddpm: &crate::latent::ddpm::Ddpm,
+    d: usize,
+    seed: u64,
+    device: &Device,
+) -> (Tensor<1>, LatentTerms) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let n = b.clouds.len();
+    let mut zt = Vec::with_capacity(n * d);
+    let mut ts = Vec::with_capacity(n);
+    for z0 in b.target.chunks_exact(d) {
+        let t = rng.random_range(1..=ddpm.steps());
+        let xi: Vec<f32> = (0..d).map(|_| rng.sample(StandardNormal)).collect();
+        zt.extend(ddpm.noisy(z0, t, &xi));
+        ts.push(t);
+    }
+    let zt = Tensor::<2>::from_data(TensorData::new(zt, [n, d]), device);
+    let tokens = net.tokens(&b.clouds, device);
+    mse(net.denoise(zt, &ts, tokens), b, d, device)
+}
+
+/// Squared error of the baseline's one-shot estimate.
+pub fn regression_loss(net: &LatentRegressionNet, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
+    mse(net.forward(&b.clouds, device), b, d, device)
+}
+
+/// Reads a checkpoint's `z_stats.json`.
+pub fn read_stats(dir: &std::path::Path) -> Result<ZStats> {
+    kinediff_data::files::read_json(&dir.join("z_stats.json")).map_err(ModelError::from)
+}
+
+/// Reads a checkpoint's `vae.json`.
+pub fn read_vae_reference(dir: &std::path::Path) -> Result<VaeReference> {
+    kinediff_data::files::read_json(&dir.join("vae.json")).map_err(ModelError::from)
+}

@@ -1,0 +1,143 @@
+//! The pose and joint networks: the GenPose-style score network `s(x(t), t | O)` and the
+//! direct-regression baseline that shares its PointNet condition encoder.
+//!
+//! Score network: condition feature `F = PointNet(O)` of the zero-centred, scale-normalised cloud;
+//! the noisy state through an MLP; Gaussian Fourier features of t through a linear layer;
+//! concatenation; one MLP head per block of x (rotation, translation, joints). With the default
+//! (GenPose) parameterisation the heads predict `sigma(t) * s`, i.e. minus the unit noise, and
+//! the score is that divided by sigma(t); the state enters divided by `sqrt(1 + sigma^2)` so
+//! that its scale stays of order one at every noise level (GenPose feeds it raw). With `edm` the
+//! heads predict the denoiser's residual of Karras et al. 2022 ([`Preconditioning::Edm`]).
+
+use crate::nn::mlp::Mlp;
+use crate::nn::pointnet::PointNet;
+use crate::pose::config::{PoseModelConfig, Preconditioning};
+use crate::pose::state::{ROT_DIM, TRANS_DIM};
+use burn::prelude::*;
+use burn::tensor::activation::relu;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+/// Output heads, one per block of x (rotation, translation, joints), over a shared feature.
+#[derive(Module, Debug)]
+pub struct BlockHeads {
+    heads: Vec<Mlp>,
+}
+
+impl BlockHeads {
+    /// Heads from a `d_in` feature to blocks of `[6, 3, joint_dim]` values.
+    pub fn new(cfg: &PoseModelConfig, d_in: usize, joint_dim: usize, rng: &mut ChaCha8Rng, device: &Device) -> Self {
+        let heads = [ROT_DIM, TRANS_DIM, joint_dim]
+            .iter()
+            .map(|&out| {
+                let mut w = vec![d_in];
+                w.extend(std::iter::repeat_n(cfg.head_hidden, cfg.head_layers));
+                w.push(out);
+                Mlp::new(&w, rng, device)
+            })
+            .collect();
+        Self { heads }
+    }
+
+    /// Feature `[M, d_in]` -> x-shaped output `[M, dim]`.
+    pub fn forward(&self, h: Tensor<2>) -> Tensor<2> {
+        Tensor::cat(self.heads.iter().map(|m| m.forward(h.clone())).collect(), 1)
+    }
+}
+
+/// Data standard deviation assumed by the EDM preconditioning (x's entries are of order 0.5).
+pub const SIGMA_DATA: f32 = 0.5;
+
+/// The score network of the VE SDE.
+#[derive(Module, Debug)]
+pub struct ScoreNet {
+    cond: PointNet,
+    state: Mlp,
+    time_freq: Tensor<2>,
+    time: Mlp,
+    heads: BlockHeads,
+    #[module(skip)]
+    precond: Preconditioning,
+}
+
+impl ScoreNet {
+    /// A freshly initialised network for states of length `6 + 3 + joint_dim`.
+    pub fn new(cfg: &PoseModelConfig, joint_dim: usize, seed: u64, device: &Device) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let cond = PointNet::new(&cfg.pointnet_widths, &mut rng, device);
+        let dim = ROT_DIM + TRANS_DIM + joint_dim;
+        let state = Mlp::new(&[dim, cfg.state_hidden, cfg.state_hidden], &mut rng, device);
+        let half = cfg.time_features / 2;
+        let normal = Normal::new(0.0f32, cfg.time_scale).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
+        let freqs: Vec<f32> =
+            (0..half).map(|_| normal.sample(&mut rng) * std::f32::consts::TAU).collect();
+        let time_freq = Tensor::<2>::from_data(TensorData::new(freqs, [1, half]), device);
+        let time = Mlp::new(&[cfg.time_features, cfg.state_hidden], &mut rng, device);
+        let d_in = cond.out_dim() + 2 * cfg.state_hidden;
+        let heads = BlockHeads::new(cfg, d_in, joint_dim, &mut rng, device);
+        Self { cond, state, time_freq, time, heads, precond: cfg.preconditioning }
+    }
+
+    /// The output parameterisation.
+    pub fn preconditioning(&self) -> Preconditioning {
+        self.precond
+    }
+
+    /// Condition features of clouds `[B, N, 3]` -> `[B, C]` (computed once per cloud).
+    pub fn condition(&self, cloud: Tensor<3>) -> Tensor<2> {
+        self.cond.forward(cloud)
+    }
+
+    /// The raw head output at noisy states `x [M, dim]`, times `t [M, 1]` with noise levels
+    /// `sigma [M, 1]`, for condition features `cond [M, C]`: `sigma * score` (epsilon) or the
+    /// denoiser's `F` (EDM).
+    pub fn raw(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
+        let x_in = match self.precond {
+            Preconditioning::Epsilon => x / (sigma.powf_scalar(2.0) + 1.0).sqrt(),
+            Preconditioning::Edm => x / (sigma.powf_scalar(2.0) + SIGMA_DATA * SIGMA_DATA).sqrt(),
+        };
+        let hx = relu(self.state.forward(x_in));
+        let phase = t.matmul(self.time_freq.clone());
+        let ht = relu(self.time.forward(Tensor::cat(vec![phase.clone().sin(), phase.cos()], 1)));
+        self.heads.forward(Tensor::cat(vec![cond, hx, ht], 1))
+    }
+
+    /// The score `grad log p_t(x | O)` at `x [M, dim]` (same arguments as [`ScoreNet::raw`]).
+    pub fn score(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
+        let out = self.raw(cond, x.clone(), t, sigma.clone());
+        match self.precond {
+            Preconditioning::Epsilon => out / sigma,
+            Preconditioning::Edm => {
+                let s2 = sigma.clone().powf_scalar(2.0);
+                let d2 = SIGMA_DATA * SIGMA_DATA;
+                let c_skip = (s2.clone() + d2).recip().mul_scalar(d2);
+                let c_out = sigma.clone().mul_scalar(SIGMA_DATA) / (s2.clone() + d2).sqrt();
+                let denoised = x.clone() * c_skip + out * c_out;
+                (denoised - x) / s2
+            }
+        }
+    }
+}
+
+/// The direct-regression baseline: the same PointNet encoder, heads straight to x.
+#[derive(Module, Debug)]
+pub struct RegressionNet {
+    cond: PointNet,
+    heads: BlockHeads,
+}
+
+impl RegressionNet {
+    /// A freshly initialised baseline for states of length `6 + 3 + joint_dim`.
+    pub fn new(cfg: &PoseModelConfig, joint_dim: usize, seed: u64, device: &Device) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let cond = PointNet::new(&cfg.pointnet_widths, &mut rng, device);
+        let heads = BlockHeads::new(cfg, cond.out_dim(), joint_dim, &mut rng, device);
+        Self { cond, heads }
+    }
+
+    /// Clouds `[B, N, 3]` -> estimated states `[B, dim]`.
+    pub fn forward(&self, cloud: Tensor<3>) -> Tensor<2> {
+        self.heads.forward(self.cond.forward(cloud))
+    }
+}

@@ -1,0 +1,173 @@
+//! Articulation decoder Omega: the kinematics-constrained decoder of DESIGN.md.
+//!
+//! Each query is mapped into every part's own rest frame by undoing that part's joint transform
+//! ([`crate::nn::part_frames`]); one SDF MLP shared by the parts (told apart by a one-hot part code
+//! beside F_kg) decodes each part's own SDF from Gaussian Fourier features of the rest-frame
+//! point; the object SDF is the minimum over parts and the part-segmentation logits are the
+//! negated part SDFs over a learned temperature (their argmax is the argmin part). Two heads
+//! read the latent side: the joint states `A_hat` (normalised) from F_kg, and every joint's
+//! origin and axis (normalised canonical frame) from Z, so that a latent alone places the part
+//! frames when no joint parameters are given.
+
+use crate::shape_prior::config::ModelConfig;
+use crate::nn::kinematics::Kinematics;
+use crate::nn::mlp::{Mlp, seeded_linear};
+use crate::nn::part_frames::{JointParams, part_frames};
+use burn::module::Param;
+use burn::nn::Linear;
+use burn::prelude::*;
+use burn::tensor::activation::relu;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+/// What Omega decodes at a batch of query points.
+#[derive(Clone, Debug)]
+pub struct Decoded {
+    /// Every part's own SDF, `[B, K, Q]` (unit-sphere units).
+    pub part_sdf: Tensor<3>,
+    /// Object SDF, the minimum over parts, `[B, Q]`.
+    pub sdf: Tensor<2>,
+    /// Part-segmentation logits, `[B, Q, K]`.
+    pub seg_logits: Tensor<3>,
+}
+
+/// Omega: per-part SDF network, segmentation, joint-state and joint-parameter heads.
+#[derive(Module, Debug)]
+pub struct ArticulationDecoder {
+    query_in: Linear,
+    latent_in: Linear,
+    hidden: Vec<Linear>,
+    /// One latent bias per hidden layer (empty unless `latent_every_layer`).
+    latent_hidden: Vec<Linear>,
+    out: Linear,
+    log_inv_temp: Param<Tensor<1>>,
+    state_head: Mlp,
+    joint_head: Mlp,
+    fourier: Tensor<2>,
+    #[module(skip)]
+    kin: Kinematics,
+    n_freq: usize,
+    hidden_dim: usize,
+}
+
+impl ArticulationDecoder {
+    /// A decoder for `kin`'s parts reading F_kg of `cfg.feature_dim` and Z of `cfg.latent_dim`.
+    pub fn new(cfg: &ModelConfig, kin: &Kinematics, rng: &mut ChaCha8Rng, device: &Device) -> Self {
+        let (k, j, h, nf) = (kin.n_parts, kin.n_joints(), cfg.sdf_hidden, cfg.fourier_features);
+        let normal =
+            Normal::new(0.0f32, cfg.fourier_sigma).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
+        let freqs: Vec<f32> = (0..3 * nf.max(1)).map(|_| 2.0 * std::f32::consts::PI * normal.sample(rng)).collect();
+        let fourier = Tensor::<2>::from_data(TensorData::new(freqs, [3, nf.max(1)]), device);
+        let query_in = seeded_linear(3 + 2 * nf, h, true, rng, device);
+        let latent_in = seeded_linear(cfg.feature_dim + k, h, false, rng, device);
+        let hidden = (1..cfg.sdf_layers).map(|_| seeded_linear(h, h, true, rng, device)).collect();
+        let out = seeded_linear(h, 1, true, rng, device);
+        // Drawn after every other weight, so that a config without them initialises as before.
+        let extra = if cfg.latent_every_layer { cfg.sdf_layers - 1 } else { 0 };
+        let latent_hidden = (0..extra).map(|_| seeded_linear(cfg.feature_dim + k, h, false, rng, device)).collect();
+        let log_inv_temp = Param::from_tensor(Tensor::<1>::from_data(
+            TensorData::new(vec![(1.0 / cfg.seg_temperature).ln()], [1]),
+            device,
+        ));
+        let state_head = Mlp::new(&[cfg.feature_dim, cfg.head_hidden, j.max(1)], rng, device);
+        let joint_head = Mlp::new(&[cfg.latent_dim, cfg.head_hidden, 6 * j.max(1)], rng, device);
+        Self {
+            query_in,
+            latent_in,
+            hidden,
+            latent_hidden,
+            out,
+            log_inv_temp,
+            state_head,
+            joint_head,
+            fourier,
+            kin: kin.clone(),
+            n_freq: nf,
+            hidden_dim: h,
+        }
+    }
+
+    /// The kinematic structure the decoder was built for.
+    pub fn kinematics(&self) -> &Kinematics {
+        &self.kin
+    }
+
+    /// Per-part SDFs, object SDF and segmentation logits of `queries [B, Q, 3]` (articulated
+    /// object, normalised canonical frame) for features `f_kg [B, F]` and joint parameters.
+    pub fn decode_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams) -> Decoded {
+        let [b, q, _] = queries.dims();
+        let k = self.kin.n_parts;
+        let device = queries.device();
+        let x = Tensor::stack::<4>(part_frames(queries, params, &self.kin), 1); // [B, K, Q, 3]
+        let part_code = Tensor::<2>::eye(k, &device).unsqueeze_dim::<3>(0).expand([b, k, k]);
+        let part_sdf = self.part_mlp(f_kg, x, part_code);
+        let inv_temp = self.log_inv_temp.val().exp().reshape([1, 1, 1]).expand([b, q, k]);
+        let seg_logits = part_sdf.clone().swap_dims(1, 2).neg() * inv_temp;
+        let sdf = part_sdf.clone().min_dim(1).reshape([b, q]);
+        Decoded { part_sdf, sdf, seg_logits }
+    }
+
+    /// Part `part`'s own SDF alone at `queries [B, Q, 3]` -> `[B, Q]` (what meshing asks for
+    /// where the other parts cannot be the nearest).
+    pub fn decode_part_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams, part: usize) -> Tensor<2> {
+        let [b, q, _] = queries.dims();
+        let k = self.kin.n_parts;
+        let device = queries.device();
+        let frames = part_frames(queries, params, &self.kin);
+        let x = frames[part.min(k - 1)].clone().unsqueeze_dim::<4>(1); // [B, 1, Q, 3]
+        let code = Tensor::<2>::eye(k, &device).narrow(0, part.min(k - 1), 1).unsqueeze_dim::<3>(0).expand([b, 1, k]);
+        self.part_mlp(f_kg, x, code).reshape([b, q])
+    }
+
+    /// The shared SDF MLP on rest-frame points `x [B, P, Q, 3]` of the parts with one-hot codes
+    /// `codes [B, P, K]` -> `[B, P, Q]`.
+    fn part_mlp(&self, f_kg: Tensor<2>, x: Tensor<4>, codes: Tensor<3>) -> Tensor<3> {
+        let [b, p, q, _] = x.dims();
+        let feat = if self.n_freq > 0 {
+            let proj = x.clone().reshape([b * p * q, 3]).matmul(self.fourier.clone()).reshape([b, p, q, self.n_freq]);
+            Tensor::cat(vec![x, proj.clone().sin(), proj.cos()], 3)
+        } else {
+            x
+        };
+        let [_, f] = f_kg.dims();
+        let lat = Tensor::cat(vec![f_kg.unsqueeze_dim::<3>(1).expand([b, p, f]), codes], 2);
+        // Computed once per shape and part, broadcast over the queries.
+        let bias = |l: &Linear| l.forward(lat.clone()).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
+        let mut h = relu(self.query_in.forward(feat) + bias(&self.latent_in));
+        for (i, l) in self.hidden.iter().enumerate() {
+            let pre = l.forward(h);
+            h = relu(match self.latent_hidden.get(i) {
+                Some(li) => pre + bias(li),
+                None => pre,
+            });
+        }
+        self.out.forward(h).reshape([b, p, q])
+    }
+
+    /// The joint-state head: `F_kg [B, F]` -> normalised joint states `A_hat [B, J]`.
+    pub fn predict_state(&self, f_kg: Tensor<2>) -> Tensor<2> {
+        let [b, _] = f_kg.dims();
+        self.state_head.forward(f_kg).narrow(1, 0, self.kin.n_joints().max(1)).reshape([b, self.kin.n_joints().max(1)])
+    }
+
+    /// The joint-parameter head: `Z [B, D_z]` -> origins `[B, J, 3]` (normalised canonical) and
+    /// unit axes `[B, J, 3]`.
+    pub fn predict_joints(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
+        let (origin, raw) = self.predict_joints_raw(z);
+        (origin, unit_axes(raw))
+    }
+
+    /// The joint-parameter head before the axes are normalised: origins `[B, J, 3]` and raw axis
+    /// vectors `[B, J, 3]` (the training loss supervises these, see [`crate::shape_prior::loss`]).
+    pub fn predict_joints_raw(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
+        let [b, _] = z.dims();
+        let j = self.kin.n_joints().max(1);
+        let out = self.joint_head.forward(z).reshape([b, j, 6]);
+        (out.clone().narrow(2, 0, 3), out.narrow(2, 3, 3))
+    }
+}
+
+/// Normalises `[B, J, 3]` axis vectors to unit length.
+pub fn unit_axes(raw: Tensor<3>) -> Tensor<3> {
+    raw.clone() / raw.powi_scalar(2).sum_dim(2).add_scalar(1e-12).sqrt()
+}

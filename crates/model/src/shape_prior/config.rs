@@ -1,0 +1,387 @@
+//! Typed TOML run configuration: the KA-VAE's model sizes and training settings, its meshing,
+//! and the pose module's optional `[pose]` section ([`crate::pose::config`]).
+//!
+//! Files live in `configs/` (`tiny.toml` for tests, `cpu.toml` the default, `gpu.toml`). Every
+//! field must be present and known (typos are refused with the field's name); [`RunConfig::validate`]
+//! checks ranges. [`RunConfig::identity_hash`] fingerprints everything that shapes the model or
+//! the training trajectory, so that a checkpoint is never resumed or loaded under another config.
+
+use crate::error::{ModelError, Result};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Compute device of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DeviceChoice {
+    /// Burn's `flex` CPU backend.
+    Cpu,
+    /// Burn's Vulkan (wgpu) backend; needs the crate's `gpu` feature.
+    Gpu,
+}
+
+/// Network sizes of the KA-VAE (PointNet Phi, Theta_enc, Psi, Theta_dec, Omega).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelConfig {
+    /// Widths of PointNet's shared per-point MLP; the last one is the global feature size `d`.
+    pub pointnet_widths: Vec<usize>,
+    /// Hidden width of Theta_enc (F_g -> mu, log sigma^2).
+    pub enc_hidden: usize,
+    /// Latent size D_z.
+    pub latent_dim: usize,
+    /// Initial bias of the log-variance outputs of Theta_enc: `2 ln(prior_std)` starts the
+    /// posterior at the prior's spread (no KL shock at step 0, little noise on Z); 0 starts at 1.
+    pub logvar_init: f32,
+    /// Hidden width of Psi (normalised joint states -> alpha in R^{D_z}).
+    pub psi_hidden: usize,
+    /// Hidden width of Theta_dec (concat(Z, alpha) -> F_kg).
+    pub dec_hidden: usize,
+    /// Size of the kinematic-aware feature F_kg.
+    pub feature_dim: usize,
+    /// Hidden width of the per-part SDF MLP of Omega.
+    pub sdf_hidden: usize,
+    /// Number of hidden layers of the per-part SDF MLP (at least 1).
+    pub sdf_layers: usize,
+    /// Number of Gaussian Fourier frequencies of the query point (0: raw coordinates only).
+    pub fourier_features: usize,
+    /// Standard deviation of the Fourier frequencies (cycles per unit-sphere unit).
+    pub fourier_sigma: f32,
+    /// Hidden width of the joint-state and joint-parameter heads.
+    pub head_hidden: usize,
+    /// Initial temperature of the segmentation logits `-sdf_k / T` (unit-sphere units).
+    pub seg_temperature: f32,
+    /// F_kg and the part code bias every hidden layer of the SDF MLP, not the first only
+    /// (default false; left out of the config fingerprint when false, so older checkpoints
+    /// still match).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub latent_every_layer: bool,
+}
+
+/// Where the SDF L1's clamp `[-delta, delta]` applies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SdfClampMode {
+    /// DeepSDF: prediction and target are both clamped, so a prediction beyond delta gets no
+    /// gradient, even where the truth lies inside the band (a part decoded far too positive
+    /// near its own surface stays there).
+    #[default]
+    Deepsdf,
+    /// The prediction is clamped only where the target is clamped on the same side; elsewhere
+    /// its full error counts and always has a gradient.
+    OneSided,
+}
+
+impl SdfClampMode {
+    /// Whether this is the default (DeepSDF) clamp.
+    pub fn is_deepsdf(&self) -> bool {
+        *self == Self::Deepsdf
+    }
+}
+
+/// Training settings and the loss of the paper (Eq. KA_Loss).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrainConfig {
+    /// Number of optimiser steps.
+    pub steps: usize,
+    /// Shapes (cross-articulation pairs) per step.
+    pub batch_size: usize,
+    /// Points of each input surface cloud (P).
+    pub points_per_cloud: usize,
+    /// SDF query points per shape (half outside, half inside).
+    pub queries_per_shape: usize,
+    /// Adam learning rate.
+    pub lr: f64,
+    /// The learning rate is multiplied by `lr_decay` every `lr_decay_every` steps (0: never).
+    pub lr_decay_every: usize,
+    /// Step decay factor of the learning rate.
+    pub lr_decay: f64,
+    /// lambda_1: weight of the per-part SDF L1.
+    pub lambda_sdf: f32,
+    /// lambda_2: weight of the segmentation cross-entropy.
+    pub lambda_seg: f32,
+    /// lambda_3: weight of the joint-state L1.
+    pub lambda_joint_state: f32,
+    /// Weight of the joint-parameter (origin, axis) L1.
+    pub lambda_joint_params: f32,
+    /// beta: weight of the KL divergence.
+    pub beta: f32,
+    /// Standard deviation of the Gaussian prior N(0, s^2) (paper: 0.25).
+    pub prior_std: f32,
+    /// KL warm-up: beta ramps linearly from 0 over this many steps (0: no warm-up).
+    pub kl_warmup_steps: usize,
+    /// Free bits: each latent dimension's batch-mean KL counts at least this many nats (0: off).
+    pub free_bits: f32,
+    /// SDF values are clamped to [-delta, delta] before the L1 (DeepSDF).
+    pub sdf_clamp: f32,
+    /// Extra weight of the L1 where the predicted and true signs differ (0: plain L1).
+    pub sign_weight: f32,
+    /// Which side of the SDF L1 the clamp applies to (default `deepsdf`; left out of the
+    /// config fingerprint when default, so older checkpoints still match).
+    #[serde(default, skip_serializing_if = "SdfClampMode::is_deepsdf")]
+    pub sdf_clamp_mode: SdfClampMode,
+    /// A checkpoint is written every this many steps (and at the end).
+    pub checkpoint_every: usize,
+    /// A loss line is appended to the JSONL log every this many steps.
+    pub log_every: usize,
+    /// Seed of initialisation, batches and the reparameterisation noise.
+    pub seed: u64,
+    /// Compute device.
+    pub device: DeviceChoice,
+}
+
+/// A whole run configuration (`configs/*.toml`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// Network sizes.
+    pub model: ModelConfig,
+    /// Training settings.
+    pub train: TrainConfig,
+    /// Meshing of decoded shapes (optional section; not part of the identity hash).
+    #[serde(default)]
+    pub mesh: MeshConfig,
+    /// The pose and joint module (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose: Option<crate::pose::config::PoseConfig>,
+    /// The latent diffusion module (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latent: Option<crate::latent::config::LatentConfig>,
+    /// The A-SDF-style baseline (optional section; its own identity hash).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub asdf: Option<crate::baselines::asdf::config::AsdfConfig>,
+    /// Per-category changes to `[model]` (`[category.box.model]`), applied by
+    /// [`RunConfig::for_category`] when a KA-VAE of that category is trained; empty by default.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub category: BTreeMap<String, CategoryOverride>,
+}
+
+/// What one category changes in a run config.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CategoryOverride {
+    /// `[model]` keys and their values for this category.
+    #[serde(default)]
+    pub model: toml::Table,
+}
+
+/// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
+/// nodes along the longest side of the box `[-bound, bound]^3` (normalised canonical units).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeshConfig {
+    /// Cells along each side at the coarsest level (every node is decoded).
+    pub coarse: u32,
+    /// Halvings of the cells near the surface (only their new nodes are decoded).
+    pub levels: u32,
+    /// Half extent of the meshing box (a little over `clip_radius`, so the clipped surface
+    /// stays inside the lattice).
+    pub bound: f32,
+    /// Radius of the ball the field is intersected with: every training shape lies in the unit
+    /// sphere and no SDF sample supervises the space outside it.
+    pub clip_radius: f32,
+    /// Query points per decoder call (bounds memory).
+    pub chunk: usize,
+    /// Pieces of the mesh smaller than this fraction of the area of the largest piece of the
+    /// same part are dropped (floating blobs of a learned SDF); 0 keeps everything.
+    pub min_component: f32,
+    /// Assumed Lipschitz constant of each part's SDF: from the coarse lattice's per-part values
+    /// it bounds every part in each cell, and a part that cannot be the nearest is not decoded
+    /// there (the mesh is unchanged while the bound holds); 0 decodes every part everywhere.
+    pub lipschitz: f32,
+}
+
+impl Default for MeshConfig {
+    fn default() -> Self {
+        Self { coarse: 32, levels: 2, bound: 1.05, clip_radius: 1.0, chunk: 16384, min_component: 0.02, lipschitz: 2.0 }
+    }
+}
+
+impl MeshConfig {
+    /// Nodes per side of the fine lattice.
+    pub fn fine_nodes(&self) -> u64 {
+        self.coarse as u64 * (1u64 << self.levels.min(16)) + 1
+    }
+
+    /// Checks the ranges; the message names the field at fault.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        if !(1..=1024).contains(&self.coarse) {
+            return Err(format!("mesh.coarse = {} must be in 1..=1024", self.coarse));
+        }
+        if self.levels > 6 || self.fine_nodes() > 2049 {
+            return Err(format!(
+                "mesh.levels = {} gives {} nodes per side (at most 6 levels and 2049 nodes)",
+                self.levels,
+                self.fine_nodes()
+            ));
+        }
+        if !(self.bound > 0.0 && self.bound.is_finite()) {
+            return Err(format!("mesh.bound = {} must be a positive number", self.bound));
+        }
+        if !(self.clip_radius > 0.0 && self.clip_radius.is_finite()) {
+            return Err(format!("mesh.clip_radius = {} must be a positive number", self.clip_radius));
+        }
+        if self.chunk == 0 {
+            return Err("mesh.chunk must be at least 1".into());
+        }
+        if !(self.lipschitz >= 0.0 && self.lipschitz.is_finite()) {
+            return Err(format!("mesh.lipschitz = {} must be a non-negative number", self.lipschitz));
+        }
+        if !(0.0..=1.0).contains(&self.min_component) {
+            return Err(format!("mesh.min_component = {} must be in [0, 1]", self.min_component));
+        }
+        Ok(())
+    }
+}
+
+impl RunConfig {
+    /// Reads and validates a TOML config, naming the file and the field at fault.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
+        Self::from_toml(&text, path)
+    }
+
+    /// Parses and validates TOML text; `path` is only used in messages.
+    pub fn from_toml(text: &str, path: &Path) -> Result<Self> {
+        let cfg: RunConfig = toml::from_str(text).map_err(|e| ModelError::config(path, e.to_string()))?;
+        cfg.validate().map_err(|what| ModelError::config(path, what))?;
+        // Every override must apply, so that a typo is refused here, not at training time.
+        for cat in cfg.category.keys() {
+            cfg.apply_category(cat).map_err(|what| ModelError::config(path, what))?;
+        }
+        Ok(cfg)
+    }
+
+    /// The config a KA-VAE of `category` trains with: `[category.<category>.model]` applied
+    /// over `[model]`, and the per-category tables dropped (so the fingerprint is that of the
+    /// resolved config alone; a category without an override keeps the config's own).
+    pub fn for_category(&self, category: &str) -> Result<Self> {
+        self.apply_category(category).map_err(|what| ModelError::config("<config>", what))
+    }
+
+    /// [`Self::for_category`], the message naming the table at fault.
+    fn apply_category(&self, category: &str) -> std::result::Result<Self, String> {
+        let mut out = self.clone();
+        out.category.clear();
+        let Some(over) = self.category.get(category) else { return Ok(out) };
+        let at = format!("category.{category}.model");
+        let mut model = toml::Table::try_from(&self.model).map_err(|e| format!("{at}: {e}"))?;
+        // An unknown key is refused by [model]'s own deny_unknown_fields, with its name.
+        model.extend(over.model.clone());
+        out.model = model.try_into().map_err(|e| format!("{at}: {e}"))?;
+        out.validate().map_err(|what| format!("{at}: {what}"))?;
+        Ok(out)
+    }
+
+    /// The config as TOML text (what is written beside checkpoints).
+    pub fn to_toml(&self) -> Result<String> {
+        toml::to_string(self).map_err(|e| ModelError::Invalid(format!("cannot write config as TOML: {e}")))
+    }
+
+    /// Checks every range; the message names the field at fault.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        self.mesh.validate()?;
+        if let Some(p) = &self.pose {
+            p.validate()?;
+        }
+        if let Some(l) = &self.latent {
+            l.validate()?;
+        }
+        if let Some(a) = &self.asdf {
+            a.validate()?;
+        }
+        let m = &self.model;
+        let t = &self.train;
+        if m.pointnet_widths.is_empty() {
+            return Err("model.pointnet_widths must list at least one width".into());
+        }
+        for (name, v) in [
+            ("model.enc_hidden", m.enc_hidden),
+            ("model.latent_dim", m.latent_dim),
+            ("model.psi_hidden", m.psi_hidden),
+            ("model.dec_hidden", m.dec_hidden),
+            ("model.feature_dim", m.feature_dim),
+            ("model.sdf_hidden", m.sdf_hidden),
+            ("model.sdf_layers", m.sdf_layers),
+            ("model.head_hidden", m.head_hidden),
+            ("train.steps", t.steps),
+            ("train.batch_size", t.batch_size),
+            ("train.points_per_cloud", t.points_per_cloud),
+            ("train.checkpoint_every", t.checkpoint_every),
+            ("train.log_every", t.log_every),
+        ] {
+            if v == 0 {
+                return Err(format!("{name} must be at least 1"));
+            }
+        }
+        if m.pointnet_widths.contains(&0) {
+            return Err("model.pointnet_widths must be positive".into());
+        }
+        if t.queries_per_shape < 2 {
+            return Err("train.queries_per_shape must be at least 2 (half outside, half inside)".into());
+        }
+        if !(m.logvar_init.is_finite() && (-12.0..=6.0).contains(&m.logvar_init)) {
+            return Err(format!("model.logvar_init = {} must be in [-12, 6]", m.logvar_init));
+        }
+        let positive = [
+            ("model.fourier_sigma", m.fourier_sigma as f64),
+            ("model.seg_temperature", m.seg_temperature as f64),
+            ("train.lr", t.lr),
+            ("train.lr_decay", t.lr_decay),
+            ("train.prior_std", t.prior_std as f64),
+            ("train.sdf_clamp", t.sdf_clamp as f64),
+        ];
+        for (name, v) in positive {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("{name} = {v} must be a positive number"));
+            }
+        }
+        let non_negative = [
+            ("train.lambda_sdf", t.lambda_sdf),
+            ("train.lambda_seg", t.lambda_seg),
+            ("train.lambda_joint_state", t.lambda_joint_state),
+            ("train.lambda_joint_params", t.lambda_joint_params),
+            ("train.beta", t.beta),
+            ("train.free_bits", t.free_bits),
+            ("train.sign_weight", t.sign_weight),
+        ];
+        for (name, v) in non_negative {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("{name} = {v} must be a non-negative number"));
+            }
+        }
+        Ok(())
+    }
+
+    /// FNV-1a fingerprint of everything that shapes the model or the training trajectory:
+    /// the model and train sections except `train.steps`, `train.checkpoint_every`,
+    /// `train.log_every` and `train.device` (so a run may be extended or moved to another device
+    /// and resumed); `[mesh]` changes no weight and is left out.
+    pub fn identity_hash(&self) -> String {
+        let mut c = self.clone();
+        c.train.steps = 0;
+        c.train.checkpoint_every = 0;
+        c.train.log_every = 0;
+        c.train.device = DeviceChoice::Cpu;
+        // The same text as a config without a `[mesh]` section, so older checkpoints still match.
+        #[derive(Serialize)]
+        struct Hashed<'a> {
+            model: &'a ModelConfig,
+            train: &'a TrainConfig,
+        }
+        let text = serde_json::to_string(&Hashed { model: &c.model, train: &c.train }).unwrap_or_default();
+        format!("{:016x}", fnv1a(text.as_bytes()))
+    }
+}
+
+/// 64-bit FNV-1a hash (stable across platforms and Rust versions).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}

@@ -1,0 +1,352 @@
+//! Meshing of a decoded shape (paper: "the SDF is decoded coarse to fine and iso-surfaced"):
+//! the object SDF (minimum over parts, within the ball the training shapes fill) is decoded on
+//! a coarse-to-fine lattice, iso-surfaced into one closed mesh (pieces far smaller than the
+//! largest of their part dropped), its vertices labelled by the segmentation head (the argmin part) and its
+//! faces split into part meshes, which are then mapped out of the normalised canonical frame
+//! (multiplied by the category scale: canonical metres).
+
+use crate::shape_prior::config::MeshConfig;
+use crate::error::{ModelError, Result};
+use glam::Vec3;
+use kinediff_geom::TriMesh;
+use kinediff_geom::isosurface::extract_isosurface_adaptive;
+use rayon::prelude::*;
+use std::cell::RefCell;
+use std::time::{Duration, Instant};
+
+/// A field of per-part signed distances in the normalised canonical frame.
+pub trait PartField: Sync {
+    /// Number of parts K.
+    fn n_parts(&self) -> usize;
+    /// Every part's SDF at `points`, row-major `[N, K]`.
+    fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>>;
+    /// Part `part`'s SDF alone at `points` (default: every part's, one column kept).
+    fn part_sdf_one(&self, points: &[Vec3], part: usize) -> Result<Vec<f32>> {
+        let k = self.n_parts();
+        Ok(self.part_sdf(points)?.chunks_exact(k).map(|r| r[part]).collect())
+    }
+}
+
+/// Per-part values on the coarse lattice, and the bounds they give inside each coarse cell.
+///
+/// With a field `L`-Lipschitz in each part, part k's value at p lies within `L |p - c|` of its
+/// value at every corner c of p's cell: `LB_k(p) = max_c (G_k(c) - L |p - c|)` and
+/// `UB_k(p) = min_c (G_k(c) + L |p - c|)`. A part whose lower bound exceeds another part's upper
+/// bound cannot be the minimum (nor the argmin) at p, so it is not decoded there; its lower
+/// bound stands in for it. The minimum over parts, hence the mesh and its labels, are unchanged.
+struct CoarseBounds {
+    k: usize,
+    n: usize,
+    h: f32,
+    lo: f32,
+    lipschitz: f32,
+    /// `[node][part]`, nodes x-fastest.
+    values: Vec<f32>,
+}
+
+impl CoarseBounds {
+    fn node(&self, i: [usize; 3]) -> usize {
+        (i[2] * (self.n + 1) + i[1]) * (self.n + 1) + i[0]
+    }
+
+    /// `(lower, upper)` bounds of every part at `p`, or the exact values when p is a node.
+    fn bounds(&self, p: Vec3, lower: &mut [f32], upper: &mut [f32]) -> bool {
+        let g = (p - Vec3::splat(self.lo)) / self.h;
+        let cell = g.to_array().map(|v| (v.floor().max(0.0) as usize).min(self.n - 1));
+        lower.fill(f32::NEG_INFINITY);
+        upper.fill(f32::INFINITY);
+        for corner in 0..8 {
+            let c = [cell[0] + (corner & 1), cell[1] + ((corner >> 1) & 1), cell[2] + ((corner >> 2) & 1)];
+            let pos = Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32) * self.h + Vec3::splat(self.lo);
+            let d = p.distance(pos);
+            let row = &self.values[self.node(c) * self.k..][..self.k];
+            if d < 1e-4 * self.h {
+                lower.copy_from_slice(row);
+                upper.copy_from_slice(row);
+                return true;
+            }
+            for ((l, u), v) in lower.iter_mut().zip(upper.iter_mut()).zip(row) {
+                *l = l.max(v - self.lipschitz * d);
+                *u = u.min(v + self.lipschitz * d);
+            }
+        }
+        false
+    }
+}
+
+/// What meshing one shape cost.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct MeshStats {
+    /// Seconds spent in the field (decoder) for the lattice and the vertex labels.
+    pub decode_s: f64,
+    /// Seconds spent iso-surfacing, labelling and splitting (everything but the decoder).
+    pub extract_s: f64,
+    /// Field evaluations (lattice nodes + vertices).
+    pub evaluated: usize,
+    /// Part-SDF evaluations (a point decoded for one part counts one; dense decoding is
+    /// `evaluated x K`).
+    pub part_evaluations: usize,
+    /// Nodes per side of the fine lattice.
+    pub fine_nodes: u32,
+}
+
+/// A decoded shape as meshes in canonical metres.
+#[derive(Clone, Debug, Default)]
+pub struct PartMeshes {
+    /// The closed object mesh.
+    pub object: TriMesh,
+    /// Part label of every object-mesh vertex.
+    pub vertex_labels: Vec<u32>,
+    /// Part label of every object-mesh face (the label two or three of its corners share).
+    pub face_labels: Vec<u32>,
+    /// One mesh per part (the object's faces of that label; may be empty).
+    pub parts: Vec<TriMesh>,
+    /// Cost of the meshing.
+    pub stats: MeshStats,
+}
+
+/// Meshes `field` on `cfg`'s lattice and scales the result by `scale` (metres per normalised unit).
+pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
+    cfg.validate().map_err(ModelError::Invalid)?;
+    let k = field.n_parts();
+    if k == 0 {
+        return Err(ModelError::Invalid("meshing: the field has no part".into()));
+    }
+    let start = Instant::now();
+    let decode_time = RefCell::new(Duration::ZERO);
+    let failure: RefCell<Option<ModelError>> = RefCell::new(None);
+    // Every part's SDF at `pts` on all cores (one Burn flex call uses about one core), row-major
+    // [N, K]; `one`: only that part, [N].
+    let dense = |pts: &[Vec3], one: Option<usize>| -> Vec<f32> {
+        let width = if one.is_some() { 1 } else { k };
+        let mut out = Vec::with_capacity(pts.len() * width);
+        if pts.is_empty() {
+            return out;
+        }
+        let size = cfg.chunk.min(pts.len().div_ceil(rayon::current_num_threads()).max(256));
+        let results: Vec<Result<Vec<f32>>> = pts
+            .par_chunks(size)
+            .map(|c| match one {
+                Some(part) => field.part_sdf_one(c, part),
+                None => field.part_sdf(c),
+            })
+            .collect();
+        for (chunk, res) in pts.chunks(size).zip(results) {
+            match res {
+                Ok(v) if v.len() == chunk.len() * width => out.extend(v),
+                Ok(v) => {
+                    failure.borrow_mut().get_or_insert(ModelError::Invalid(format!(
+                        "meshing: the field returned {} values for {} points x {width} parts",
+                        v.len(),
+                        chunk.len()
+                    )));
+                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
+                }
+                Err(e) => {
+                    failure.borrow_mut().get_or_insert(e);
+                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
+                }
+            }
+        }
+        out
+    };
+    let part_evals = RefCell::new(0usize);
+    let t = Instant::now();
+    let bounds = (k > 1 && cfg.lipschitz > 0.0).then(|| {
+        let n = cfg.coarse as usize;
+        let h = 2.0 * cfg.bound / n as f32;
+        let nodes: Vec<Vec3> = (0..(n + 1).pow(3))
+            .map(|i| Vec3::new((i % (n + 1)) as f32, ((i / (n + 1)) % (n + 1)) as f32, (i / (n + 1).pow(2)) as f32) * h - Vec3::splat(cfg.bound))
+            .collect();
+        *part_evals.borrow_mut() += nodes.len() * k;
+        CoarseBounds { k, n, h, lo: -cfg.bound, lipschitz: cfg.lipschitz, values: dense(&nodes, None) }
+    });
+    *decode_time.borrow_mut() += t.elapsed();
+    // Part SDFs of `pts`, row-major [N, K]: parts that cannot be the nearest are not decoded.
+    let eval = |pts: &[Vec3]| -> Vec<f32> {
+        let t = Instant::now();
+        let out = match &bounds {
+            None => {
+                *part_evals.borrow_mut() += pts.len() * k;
+                dense(pts, None)
+            }
+            Some(b) => {
+                let mut out = vec![0.0f32; pts.len() * k];
+                let mut todo: Vec<Vec<usize>> = vec![Vec::new(); k];
+                let (mut lo, mut hi) = (vec![0.0f32; k], vec![0.0f32; k]);
+                for (i, p) in pts.iter().enumerate() {
+                    let exact = b.bounds(*p, &mut lo, &mut hi);
+                    let best_upper = hi.iter().copied().fold(f32::INFINITY, f32::min);
+                    for part in 0..k {
+                        out[i * k + part] = lo[part];
+                        if !exact && lo[part] <= best_upper {
+                            todo[part].push(i);
+                        }
+                    }
+                }
+                for (part, idx) in todo.iter().enumerate() {
+                    let sub: Vec<Vec3> = idx.iter().map(|&i| pts[i]).collect();
+                    *part_evals.borrow_mut() += sub.len();
+                    for (&i, v) in idx.iter().zip(dense(&sub, Some(part))) {
+                        out[i * k + part] = v;
+                    }
+                }
+                out
+            }
+        };
+        *decode_time.borrow_mut() += t.elapsed();
+        out
+    };
+    // Intersected with the ball of radius `clip_radius`: every training shape lies in the unit
+    // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
+    let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
+        eval(pts)
+            .chunks_exact(k)
+            .zip(pts)
+            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.clip_radius))
+            .collect()
+    };
+    let b = Vec3::splat(cfg.bound);
+    let (mesh, iso) = extract_isosurface_adaptive(&object_sdf, -b, b, cfg.coarse, cfg.levels)
+        .map_err(|e| ModelError::Invalid(format!("meshing: {e}")))?;
+    let vertex_sdf = eval(&mesh.vertices);
+    if let Some(e) = failure.into_inner() {
+        return Err(e);
+    }
+    let vertex_labels: Vec<u32> = vertex_sdf.chunks_exact(k).map(|r| argmin(r) as u32).collect();
+    let face_labels: Vec<u32> = mesh.faces.iter().map(|f| majority(f.map(|v| vertex_labels[v as usize]))).collect();
+    // Floating pieces are judged against the largest piece of the same part, so that a thin
+    // part broken into pieces (eyeglasses temples) is not dropped beside a big base.
+    let (mesh, vertex_labels, face_labels) = if cfg.min_component > 0.0 {
+        let keep = mesh.large_component_faces(cfg.min_component, &face_labels);
+        let (kept, old) = mesh.select_faces_mapped(|i| keep[i]);
+        let fl = face_labels.iter().zip(&keep).filter(|(_, k)| **k).map(|(l, _)| *l).collect();
+        (kept, old.iter().map(|&v| vertex_labels[v as usize]).collect(), fl)
+    } else {
+        (mesh, vertex_labels, face_labels)
+    };
+    let mut object = mesh;
+    for v in &mut object.vertices {
+        *v *= scale;
+    }
+    let parts = (0..k as u32).map(|p| object.select_faces(|i| face_labels[i] == p)).collect();
+    let decode_s = decode_time.into_inner().as_secs_f64();
+    let stats = MeshStats {
+        decode_s,
+        extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
+        evaluated: iso.evaluated + object.vertices.len(),
+        part_evaluations: part_evals.into_inner(),
+        fine_nodes: iso.fine_dims[0],
+    };
+    Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
+}
+
+/// Index of the smallest value (the first on ties).
+pub(crate) fn argmin(row: &[f32]) -> usize {
+    row.iter().enumerate().fold((0, f32::INFINITY), |(bi, bv), (i, &v)| if v < bv { (i, v) } else { (bi, bv) }).0
+}
+
+/// The label two or three corners share, else the first corner's.
+fn majority([a, b, c]: [u32; 3]) -> u32 {
+    if b == c { b } else { a }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kinediff_geom::chamfer::chamfer_both;
+    use kinediff_geom::sampling::sample_surface;
+    use rand::SeedableRng;
+
+    /// A sphere of radius 0.6 whose part 0 is the half x < 0 and part 1 the half x > 0: each
+    /// part's field is the sphere's SDF plus the distance past the plane, so the minimum over
+    /// the parts is exactly the sphere's SDF and the argmin is the half.
+    struct SplitSphere;
+
+    impl PartField for SplitSphere {
+        fn n_parts(&self) -> usize {
+            2
+        }
+        fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
+            Ok(points
+                .iter()
+                .flat_map(|p| {
+                    let s = p.length() - 0.6;
+                    [s + p.x.max(0.0), s + (-p.x).max(0.0)]
+                })
+                .collect())
+        }
+    }
+
+    #[test]
+    fn an_analytic_sphere_meshes_closed_close_to_the_true_sphere_and_splits_by_part() {
+        let scale = 0.5;
+        let m = mesh_parts(&SplitSphere, &MeshConfig::default(), scale).unwrap();
+        assert!(m.object.is_closed(), "the object mesh must be closed");
+        assert!(m.object.signed_volume() > 0.0, "faces must wind outward");
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let pred: Vec<Vec3> = sample_surface(&m.object, 20_000, &mut rng).unwrap().into_iter().map(|s| s.0).collect();
+        let truth: Vec<Vec3> = (0..20_000)
+            .map(|i| {
+                // Fibonacci sphere: near-uniform true surface points.
+                let y = 1.0 - 2.0 * (i as f32 + 0.5) / 20_000.0;
+                let r = (1.0 - y * y).sqrt();
+                let phi = i as f32 * 2.399_963;
+                Vec3::new(r * phi.cos(), y, r * phi.sin()) * 0.6 * scale
+            })
+            .collect();
+        // Unit-sphere units: divide by the sphere radius in metres (0.3).
+        let cd = chamfer_both(&pred, &truth).unwrap();
+        let l2_x1000 = cd.l2 / (0.6 * scale as f64).powi(2) * 1000.0;
+        // 20k samples on each side alone give about 0.3 (nearest-neighbour spacing), so 0.5 leaves
+        // room for the mesh only; the vertices themselves must lie within 0.2 voxel of the sphere.
+        assert!(l2_x1000 < 0.5, "CD-L2 x1000 = {l2_x1000}");
+        let voxel = 2.0 * 1.05 / 128.0 * scale;
+        let worst = m.object.vertices.iter().map(|v| (v.length() - 0.6 * scale).abs()).fold(0.0f32, f32::max);
+        assert!(worst < 0.2 * voxel, "a vertex lies {worst} m off the sphere (voxel {voxel} m)");
+        assert_eq!(m.parts.len(), 2);
+        for (k, part) in m.parts.iter().enumerate() {
+            assert!(!part.is_empty());
+            let sign = if k == 0 { -1.0 } else { 1.0 };
+            let wrong = part.vertices.iter().filter(|v| v.x * sign < -0.01).count();
+            assert_eq!(wrong, 0, "part {k} holds vertices of the other half");
+        }
+        let faces: usize = m.parts.iter().map(|p| p.faces.len()).sum();
+        assert_eq!(faces, m.object.faces.len(), "every face goes to exactly one part");
+        assert!(m.stats.evaluated < 129usize.pow(3) / 4, "coarse to fine must decode far fewer nodes than dense");
+    }
+
+    #[test]
+    fn skipping_parts_that_cannot_be_nearest_leaves_the_mesh_unchanged() {
+        let dense = MeshConfig { lipschitz: 0.0, ..MeshConfig::default() };
+        let a = mesh_parts(&SplitSphere, &dense, 1.0).unwrap();
+        let b = mesh_parts(&SplitSphere, &MeshConfig::default(), 1.0).unwrap();
+        assert_eq!(a.object.vertices, b.object.vertices);
+        assert_eq!(a.object.faces, b.object.faces);
+        assert_eq!(a.vertex_labels, b.vertex_labels);
+        assert_eq!(a.stats.part_evaluations, 2 * a.stats.evaluated, "dense decoding: every part at every point");
+        assert!(
+            b.stats.part_evaluations * 10 < a.stats.part_evaluations * 8,
+            "culling decodes {} part values against {} dense",
+            b.stats.part_evaluations,
+            a.stats.part_evaluations
+        );
+    }
+
+    struct Failing;
+
+    impl PartField for Failing {
+        fn n_parts(&self) -> usize {
+            1
+        }
+        fn part_sdf(&self, _: &[Vec3]) -> Result<Vec<f32>> {
+            Err(ModelError::Invalid("decoder broke".into()))
+        }
+    }
+
+    #[test]
+    fn a_failing_field_is_reported_not_meshed() {
+        let e = mesh_parts(&Failing, &MeshConfig::default(), 1.0).unwrap_err();
+        assert!(e.to_string().contains("decoder broke"));
+    }
+}

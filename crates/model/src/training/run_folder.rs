@@ -1,0 +1,100 @@
+//! What every trainer does with its run folder: refuse to overwrite, find the checkpoint to
+//! resume from (checked against the run's identity), keep the JSONL loss log consistent with
+//! that checkpoint, and write text files atomically.
+
+use crate::training::checkpoint::{RunIdentity, config_hash_for, latest_checkpoint, read_checkpoint_info_of};
+use crate::shape_prior::config::RunConfig;
+use crate::error::{ModelError, Result};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use std::path::{Path, PathBuf};
+
+/// A log line that knows its step.
+pub trait LogStep {
+    /// Steps done when the line was written.
+    fn step(&self) -> usize;
+}
+
+/// Checks the output folder of a `kind` run: refuses a non-empty one without `resume`; with
+/// `resume`, returns the last checkpoint after checking it belongs to this run (nothing is
+/// written here but the folder itself).
+pub fn prepare_run_folder(out: &Path, resume: bool, identity: &RunIdentity, kind: &str) -> Result<Option<PathBuf>> {
+    let non_empty = out.exists() && std::fs::read_dir(out).map_err(|e| ModelError::io(out, e))?.next().is_some();
+    if !resume {
+        if non_empty {
+            return Err(ModelError::Invalid(format!(
+                "{} is not empty; pass --resume to continue the run in it, or choose another --out",
+                out.display()
+            )));
+        }
+        std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
+        return Ok(None);
+    }
+    if !non_empty {
+        std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
+        return Ok(None);
+    }
+    match latest_checkpoint(out)? {
+        Some(dir) => {
+            let info = read_checkpoint_info_of(&dir, &[kind])?;
+            identity.check(&info.header, &dir)?;
+            Ok(Some(dir))
+        }
+        None => {
+            // A run that stopped before its first checkpoint: start over, but only with the same config.
+            let saved = out.join("config.toml");
+            if saved.exists() {
+                let prev = config_hash_for(kind, &RunConfig::load(&saved)?);
+                if Some(&prev) != identity.config_hash.as_ref() {
+                    return Err(ModelError::Mismatch {
+                        path: out.to_path_buf(),
+                        field: "config hash".into(),
+                        found: prev,
+                        expected: identity.config_hash.clone().unwrap_or_default(),
+                    });
+                }
+            }
+            Ok(None)
+        }
+    }
+}
+
+/// The log lines of a run up to `max_step` (a torn last line is dropped).
+pub fn read_log<L: DeserializeOwned + LogStep>(path: &Path, max_step: usize) -> Result<Vec<L>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
+    Ok(text.lines().filter_map(|l| serde_json::from_str::<L>(l).ok()).filter(|l| l.step() <= max_step).collect())
+}
+
+/// Rewrites a log with exactly `log` (drops the lines of steps after the resumed checkpoint).
+pub fn rewrite_log<L: Serialize>(path: &Path, log: &[L]) -> Result<()> {
+    let mut text = String::new();
+    for l in log {
+        text.push_str(&serde_json::to_string(l).map_err(|e| ModelError::Invalid(e.to_string()))?);
+        text.push('\n');
+    }
+    write_text(path, &text)
+}
+
+/// Writes a text file through a temporary sibling and a rename.
+pub fn write_text(path: &Path, text: &str) -> Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
+    std::fs::write(&tmp, text).and_then(|_| std::fs::rename(&tmp, path)).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        ModelError::io(path, e)
+    })
+}
+
+/// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
+pub fn median(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(|a, b| a.total_cmp(b));
+    let n = s.len();
+    if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
+}
