@@ -18,19 +18,21 @@ use kinediff_data::dataset::{Existing, GenerateConfig, Split, generate};
 use kinediff_data::files::{read_json, write_json};
 use kinediff_data::sensor_noise::SensorNoise;
 use kinediff_model::RunConfig;
-use kinediff_model::training::checkpoint::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, POSE_SCORE_KIND, config_hash_for, read_checkpoint_info_of, resolve_checkpoint};
 use kinediff_model::TrainedVae;
 use kinediff_model::baselines::asdf::eval::{EvalAsdfOptions, EvalAsdfReport, Ours, eval_asdf};
-use kinediff_model::latent::eval::{EvalLatentOptions, EvalLatentReport, eval_latent};
-use kinediff_model::pose::eval::{EvalPoseOptions, EvalPoseReport, eval_pose};
-use kinediff_model::shape_prior::eval::{Cd, EvalVaeOptions, EvalVaeReport, JointSource, eval_vae};
-use kinediff_model::pose::data::PoseSelection;
-use kinediff_model::baselines::asdf::train::{AsdfTrainOptions, train_asdf};
 use kinediff_model::baselines::asdf::inference::TrainedAsdf;
-use kinediff_model::latent::train::{LatentMethod, LatentTrainOptions, train_latent};
-use kinediff_model::pose::train::{PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::baselines::asdf::train::{AsdfTrainOptions, train_asdf};
+use kinediff_model::eval::metrics::Cd;
+use kinediff_model::latent::eval::{EvalLatentOptions, EvalLatentReport, eval_latent};
 use kinediff_model::latent::inference::{Sampler, TrainedLatent};
+use kinediff_model::latent::train::{LatentMethod, LatentTrainOptions, train_latent};
+use kinediff_model::pose::data::PoseSelection;
+use kinediff_model::pose::eval::{EvalPoseOptions, EvalPoseReport, eval_pose};
 use kinediff_model::pose::inference::TrainedPose;
+use kinediff_model::pose::train::{PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::shape_prior::eval::{EvalVaeOptions, EvalVaeReport, JointSource, eval_vae};
+use kinediff_model::training::checkpoint::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, POSE_SCORE_KIND, read_checkpoint_info, resolve_checkpoint};
+use kinediff_model::training::run_config::config_hash_for;
 use kinediff_model::{TrainOptions, train_vae};
 use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, ReconRow, eval_recon};
 use kinediff_recon::{ModelSet, ReconConfig};
@@ -208,7 +210,7 @@ fn pretrained_matches(dir: &Path, cat: &str, kind: &str, steps: usize, config: &
     if !dir.join("header.json").exists() {
         return Err("none there".into());
     }
-    let info = read_checkpoint_info_of(dir, &[kind]).map_err(|e| e.to_string())?;
+    let info = read_checkpoint_info(dir, &[kind]).map_err(|e| e.to_string())?;
     if info.header.category != cat {
         return Err(format!("trained on {}", info.header.category));
     }
@@ -545,7 +547,7 @@ fn paper_figure(v: Option<f32>) -> String {
     v.map(|v| format!("{v:.2}")).unwrap_or_else(|| "-".into())
 }
 
-fn stat(s: &Option<kinediff_model::pose::eval::Stat>, scale: f32, digits: usize) -> String {
+fn stat(s: &Option<kinediff_model::eval::metrics::Stat>, scale: f32, digits: usize) -> String {
     s.map(|s| format!("{:.*}", digits, s.mean * scale)).unwrap_or_else(|| "-".into())
 }
 

@@ -5,15 +5,17 @@ use anyhow::{Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use kinediff_data::dataset::Split;
 use kinediff_model::TrainedVae;
-use kinediff_model::shape_prior::eval::{Cd, EvalVaeOptions, JointSource, ShapeEval, Task, TaskSummary, eval_vae};
-use kinediff_model::latent::eval::{BucketSummary, EvalLatentOptions, eval_latent};
-use kinediff_model::pose::eval::{EvalPoseOptions, EvalPoseReport, Stat, eval_pose};
 use kinediff_model::baselines::asdf::eval::{EvalAsdfOptions, Ours, eval_asdf};
 use kinediff_model::baselines::asdf::inference::TrainedAsdf;
+use kinediff_model::eval::metrics::Cd;
+use kinediff_model::eval::metrics::Stat;
+use kinediff_model::latent::eval::{BucketSummary, EvalLatentOptions, eval_latent};
 use kinediff_model::latent::inference::{Sampler, TrainedLatent};
-use kinediff_model::shape_prior::inference::LatentFit;
 use kinediff_model::pose::data::PoseSelection;
+use kinediff_model::pose::eval::{EvalPoseOptions, EvalPoseReport, eval_pose};
 use kinediff_model::pose::inference::TrainedPose;
+use kinediff_model::shape_prior::eval::{EvalVaeOptions, JointSource, ShapeEval, Task, TaskSummary, eval_vae};
+use kinediff_model::shape_prior::inference::LatentFit;
 use std::path::PathBuf;
 
 /// Evaluation commands.

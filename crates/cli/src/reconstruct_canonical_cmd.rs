@@ -9,8 +9,8 @@ use kinediff_data::cloud_io::{check_cloud, read_point_cloud};
 use kinediff_data::dataset::ViewMeta;
 use kinediff_data::files::{read_json, write_json};
 use kinediff_model::TrainedVae;
-use kinediff_model::latent::data::canonicalise;
 use kinediff_model::latent::inference::{Sampler, TrainedLatent};
+use kinediff_model::latent::preprocess::canonicalise;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 

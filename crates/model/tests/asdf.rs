@@ -6,10 +6,10 @@ mod common;
 use common::*;
 use kinediff_data::dataset::Silent;
 use kinediff_geom::Vec3;
-use kinediff_model::baselines::asdf::eval::{EvalAsdfOptions, eval_asdf};
-use kinediff_model::baselines::asdf::train::{AsdfLogLine, AsdfTrainOptions, train_asdf};
-use kinediff_model::baselines::asdf::inference::TrainedAsdf;
 use kinediff_model::RunConfig;
+use kinediff_model::baselines::asdf::eval::{EvalAsdfOptions, eval_asdf};
+use kinediff_model::baselines::asdf::inference::TrainedAsdf;
+use kinediff_model::baselines::asdf::train::{AsdfLogLine, AsdfTrainOptions, train_asdf};
 use std::path::Path;
 
 fn options(data: &Path, out: &Path, config: RunConfig) -> AsdfTrainOptions {
@@ -41,7 +41,7 @@ fn tiny_run_learns_fits_meshes_and_resumes() {
     let model = TrainedAsdf::load(&run).unwrap();
     let views = kinediff_model::pose::data::PoseDataset::load(&data, kinediff_model::pose::data::PoseSelection::Test, 16).unwrap();
     let s = &views.samples[0];
-    let c = kinediff_model::latent::data::canonicalise(&s.points, &s.truth.base, views.scale);
+    let c = kinediff_model::latent::preprocess::canonicalise(&s.points, &s.truth.base, views.scale);
     let camera = s.truth.base.inverse().apply(Vec3::ZERO) / views.scale;
     let fit = model.fit(&c, camera, None, 1).unwrap();
     assert!(fit.objective[1] < fit.objective[0], "objective {:?}", fit.objective);

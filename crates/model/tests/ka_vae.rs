@@ -9,16 +9,16 @@ use kinediff_data::dataset::Manifest;
 use kinediff_data::files::read_json;
 use kinediff_geom::{Joint, JointKind, KinematicTree};
 use kinediff_model::burn::prelude::*;
-use kinediff_model::training::checkpoint::{
-    CheckpointHeader, RunIdentity, latest_checkpoint, load_model, read_checkpoint_info, write_checkpoint,
-};
 use kinediff_model::nn::kinematics::Kinematics;
 use kinediff_model::nn::part_frames::{JointParams, part_frames};
-use kinediff_model::shape_prior::train::{LogLine, run_identity};
-use kinediff_model::shape_prior::data::{Selection, VaeDataset};
 use kinediff_model::shape_prior::config::SdfClampMode;
-use kinediff_model::shape_prior::loss::clamp_prediction;
+use kinediff_model::shape_prior::data::{Selection, VaeDataset};
 use kinediff_model::shape_prior::inference::LatentFit;
+use kinediff_model::shape_prior::loss::clamp_prediction;
+use kinediff_model::shape_prior::train::{VaeLogLine, run_identity};
+use kinediff_model::training::checkpoint::{
+    CheckpointHeader, KA_VAE_KIND, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint,
+};
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
@@ -41,7 +41,7 @@ fn options(data: &Path, out: &Path, config: RunConfig) -> TrainOptions {
     }
 }
 
-fn read_log(run: &Path) -> Vec<LogLine> {
+fn read_log(run: &Path) -> Vec<VaeLogLine> {
     std::fs::read_to_string(run.join("loss.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
 }
 
@@ -103,7 +103,7 @@ fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it
         if !dir.join("header.json").is_file() {
             continue;
         }
-        let info = kinediff_model::training::checkpoint::read_checkpoint_info(&dir).unwrap();
+        let info = kinediff_model::training::checkpoint::read_checkpoint_info(&dir, &[KA_VAE_KIND]).unwrap();
         let cat = info.header.category.clone();
         assert_eq!(cpu.for_category(&cat).unwrap().identity_hash(), info.header.config_hash, "{}", dir.display());
         checked.push(cat);
@@ -173,12 +173,12 @@ fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
     let mut o = options(d, &run, cfg);
     o.stop_after = Some(2);
     train_vae(&o).unwrap();
-    let (trained, info) = load_model(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
+    let (trained, info) = KaVae::load_checkpoint(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
     assert!(info.config.model.latent_every_layer);
     let out = outputs(d, &trained, &device);
     assert!(out.iter().all(|v| v.is_finite()));
     let dir = write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None).unwrap();
-    let (back, _) = load_model(&dir, None, &device).unwrap();
+    let (back, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
     assert_eq!(out, outputs(d, &back, &device));
 }
 
@@ -333,7 +333,7 @@ fn a_tiny_run_lowers_its_loss_and_writes_its_files() {
         }
     }
     assert_eq!(latest_checkpoint(&run).unwrap().unwrap(), run.join("checkpoints/step_00000040"));
-    let info = read_checkpoint_info(&run.join("checkpoints/step_00000040")).unwrap();
+    let info = read_checkpoint_info(&run.join("checkpoints/step_00000040"), &[KA_VAE_KIND]).unwrap();
     assert_eq!(
         (info.header.category.as_str(), info.header.n_parts, info.header.n_joints, info.header.step),
         ("laptop", 2, 1, 40)
@@ -364,13 +364,13 @@ fn save_and_load_give_identical_outputs() {
     train_vae(&o).unwrap();
     let device = Device::flex();
     let ckpt = latest_checkpoint(&run).unwrap().unwrap();
-    let (m1, info) = load_model(&ckpt, None, &device).unwrap();
+    let (m1, info) = KaVae::load_checkpoint(&ckpt, None, &device).unwrap();
     let out1 = outputs(d, &m1, &device);
     // Written again and re-loaded: the same numbers, bit for bit.
     let again = tmp.path().join("again");
     let header = CheckpointHeader { step: 99, ..info.header.clone() };
     let dir = write_checkpoint(&again, &header, &info.config, &serde_json::json!({}), &m1, None).unwrap();
-    let (m2, _) = load_model(&dir, None, &device).unwrap();
+    let (m2, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
     assert_eq!(out1, outputs(d, &m2, &device));
     // Loading really replaced the initial parameters.
     let fresh = KaVae::new(&info.config.model, &info.header.kinematics, info.config.train.seed, &device);
@@ -397,8 +397,8 @@ fn resume_continues_exactly_like_an_uninterrupted_run() {
     let s = train_vae(&o).unwrap();
     assert_eq!((s.start_step, s.end_step), (4, 12));
     let device = Device::flex();
-    let (ma, _) = load_model(&a.join("checkpoints/step_00000012"), None, &device).unwrap();
-    let (mb, _) = load_model(&b.join("checkpoints/step_00000012"), None, &device).unwrap();
+    let (ma, _) = KaVae::load_checkpoint(&a.join("checkpoints/step_00000012"), None, &device).unwrap();
+    let (mb, _) = KaVae::load_checkpoint(&b.join("checkpoints/step_00000012"), None, &device).unwrap();
     let (oa, ob) = (outputs(d, &ma, &device), outputs(d, &mb, &device));
     assert!(max_abs_diff(&oa, &ob) <= 1e-6, "resumed outputs differ by {}", max_abs_diff(&oa, &ob));
     let (la, lb) = (read_log(&a), read_log(&b));
@@ -422,23 +422,23 @@ fn checkpoints_for_another_category_or_config_are_refused() {
     let data = VaeDataset::load(d, Selection::Training).unwrap();
     let device = Device::flex();
     let ok = run_identity(&data, &tiny_config());
-    load_model(&ckpt, Some(&ok), &device).unwrap();
+    KaVae::load_checkpoint(&ckpt, Some(&ok), &device).unwrap();
     let other = RunIdentity { category: "box".into(), ..ok.clone() };
-    let err = load_model(&ckpt, Some(&other), &device).unwrap_err();
+    let err = KaVae::load_checkpoint(&ckpt, Some(&other), &device).unwrap_err();
     assert!(matches!(err, ModelError::Mismatch { .. }));
     let msg = err.to_string();
     assert!(msg.contains("category = laptop") && msg.contains("category = box"), "{msg}");
     let more_parts = RunIdentity { n_parts: 4, n_joints: 3, ..ok.clone() };
-    assert!(load_model(&ckpt, Some(&more_parts), &device).unwrap_err().to_string().contains("parts"));
+    assert!(KaVae::load_checkpoint(&ckpt, Some(&more_parts), &device).unwrap_err().to_string().contains("parts"));
     let mut cfg = tiny_config();
     cfg.model.latent_dim = 8;
-    let err = load_model(&ckpt, Some(&run_identity(&data, &cfg)), &device).unwrap_err().to_string();
+    let err = KaVae::load_checkpoint(&ckpt, Some(&run_identity(&data, &cfg)), &device).unwrap_err().to_string();
     assert!(err.contains("config hash"), "{err}");
     // A truncated parameter file is an error naming it, not a panic.
     let broken = tmp.path().join("broken");
     copy_dir(&ckpt, &broken);
     std::fs::write(broken.join("model.bpk"), b"not a burnpack").unwrap();
-    let err = load_model(&broken, Some(&ok), &device).unwrap_err().to_string();
+    let err = KaVae::load_checkpoint(&broken, Some(&ok), &device).unwrap_err().to_string();
     assert!(err.contains("model.bpk"), "{err}");
     // Resuming under another config is refused and changes nothing on disk.
     let before = snapshot(&run);
@@ -578,7 +578,7 @@ fn fitting_the_latent_brings_the_decoded_surface_to_the_cloud() {
     let vae = kinediff_model::TrainedVae::load(&run).unwrap();
     let manifest = Manifest::load(d).unwrap();
     let st = &manifest.instances[0].states[0];
-    let cloud = kinediff_model::shape_prior::eval::read_truth(d, st).unwrap().points;
+    let cloud = kinediff_model::eval::metrics::read_truth(d, st).unwrap().points;
     let z = vae.encode(&cloud, 0).unwrap();
     let joints = vae.joints_from_latent(&z).unwrap();
     let fit = LatentFit { iterations: 30, lr: 0.02, pull: 0.0, ..LatentFit::default() };

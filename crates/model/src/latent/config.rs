@@ -1,9 +1,10 @@
 //! Typed configuration of the latent diffusion module: the `[latent.model]`, `[latent.train]`
 //! and `[latent.sample]` sections of a run config.
 
-use crate::shape_prior::config::{DeviceChoice, fnv1a};
 use crate::latent::denoiser::DenoiserConfig;
 use crate::nn::pointnet2::SetAbstractionConfig;
+use crate::training::device::DeviceChoice;
+use crate::training::fingerprint::fnv1a;
 use serde::{Deserialize, Serialize};
 
 /// Network sizes: Gamma's set-abstraction layers and the denoiser.

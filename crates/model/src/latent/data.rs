@@ -6,8 +6,10 @@
 //! KA-VAE's means spread far less than the unit noise a DDPM assumes.
 
 use crate::error::{ModelError, Result};
-use crate::shape_prior::eval::read_truth;
+use crate::eval::metrics::read_truth;
+use crate::latent::preprocess::canonicalise;
 use crate::pose::data::{PoseDataset, PoseSelection};
+use crate::pose::preprocess::subsample;
 use crate::shape_prior::inference::TrainedVae;
 use kinediff_data::dataset::{Manifest, derive_seed};
 use kinediff_geom::{Mat3, Pose, Vec3};
@@ -47,21 +49,6 @@ impl ZStats {
     /// `z * std + mean`.
     pub fn denormalise(&self, z: &[f32]) -> Vec<f32> {
         z.iter().zip(&self.mean).zip(&self.std).map(|((v, m), s)| v * s + m).collect()
-    }
-}
-
-/// Camera-frame points into the normalised canonical frame of `pose`: `R^T (p - t) / scale`.
-pub fn canonicalise(points: &[Vec3], pose: &Pose, scale: f32) -> Vec<Vec3> {
-    let inv = pose.inverse();
-    points.iter().map(|p| inv.apply(*p) / scale).collect()
-}
-
-/// `n` of `points` (without replacement when there are enough, else repeated).
-pub fn subsample(points: &[Vec3], n: usize, rng: &mut impl Rng) -> Vec<Vec3> {
-    if points.len() > n {
-        rand::seq::index::sample(rng, points.len(), n).into_iter().map(|i| points[i]).collect()
-    } else {
-        (0..n).map(|i| if i < points.len() { points[i] } else { points[rng.random_range(0..points.len())] }).collect()
     }
 }
 

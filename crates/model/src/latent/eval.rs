@@ -10,10 +10,11 @@
 //! sampler, and the one-shot regression baseline; each with its sampling and meshing time.
 
 use crate::error::{ModelError, Result};
-use crate::shape_prior::eval::{Cd, Truth, compare_mesh, mean, mean_cd, read_truth};
-use crate::latent::data::{LatentDataset, canonicalise};
-use crate::pose::data::PoseSelection;
+use crate::eval::metrics::{Cd, Truth, compare_mesh, mean, mean_cd, read_truth};
+use crate::latent::data::LatentDataset;
 use crate::latent::inference::{Sampler, TrainedLatent};
+use crate::latent::preprocess::canonicalise;
+use crate::pose::data::PoseSelection;
 use crate::shape_prior::inference::TrainedVae;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use serde::{Deserialize, Serialize};

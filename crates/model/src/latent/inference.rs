@@ -2,19 +2,21 @@
 //! latents out — several samples per view in one batch, by the full ancestral DDPM or the
 //! strided deterministic sampler, or the baseline's one-shot estimate.
 
-use crate::training::checkpoint::{
-    CheckpointInfo, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, load_weights, read_checkpoint_info_of,
-    resolve_checkpoint,
-};
-use crate::shape_prior::config::DeviceChoice;
-use crate::latent::ddpm::Ddpm;
-use crate::training::device::{host, inference_device};
+use crate::baselines::latent_regression::LatentRegressionNet;
 use crate::error::{ModelError, Result};
 use crate::latent::config::LatentConfig;
-use crate::latent::data::{ZStats, subsample};
-use crate::latent::model::{LatentDiffusionNet, LatentRegressionNet};
+use crate::latent::data::ZStats;
+use crate::latent::ddpm::Ddpm;
+use crate::latent::model::LatentDiffusionNet;
 use crate::latent::train::{LatentMethod, VaeReference, latent_section, read_stats, read_vae_reference};
+use crate::pose::preprocess::subsample;
 use crate::shape_prior::inference::TrainedVae;
+use crate::training::checkpoint::{
+    CheckpointInfo, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, load_weights, read_checkpoint_info,
+    resolve_checkpoint,
+};
+use crate::training::device::DeviceChoice;
+use crate::training::device::{host, inference_device};
 use burn::prelude::*;
 use kinediff_geom::Vec3;
 use rand::SeedableRng;
@@ -70,7 +72,7 @@ impl TrainedLatent {
     /// Loads a latent run folder's latest checkpoint, or the checkpoint folder `path` itself.
     pub fn load(path: &Path) -> Result<Self> {
         let dir = resolve_checkpoint(path, "kinediff train latent")?;
-        let info = read_checkpoint_info_of(&dir, &[LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND])?;
+        let info = read_checkpoint_info(&dir, &[LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND])?;
         let cfg = latent_section(&info.config)?.clone();
         let stats = read_stats(&dir)?;
         let vae = read_vae_reference(&dir)?;

@@ -1,9 +1,8 @@
-//! The latent module's networks: Gamma + the Z0-predicting denoiser (the paper's), and the
-//! direct-regression baseline (the same Gamma, max-pooled tokens, an MLP to Z0 in one shot).
+//! The latent module's network: Gamma (PointNet++) and the Z0-predicting denoiser. Its
+//! direct-regression baseline is [`crate::baselines::latent_regression`].
 
 use crate::latent::config::LatentModelConfig;
 use crate::latent::denoiser::LatentDenoiser;
-use crate::nn::mlp::Mlp;
 use crate::nn::pointnet2::PointNet2;
 use burn::prelude::*;
 use kinediff_geom::Vec3;
@@ -34,31 +33,5 @@ impl LatentDiffusionNet {
     /// Standardised Z0 predicted from `z_t [B, D]` at timesteps `t`, for `tokens [B, M, C]`.
     pub fn denoise(&self, z_t: Tensor<2>, t: &[usize], tokens: Tensor<3>) -> Tensor<2> {
         self.denoiser.forward(z_t, t, tokens)
-    }
-}
-
-/// The one-shot baseline.
-#[derive(Module, Debug)]
-pub struct LatentRegressionNet {
-    gamma: PointNet2,
-    head: Mlp,
-}
-
-impl LatentRegressionNet {
-    /// A freshly initialised baseline for latents of `latent_dim`.
-    pub fn new(cfg: &LatentModelConfig, latent_dim: usize, seed: u64, device: &Device) -> Self {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let gamma = PointNet2::new(&cfg.sa, &mut rng, device);
-        let c = gamma.out_dim();
-        let w = cfg.denoiser.width;
-        let head = Mlp::new(&[c, w, w, latent_dim], &mut rng, device);
-        Self { gamma, head }
-    }
-
-    /// Standardised Z0 of canonicalised clouds, `[B, D]`.
-    pub fn forward(&self, clouds: &[Vec<Vec3>], device: &Device) -> Tensor<2> {
-        let tokens = self.gamma.forward(clouds, device);
-        let [b, _, c] = tokens.dims();
-        self.head.forward(tokens.max_dim(1).reshape([b, c]))
     }
 }

@@ -1,27 +1,24 @@
 //! Training of the latent module (`kinediff train latent`): the Z0-predicting denoiser on DDPM
-//! noised KA-VAE latents, `|| eps_theta(Z_t, t, Gamma(C)) - Z0 ||^2` with `t ~ U{1..T}`, or the
-//! one-shot regression baseline. Conditions are single views canonicalised with the
+//! noised KA-VAE latents ([`crate::latent::loss`]), or the one-shot regression baseline
+//! ([`crate::baselines::latent_regression`]). Conditions are single views canonicalised with the
 //! ground-truth pose plus small pose noise. Run conventions as the other trainers; every
 //! checkpoint carries `z_stats.json` (the standardisation) and `vae.json` (which KA-VAE).
 
-use crate::training::checkpoint::{
-    CheckpointHeader, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, RunIdentity, config_hash_for,
-};
-use crate::shape_prior::config::RunConfig;
-use crate::training::device::training_device;
+use crate::baselines::latent_regression::{LatentRegressionNet, regression_loss};
 use crate::error::{ModelError, Result};
 use crate::latent::config::LatentConfig;
-use crate::latent::data::{LatentBatch, LatentDataset, ZStats};
-use crate::latent::model::{LatentDiffusionNet, LatentRegressionNet};
+use crate::latent::data::{LatentDataset, ZStats};
+use crate::latent::loss::{LatentTerms, diffusion_loss};
+use crate::latent::model::LatentDiffusionNet;
 use crate::pose::data::PoseSelection;
-use crate::training::run_folder::prepare_run_folder;
-use crate::training::train_loop::{LogLine, LoopSpec, LossTerms, run_loop};
 use crate::shape_prior::inference::TrainedVae;
-use burn::prelude::*;
+use crate::training::checkpoint::{CheckpointHeader, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, RunIdentity};
+use crate::training::device::training_device;
+use crate::training::run_config::RunConfig;
+use crate::training::run_config::config_hash_for;
+use crate::training::run_folder::prepare_run_folder;
+use crate::training::train_loop::{LogLine, LoopSpec, run_loop};
 use kinediff_data::dataset::derive_seed;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -75,25 +72,6 @@ pub struct LatentTrainOptions {
     pub progress: bool,
     /// Stop after this many steps (`None`: `latent.train.steps`).
     pub stop_after: Option<usize>,
-}
-
-/// Loss of one step.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct LatentTerms {
-    /// Mean squared error of the standardised Z0.
-    pub total: f32,
-}
-
-impl LossTerms for LatentTerms {
-    fn total(&self) -> f32 {
-        self.total
-    }
-    fn series() -> Vec<(&'static str, fn(&Self) -> f32)> {
-        vec![("Z0 MSE", |t| t.total)]
-    }
-    fn message(&self) -> String {
-        format!("loss {:.4}", self.total)
-    }
 }
 
 /// One line of a latent run's `loss.jsonl`.
@@ -153,6 +131,7 @@ pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
         out: &opts.out,
         config: cfg,
         kind,
+        label: kind,
         header: CheckpointHeader::for_run(kind, &data.views.category, &data.views.part_names, &data.views.kinematics, data.views.scale, cfg),
         steps: t.steps,
         stop_after: opts.stop_after,
@@ -192,43 +171,6 @@ pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
 /// JSON bytes of a serialisable value.
 fn json_bytes<T: Serialize>(v: &T) -> Result<Vec<u8>> {
     serde_json::to_vec_pretty(v).map_err(|e| ModelError::Invalid(e.to_string()))
-}
-
-fn mse(pred: Tensor<2>, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
-    let n = b.clouds.len();
-    let target = Tensor::<2>::from_data(TensorData::new(b.target.clone(), [n, d]), device);
-    let loss = (pred - target).powi_scalar(2).mean();
-    let v: Vec<f32> = loss.clone().detach().try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN]);
-    (loss, LatentTerms { total: v.first().copied().unwrap_or(f32::NAN) })
-}
-
-/// The paper's loss at uniformly drawn timesteps.
-pub fn diffusion_loss(
-    net: &LatentDiffusionNet,
-    b: &LatentBatch,
-    ddpm: &crate::latent::ddpm::Ddpm,
-    d: usize,
-    seed: u64,
-    device: &Device,
-) -> (Tensor<1>, LatentTerms) {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let n = b.clouds.len();
-    let mut zt = Vec::with_capacity(n * d);
-    let mut ts = Vec::with_capacity(n);
-    for z0 in b.target.chunks_exact(d) {
-        let t = rng.random_range(1..=ddpm.steps());
-        let xi: Vec<f32> = (0..d).map(|_| rng.sample(StandardNormal)).collect();
-        zt.extend(ddpm.noisy(z0, t, &xi));
-        ts.push(t);
-    }
-    let zt = Tensor::<2>::from_data(TensorData::new(zt, [n, d]), device);
-    let tokens = net.tokens(&b.clouds, device);
-    mse(net.denoise(zt, &ts, tokens), b, d, device)
-}
-
-/// Squared error of the baseline's one-shot estimate.
-pub fn regression_loss(net: &LatentRegressionNet, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
-    mse(net.forward(&b.clouds, device), b, d, device)
 }
 
 /// Reads a checkpoint's `z_stats.json`.

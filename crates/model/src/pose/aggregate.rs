@@ -6,10 +6,11 @@
 //! (the chordal mean for a tight mode), translations, joint states and origins by their
 //! component-wise medians, joint axes by their sign-aligned mean.
 
+use crate::eval::metrics::median_f32;
 use crate::pose::state::ArticulatedPose;
+use glam::Quat;
 use kinediff_geom::transform::geodesic_angle;
 use kinediff_geom::{Mat3, Vec3};
-use glam::Quat;
 use serde::{Deserialize, Serialize};
 
 /// How far the hypotheses spread around the estimate.
@@ -37,8 +38,8 @@ pub fn aggregate(hyps: &[ArticulatedPose], mode_angle_deg: f32) -> (ArticulatedP
     let spread = PoseSpread {
         hypotheses: n,
         mode_fraction: mode.len() as f32 / n.max(1) as f32,
-        rotation_deg: median(&rot_dev),
-        translation_m: median(&trans_dev),
+        rotation_deg: median_f32(&rot_dev),
+        translation_m: median_f32(&trans_dev),
         joint_state: joint_spread,
     };
     (est, spread)
@@ -87,9 +88,9 @@ fn mode_estimate(hyps: &[ArticulatedPose], anchor: usize, members: &[usize]) -> 
     let mut joint_spread = Vec::with_capacity(est.q.len());
     for (k, joint) in est.tree.joints.iter_mut().enumerate() {
         let states: Vec<f32> = mode.iter().map(|h| h.q[k]).collect();
-        let m = median(&states);
+        let m = median_f32(&states);
         est.q[k] = m;
-        joint_spread.push(median(&states.iter().map(|v| (v - m).abs()).collect::<Vec<_>>()));
+        joint_spread.push(median_f32(&states.iter().map(|v| (v - m).abs()).collect::<Vec<_>>()));
         joint.origin = median_vec3(mode.iter().map(|h| h.tree.joints[k].origin));
         let a0 = hyps[anchor].tree.joints[k].axis;
         let sum = mode.iter().map(|h| h.tree.joints[k].axis).fold(Vec3::ZERO, |acc, a| acc + if a.dot(a0) < 0.0 { -a } else { a });
@@ -98,14 +99,10 @@ fn mode_estimate(hyps: &[ArticulatedPose], anchor: usize, members: &[usize]) -> 
     (est, joint_spread)
 }
 
-/// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
-pub fn median(v: &[f32]) -> f32 {
-    crate::training::run_folder::median(&v.iter().map(|x| *x as f64).collect::<Vec<_>>()) as f32
-}
 
 fn median_vec3(it: impl Iterator<Item = Vec3>) -> Vec3 {
     let v: Vec<Vec3> = it.collect();
-    let c = |f: fn(&Vec3) -> f32| median(&v.iter().map(f).collect::<Vec<_>>());
+    let c = |f: fn(&Vec3) -> f32| median_f32(&v.iter().map(f).collect::<Vec<_>>());
     Vec3::new(c(|p| p.x), c(|p| p.y), c(|p| p.z))
 }
 

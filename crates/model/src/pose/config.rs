@@ -5,7 +5,8 @@
 //! sections, less the step count, checkpoint and log periods and the device); sampling settings
 //! change no weight and are left out, so they can be tuned on a trained model.
 
-use crate::shape_prior::config::{DeviceChoice, fnv1a};
+use crate::training::device::DeviceChoice;
+use crate::training::fingerprint::fnv1a;
 use serde::{Deserialize, Serialize};
 
 /// Network sizes of the score model (and of the regression baseline, which shares the encoder).

@@ -7,6 +7,7 @@
 
 use crate::error::{ModelError, Result};
 use crate::nn::kinematics::Kinematics;
+use crate::pose::preprocess::prepare_cloud;
 use crate::pose::state::{ArticulatedPose, PoseLayout};
 use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{Manifest, Split, ViewMeta, derive_seed};
@@ -83,19 +84,6 @@ pub struct PoseBatch {
     pub target: Vec<f32>,
 }
 
-/// `n` points of `points` drawn with `rng` (without replacement when there are enough), centred
-/// on their centroid and divided by `scale`; returns the flat cloud and the centroid.
-pub fn prepare_cloud(points: &[Vec3], n: usize, scale: f32, rng: &mut impl Rng) -> (Vec<f32>, Vec3) {
-    let chosen: Vec<Vec3> = if points.len() > n {
-        rand::seq::index::sample(rng, points.len(), n).into_iter().map(|i| points[i]).collect()
-    } else {
-        (0..n).map(|i| if i < points.len() { points[i] } else { points[rng.random_range(0..points.len())] }).collect()
-    };
-    let centroid = chosen.iter().copied().sum::<Vec3>() / chosen.len().max(1) as f32;
-    let cloud = chosen.iter().flat_map(|p| ((*p - centroid) / scale).to_array()).collect();
-    (cloud, centroid)
-}
-
 impl PoseDataset {
     /// Indices of at most `max` samples spread evenly over the list (`None`: all of them).
     pub fn spread(&self, max: Option<usize>) -> Vec<usize> {
@@ -152,7 +140,7 @@ impl PoseDataset {
                         continue;
                     }
                     let meta: ViewMeta = read_json(&dir.join(&v.meta))?;
-                    let seed = derive_seed(manifest.config.seed, &[0x9053, crate::shape_prior::config::fnv1a(v.id.as_bytes())]);
+                    let seed = derive_seed(manifest.config.seed, &[0x9053, crate::training::fingerprint::fnv1a(v.id.as_bytes())]);
                     let (points, n_points) = read_view_points(&dir.join(&v.npz), seed)?;
                     if meta.part_poses.len() != tree.n_parts || st.q.len() != tree.n_joints() {
                         return Err(ModelError::Invalid(format!(

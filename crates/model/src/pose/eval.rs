@@ -11,7 +11,7 @@
 //! are the generator's own; predicted ones come from kinematic chaining.
 
 use crate::error::Result;
-use crate::pose::aggregate::median;
+use crate::eval::metrics::Stat;
 use crate::pose::data::{PoseDataset, PoseSelection};
 use crate::pose::inference::TrainedPose;
 use crate::pose::train::PoseMethod;
@@ -34,27 +34,6 @@ pub struct EvalPoseOptions {
     /// Test instances (the figures to report) or train instances (to tell under-fitting from
     /// poor generalisation).
     pub selection: PoseSelection,
-}
-
-/// Mean and median of a figure over views (and joints).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Stat {
-    /// Mean.
-    pub mean: f32,
-    /// Median.
-    pub median: f32,
-    /// Values averaged.
-    pub n: usize,
-}
-
-impl Stat {
-    /// The statistic of `v`; `None` when empty.
-    pub fn of(v: &[f32]) -> Option<Self> {
-        if v.is_empty() {
-            return None;
-        }
-        Some(Self { mean: v.iter().sum::<f32>() / v.len() as f32, median: median(v), n: v.len() })
-    }
 }
 
 /// One view's errors.

@@ -5,18 +5,19 @@
 //! the condition feature computed once per cloud, and aggregates them ([`crate::pose::aggregate`]);
 //! the baseline regresses one state.
 
-use crate::training::checkpoint::{CheckpointInfo, POSE_REGRESSION_KIND, POSE_SCORE_KIND, load_weights, read_checkpoint_info_of, resolve_checkpoint};
-use crate::shape_prior::config::DeviceChoice;
-use crate::training::device::{host, inference_device};
+use crate::baselines::pose_regression::RegressionNet;
 use crate::error::{ModelError, Result};
-use crate::pose::pf_ode::{PfOdeOptions, sample_pf_ode};
 use crate::pose::aggregate::{PoseSpread, aggregate, modes};
 use crate::pose::config::{PoseConfig, PoseSampleConfig};
-use crate::pose::data::prepare_cloud;
-use crate::pose::score_net::{RegressionNet, ScoreNet};
+use crate::pose::pf_ode::{PfOdeOptions, sample_pf_ode};
+use crate::pose::preprocess::prepare_cloud;
+use crate::pose::score_net::ScoreNet;
 use crate::pose::state::{ArticulatedPose, PoseLayout};
 use crate::pose::train::{PoseMethod, pose_section};
 use crate::pose::ve_sde::VeSde;
+use crate::training::checkpoint::{CheckpointInfo, POSE_REGRESSION_KIND, POSE_SCORE_KIND, load_weights, read_checkpoint_info, resolve_checkpoint};
+use crate::training::device::DeviceChoice;
+use crate::training::device::{host, inference_device};
 use burn::prelude::*;
 use kinediff_geom::{Pose, Vec3};
 use rand::SeedableRng;
@@ -79,7 +80,7 @@ impl TrainedPose {
     /// Loads a pose run folder's latest checkpoint, or the checkpoint folder `path` itself.
     pub fn load(path: &Path) -> Result<Self> {
         let dir = resolve_checkpoint(path, "kinediff train pose")?;
-        let info = read_checkpoint_info_of(&dir, &[POSE_SCORE_KIND, POSE_REGRESSION_KIND])?;
+        let info = read_checkpoint_info(&dir, &[POSE_SCORE_KIND, POSE_REGRESSION_KIND])?;
         let pose = pose_section(&info.config)?.clone();
         let device = inference_device(pose.train.device).or_else(|_| inference_device(DeviceChoice::Cpu))?;
         let layout = PoseLayout::new(info.header.kinematics.clone(), info.header.scale);

@@ -119,25 +119,3 @@ impl ScoreNet {
         }
     }
 }
-
-/// The direct-regression baseline: the same PointNet encoder, heads straight to x.
-#[derive(Module, Debug)]
-pub struct RegressionNet {
-    cond: PointNet,
-    heads: BlockHeads,
-}
-
-impl RegressionNet {
-    /// A freshly initialised baseline for states of length `6 + 3 + joint_dim`.
-    pub fn new(cfg: &PoseModelConfig, joint_dim: usize, seed: u64, device: &Device) -> Self {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let cond = PointNet::new(&cfg.pointnet_widths, &mut rng, device);
-        let heads = BlockHeads::new(cfg, cond.out_dim(), joint_dim, &mut rng, device);
-        Self { cond, heads }
-    }
-
-    /// Clouds `[B, N, 3]` -> estimated states `[B, dim]`.
-    pub fn forward(&self, cloud: Tensor<3>) -> Tensor<2> {
-        self.heads.forward(self.cond.forward(cloud))
-    }
-}

@@ -1,25 +1,10 @@
-//! Typed TOML run configuration: the KA-VAE's model sizes and training settings, its meshing,
-//! and the pose module's optional `[pose]` section ([`crate::pose::config`]).
-//!
-//! Files live in `configs/` (`tiny.toml` for tests, `cpu.toml` the default, `gpu.toml`). Every
-//! field must be present and known (typos are refused with the field's name); [`RunConfig::validate`]
-//! checks ranges. [`RunConfig::identity_hash`] fingerprints everything that shapes the model or
-//! the training trajectory, so that a checkpoint is never resumed or loaded under another config.
+//! Typed configuration of the KA-VAE shape prior: its network sizes (`[model]`), its training
+//! settings and loss weights (`[train]`) and the meshing of decoded shapes (`[mesh]`), each
+//! checked by its own `validate`. The whole run config that holds them is
+//! [`crate::training::run_config::RunConfig`].
 
-use crate::error::{ModelError, Result};
+use crate::training::device::DeviceChoice;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
-use std::path::Path;
-
-/// Compute device of a run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DeviceChoice {
-    /// Burn's `flex` CPU backend.
-    Cpu,
-    /// Burn's Vulkan (wgpu) backend; needs the crate's `gpu` feature.
-    Gpu,
-}
 
 /// Network sizes of the KA-VAE (PointNet Phi, Theta_enc, Psi, Theta_dec, Omega).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -132,41 +117,6 @@ pub struct TrainConfig {
     pub device: DeviceChoice,
 }
 
-/// A whole run configuration (`configs/*.toml`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RunConfig {
-    /// Network sizes.
-    pub model: ModelConfig,
-    /// Training settings.
-    pub train: TrainConfig,
-    /// Meshing of decoded shapes (optional section; not part of the identity hash).
-    #[serde(default)]
-    pub mesh: MeshConfig,
-    /// The pose and joint module (optional section; its own identity hash).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pose: Option<crate::pose::config::PoseConfig>,
-    /// The latent diffusion module (optional section; its own identity hash).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub latent: Option<crate::latent::config::LatentConfig>,
-    /// The A-SDF-style baseline (optional section; its own identity hash).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub asdf: Option<crate::baselines::asdf::config::AsdfConfig>,
-    /// Per-category changes to `[model]` (`[category.box.model]`), applied by
-    /// [`RunConfig::for_category`] when a KA-VAE of that category is trained; empty by default.
-    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
-    pub category: BTreeMap<String, CategoryOverride>,
-}
-
-/// What one category changes in a run config.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CategoryOverride {
-    /// `[model]` keys and their values for this category.
-    #[serde(default)]
-    pub model: toml::Table,
-}
-
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
 /// nodes along the longest side of the box `[-bound, bound]^3` (normalised canonical units).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -236,64 +186,10 @@ impl MeshConfig {
     }
 }
 
-impl RunConfig {
-    /// Reads and validates a TOML config, naming the file and the field at fault.
-    pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
-        Self::from_toml(&text, path)
-    }
-
-    /// Parses and validates TOML text; `path` is only used in messages.
-    pub fn from_toml(text: &str, path: &Path) -> Result<Self> {
-        let cfg: RunConfig = toml::from_str(text).map_err(|e| ModelError::config(path, e.to_string()))?;
-        cfg.validate().map_err(|what| ModelError::config(path, what))?;
-        // Every override must apply, so that a typo is refused here, not at training time.
-        for cat in cfg.category.keys() {
-            cfg.apply_category(cat).map_err(|what| ModelError::config(path, what))?;
-        }
-        Ok(cfg)
-    }
-
-    /// The config a KA-VAE of `category` trains with: `[category.<category>.model]` applied
-    /// over `[model]`, and the per-category tables dropped (so the fingerprint is that of the
-    /// resolved config alone; a category without an override keeps the config's own).
-    pub fn for_category(&self, category: &str) -> Result<Self> {
-        self.apply_category(category).map_err(|what| ModelError::config("<config>", what))
-    }
-
-    /// [`Self::for_category`], the message naming the table at fault.
-    fn apply_category(&self, category: &str) -> std::result::Result<Self, String> {
-        let mut out = self.clone();
-        out.category.clear();
-        let Some(over) = self.category.get(category) else { return Ok(out) };
-        let at = format!("category.{category}.model");
-        let mut model = toml::Table::try_from(&self.model).map_err(|e| format!("{at}: {e}"))?;
-        // An unknown key is refused by [model]'s own deny_unknown_fields, with its name.
-        model.extend(over.model.clone());
-        out.model = model.try_into().map_err(|e| format!("{at}: {e}"))?;
-        out.validate().map_err(|what| format!("{at}: {what}"))?;
-        Ok(out)
-    }
-
-    /// The config as TOML text (what is written beside checkpoints).
-    pub fn to_toml(&self) -> Result<String> {
-        toml::to_string(self).map_err(|e| ModelError::Invalid(format!("cannot write config as TOML: {e}")))
-    }
-
-    /// Checks every range; the message names the field at fault.
+impl ModelConfig {
+    /// Checks the ranges; the message names the field at fault.
     pub fn validate(&self) -> std::result::Result<(), String> {
-        self.mesh.validate()?;
-        if let Some(p) = &self.pose {
-            p.validate()?;
-        }
-        if let Some(l) = &self.latent {
-            l.validate()?;
-        }
-        if let Some(a) = &self.asdf {
-            a.validate()?;
-        }
-        let m = &self.model;
-        let t = &self.train;
+        let m = self;
         if m.pointnet_widths.is_empty() {
             return Err("model.pointnet_widths must list at least one width".into());
         }
@@ -306,6 +202,31 @@ impl RunConfig {
             ("model.sdf_hidden", m.sdf_hidden),
             ("model.sdf_layers", m.sdf_layers),
             ("model.head_hidden", m.head_hidden),
+        ] {
+            if v == 0 {
+                return Err(format!("{name} must be at least 1"));
+            }
+        }
+        if m.pointnet_widths.contains(&0) {
+            return Err("model.pointnet_widths must be positive".into());
+        }
+        if !(m.logvar_init.is_finite() && (-12.0..=6.0).contains(&m.logvar_init)) {
+            return Err(format!("model.logvar_init = {} must be in [-12, 6]", m.logvar_init));
+        }
+        for (name, v) in [("model.fourier_sigma", m.fourier_sigma as f64), ("model.seg_temperature", m.seg_temperature as f64)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("{name} = {v} must be a positive number"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl TrainConfig {
+    /// Checks the ranges; the message names the field at fault.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        let t = self;
+        for (name, v) in [
             ("train.steps", t.steps),
             ("train.batch_size", t.batch_size),
             ("train.points_per_cloud", t.points_per_cloud),
@@ -316,18 +237,10 @@ impl RunConfig {
                 return Err(format!("{name} must be at least 1"));
             }
         }
-        if m.pointnet_widths.contains(&0) {
-            return Err("model.pointnet_widths must be positive".into());
-        }
         if t.queries_per_shape < 2 {
             return Err("train.queries_per_shape must be at least 2 (half outside, half inside)".into());
         }
-        if !(m.logvar_init.is_finite() && (-12.0..=6.0).contains(&m.logvar_init)) {
-            return Err(format!("model.logvar_init = {} must be in [-12, 6]", m.logvar_init));
-        }
         let positive = [
-            ("model.fourier_sigma", m.fourier_sigma as f64),
-            ("model.seg_temperature", m.seg_temperature as f64),
             ("train.lr", t.lr),
             ("train.lr_decay", t.lr_decay),
             ("train.prior_std", t.prior_std as f64),
@@ -354,34 +267,4 @@ impl RunConfig {
         }
         Ok(())
     }
-
-    /// FNV-1a fingerprint of everything that shapes the model or the training trajectory:
-    /// the model and train sections except `train.steps`, `train.checkpoint_every`,
-    /// `train.log_every` and `train.device` (so a run may be extended or moved to another device
-    /// and resumed); `[mesh]` changes no weight and is left out.
-    pub fn identity_hash(&self) -> String {
-        let mut c = self.clone();
-        c.train.steps = 0;
-        c.train.checkpoint_every = 0;
-        c.train.log_every = 0;
-        c.train.device = DeviceChoice::Cpu;
-        // The same text as a config without a `[mesh]` section, so older checkpoints still match.
-        #[derive(Serialize)]
-        struct Hashed<'a> {
-            model: &'a ModelConfig,
-            train: &'a TrainConfig,
-        }
-        let text = serde_json::to_string(&Hashed { model: &c.model, train: &c.train }).unwrap_or_default();
-        format!("{:016x}", fnv1a(text.as_bytes()))
-    }
-}
-
-/// 64-bit FNV-1a hash (stable across platforms and Rust versions).
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
 }

@@ -13,17 +13,15 @@
 //! space, lost walls), and the time to encode, decode and mesh.
 
 use crate::error::{ModelError, Result};
-use crate::shape_prior::meshing::{PartField, PartMeshes};
-use crate::shape_prior::inference::{DecodedField, LatentFit, TrainedVae};
+use crate::eval::metrics::{Cd, Truth, compare_mesh, mean, mean_cd, read_truth};
 use crate::shape_prior::data::{SampleSet, read_sdf};
+use crate::shape_prior::inference::{DecodedField, LatentFit, TrainedVae};
+use crate::shape_prior::meshing::PartField;
 use glam::Vec3;
 use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
-use kinediff_data::files::{npz_array, open_npz, read_json};
-use kinediff_geom::chamfer::ChamferPair;
+use kinediff_data::files::read_json;
 use kinediff_geom::joint_error::{direction_angle_error_deg, line_distance};
-use kinediff_geom::part_chamfer::{LabelledPoints, part_chamfer};
-use kinediff_geom::sampling::sample_surface;
 use kinediff_geom::{JointKind, KinematicTree};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -69,21 +67,6 @@ pub enum Task {
     Reconstruction,
     /// Decode at a held-out state.
     Generation,
-}
-
-/// A Chamfer pair x1000 (unit-sphere units).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Cd {
-    /// CD-L1 x1000 (the paper's text).
-    pub l1: f64,
-    /// CD-L2 x1000 (A-SDF's code).
-    pub l2: f64,
-}
-
-impl From<ChamferPair> for Cd {
-    fn from(c: ChamferPair) -> Self {
-        Self { l1: c.l1 * 1000.0, l2: c.l2 * 1000.0 }
-    }
 }
 
 /// Samples farther than this outside every part (unit-sphere units: 3 % of the radius) are
@@ -219,36 +202,6 @@ pub struct EvalVaeReport {
     pub generation: Option<TaskSummary>,
     /// Every shape.
     pub shapes: Vec<ShapeEval>,
-}
-
-/// Ground truth of one (instance, state): its surface samples (canonical metres) and labels.
-pub struct Truth {
-    /// Surface points, canonical metres.
-    pub points: Vec<Vec3>,
-    /// Part label of every point.
-    pub labels: Vec<u32>,
-}
-
-/// Reads a state's `surface.npz`.
-pub fn read_truth(dir: &Path, st: &StateEntry) -> Result<Truth> {
-    let path = dir.join(&st.surface);
-    let mut npz = open_npz(&path)?;
-    let pts = npz_array::<f32>(&mut npz, &path, "points")?;
-    let labels = npz_array::<u8>(&mut npz, &path, "labels")?;
-    let n = pts.shape()[0];
-    if pts.ndim() != 2 || pts.shape()[1] != 3 || labels.len() != n || n == 0 {
-        return Err(ModelError::Invalid(format!(
-            "{}: 'points' {:?} and 'labels' {:?} do not describe N > 0 labelled points",
-            path.display(),
-            pts.shape(),
-            labels.shape()
-        )));
-    }
-    let v: Vec<f32> = pts.iter().copied().collect();
-    Ok(Truth {
-        points: v.chunks_exact(3).map(Vec3::from_slice).collect(),
-        labels: labels.iter().map(|&l| l as u32).collect(),
-    })
 }
 
 /// Evaluates `vae` on the test instances of `opts.data`, ticking `progress` once per shape.
@@ -427,46 +380,6 @@ fn sign_errors(field: &DecodedField<'_>, dir: &Path, st: &StateEntry, seed: u64)
         false_inside: share(&outside, |d| d > FREE_SPACE_MIN, |v| v < 0.0)?,
         missed_inside: share(&inside, |d| d < 0.0, |v| v > 0.0)?,
     })
-}
-
-/// CD-w, CD-s and CD-m (x1000, unit sphere of the truth) of a decoded mesh against the ground
-/// truth, from `samples` area-weighted mesh samples; all `None` for an empty mesh (counted by
-/// the callers, never given a value).
-pub fn compare_mesh(meshes: &PartMeshes, truth: &Truth, samples: usize, seed: u64) -> Result<(Option<Cd>, Option<Cd>, Option<Cd>)> {
-    let (pred_pts, pred_labels) = labelled_samples(meshes, samples, seed)?;
-    if pred_pts.is_empty() {
-        return Ok((None, None, None));
-    }
-    let c = part_chamfer(
-        LabelledPoints { points: &pred_pts, labels: &pred_labels },
-        LabelledPoints { points: &truth.points, labels: &truth.labels },
-        |l| l == 0,
-    )
-    .map_err(|e| ModelError::Invalid(e.to_string()))?;
-    Ok((Some(c.whole.into()), c.static_parts.map(Cd::from), c.movable_parts.map(Cd::from)))
-}
-
-/// `n` area-weighted samples of the object mesh with their faces' part labels (empty for an
-/// empty mesh).
-pub fn labelled_samples(meshes: &PartMeshes, n: usize, seed: u64) -> Result<(Vec<Vec3>, Vec<u32>)> {
-    if meshes.object.is_empty() || meshes.object.area() <= 0.0 {
-        return Ok((Vec::new(), Vec::new()));
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5A3]));
-    let s = sample_surface(&meshes.object, n, &mut rng)
-        .map_err(|e| ModelError::Invalid(format!("sampling the mesh: {e}")))?;
-    Ok(s.into_iter().map(|(p, f)| (p, meshes.face_labels[f as usize])).unzip())
-}
-
-/// Mean of the values (`None` when there are none).
-pub fn mean(v: impl IntoIterator<Item = f64>) -> Option<f64> {
-    let (s, n) = v.into_iter().fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
-    (n > 0).then(|| s / n as f64)
-}
-
-/// Mean of Chamfer pairs (`None` when there are none).
-pub fn mean_cd<'a>(v: impl Iterator<Item = &'a Cd> + Clone) -> Option<Cd> {
-    Some(Cd { l1: mean(v.clone().map(|c| c.l1))?, l2: mean(v.map(|c| c.l2))? })
 }
 
 fn summarise(shapes: &[&ShapeEval], vae: &TrainedVae) -> TaskSummary {

@@ -4,15 +4,16 @@
 //! Inputs and outputs of this API are in canonical metres (the dataset's canonical frame); the
 //! normalisation by the category scale happens inside.
 
-use crate::training::checkpoint::{CheckpointInfo, load_model, resolve_checkpoint};
-use crate::shape_prior::config::{DeviceChoice, MeshConfig};
-use crate::training::device::{host, inference_device};
 use crate::error::{ModelError, Result};
-use crate::training::host_adam::HostAdam;
-use crate::shape_prior::ka_vae::KaVae;
 use crate::nn::kinematics::Kinematics;
-use crate::shape_prior::meshing::{PartField, PartMeshes, mesh_parts};
 use crate::nn::part_frames::JointParams;
+use crate::shape_prior::config::MeshConfig;
+use crate::shape_prior::ka_vae::KaVae;
+use crate::shape_prior::meshing::{PartField, PartMeshes, mesh_parts};
+use crate::training::checkpoint::{CheckpointInfo, KA_VAE_KIND, read_checkpoint_info, resolve_checkpoint};
+use crate::training::device::DeviceChoice;
+use crate::training::device::{host, inference_device};
+use crate::training::host_adam::HostAdam;
 use burn::prelude::*;
 use glam::Vec3;
 use kinediff_data::dataset::derive_seed;
@@ -67,12 +68,12 @@ impl TrainedVae {
     /// Loads a run folder's latest checkpoint, or the checkpoint folder `path` itself.
     pub fn load(path: &Path) -> Result<Self> {
         let dir = resolve_checkpoint(path, "kinediff train vae")?;
-        let probe = crate::training::checkpoint::read_checkpoint_info(&dir)?;
+        let probe = read_checkpoint_info(&dir, &[KA_VAE_KIND])?;
         // A model trained on the GPU still runs on the CPU when this build has no GPU backend.
         let device = inference_device(probe.config.train.device).or_else(|_| inference_device(DeviceChoice::Cpu))?;
-        let (model, info) = load_model(&dir, None, &device)?;
+        let (model, info) = KaVae::load_checkpoint(&dir, None, &device)?;
         let fit_device = device.clone().autodiff();
-        let fit_model = load_model(&dir, None, &fit_device)?.0.no_grad();
+        let fit_model = KaVae::load_checkpoint(&dir, None, &fit_device)?.0.no_grad();
         Ok(Self { model, fit_model, info, device, fit_device })
     }
 

@@ -3,15 +3,18 @@
 //! `alpha = Psi(A)`, `F_kg = Theta_dec(concat(Z, alpha))`, `[SDF_Q, S, A_hat] = Omega(Q | F_kg)`,
 //! plus the joint-parameter head of Omega on Z.
 
-use crate::shape_prior::articulation_decoder::{ArticulationDecoder, Decoded, unit_axes};
-use crate::shape_prior::config::ModelConfig;
+use crate::error::Result;
 use crate::nn::kinematics::Kinematics;
 use crate::nn::mlp::Mlp;
 use crate::nn::part_frames::JointParams;
 use crate::nn::pointnet::PointNet;
+use crate::shape_prior::articulation_decoder::{ArticulationDecoder, Decoded, unit_axes};
+use crate::shape_prior::config::ModelConfig;
+use crate::training::checkpoint::{CheckpointInfo, KA_VAE_KIND, RunIdentity, load_weights, read_checkpoint_info};
 use burn::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::path::Path;
 
 /// Everything one forward pass produces.
 #[derive(Clone, Debug)]
@@ -56,6 +59,17 @@ impl KaVae {
         let theta_dec = Mlp::new(&[2 * cfg.latent_dim, cfg.dec_hidden, cfg.feature_dim], &mut rng, device);
         let omega = ArticulationDecoder::new(cfg, kin, &mut rng, device);
         Self { phi, theta_enc, psi, theta_dec, omega, latent_dim: cfg.latent_dim }
+    }
+
+    /// Loads a KA-VAE checkpoint folder onto `device`, after checking its header against
+    /// `expect` (when given).
+    pub fn load_checkpoint(dir: &Path, expect: Option<&RunIdentity>, device: &Device) -> Result<(Self, CheckpointInfo)> {
+        let info = read_checkpoint_info(dir, &[KA_VAE_KIND])?;
+        if let Some(e) = expect {
+            e.check(&info.header, dir)?;
+        }
+        let fresh = Self::new(&info.config.model, &info.header.kinematics, info.config.train.seed, device);
+        Ok((load_weights(dir, fresh)?, info))
     }
 
     /// Latent size D_z.

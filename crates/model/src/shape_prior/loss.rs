@@ -15,8 +15,9 @@
 //!   dimension's batch-mean KL counts at least `free_bits` nats).
 
 use crate::shape_prior::config::{SdfClampMode, TrainConfig};
-use crate::shape_prior::ka_vae::VaeOutput;
 use crate::shape_prior::data::BatchTensors;
+use crate::shape_prior::ka_vae::VaeOutput;
+use crate::training::train_loop::LossTerms;
 use burn::prelude::*;
 use burn::tensor::activation::log_softmax;
 use serde::{Deserialize, Serialize};
@@ -80,7 +81,7 @@ impl LossSettings {
 /// Every term of one step's loss, for logging (unweighted terms, plus the weighted total).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct LossTerms {
+pub struct VaeTerms {
     /// The weighted total that was minimised.
     pub total: f32,
     /// Per-part SDF L1 (clamped, sign-weighted).
@@ -107,6 +108,25 @@ pub struct LossTerms {
     pub active_dims: f32,
 }
 
+impl LossTerms for VaeTerms {
+    fn total(&self) -> f32 {
+        self.total
+    }
+    fn series() -> Vec<(&'static str, fn(&Self) -> f32)> {
+        vec![
+            ("total", |t| t.total),
+            ("sdf L1", |t| t.sdf),
+            ("seg CE", |t| t.seg),
+            ("joint state L1", |t| t.joint_state),
+            ("joint params L1", |t| t.joint_params),
+            ("KL", |t| t.kl),
+        ]
+    }
+    fn message(&self) -> String {
+        format!("loss {:.4} sdf {:.4} kl {:.2}", self.total, self.sdf, self.kl)
+    }
+}
+
 /// L1 between the axis head's raw output and the unit target axes, `[B, J, 3]` each.
 ///
 /// On the raw output, not the normalised axis: through the normalisation, per-component L1 has
@@ -131,7 +151,7 @@ pub fn clamp_prediction(pred: Tensor<3>, target: &Tensor<3>, d: f32, mode: SdfCl
 
 /// Computes the loss of a forward pass at `step`; returns the differentiable total and every
 /// term read back to the host.
-pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step: usize) -> (Tensor<1>, LossTerms) {
+pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step: usize) -> (Tensor<1>, VaeTerms) {
     let d = s.sdf_clamp;
     let pred = clamp_prediction(out.decoded.part_sdf.clone(), &batch.part_sdf, d, s.sdf_clamp_mode);
     let gt = batch.part_sdf.clone().clamp(-d, d);
@@ -179,7 +199,7 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
     .detach();
     let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 10]);
     let at = |i: usize| v.get(i).copied().unwrap_or(f32::NAN);
-    let terms = LossTerms {
+    let terms = VaeTerms {
         total: at(0),
         sdf: at(1),
         seg: at(2),

@@ -1,5 +1,6 @@
-//! KA-VAE checkpoints: one folder per saved step, written atomically (a temporary sibling
-//! folder renamed into place), holding
+//! Checkpoints of every trained model (the KA-VAE, the pose score model, the latent diffusion
+//! model and the baselines; the header's `model` field names the kind): one folder per saved
+//! step, written atomically (a temporary sibling folder renamed into place), holding
 //!
 //! ```text
 //! RUN/checkpoints/step_00001000/header.json   what the model is for (category, parts, joints,
@@ -13,10 +14,9 @@
 //! Loading checks the header against the caller's [`RunIdentity`] and refuses a checkpoint of
 //! another category, kinematic structure, scale or config with a message naming the field.
 
-use crate::shape_prior::config::RunConfig;
 use crate::error::{ModelError, Result};
-use crate::shape_prior::ka_vae::KaVae;
 use crate::nn::kinematics::Kinematics;
+use crate::training::run_config::{RunConfig, config_hash_for};
 use burn::optim::ModuleOptimizer;
 use burn::prelude::*;
 use burn::store::ModuleRecord;
@@ -25,7 +25,7 @@ use std::path::{Path, PathBuf};
 
 /// Version of the checkpoint layout.
 pub const CHECKPOINT_FORMAT: u32 = 1;
-/// The model kind recorded in KA-VAE headers.
+/// The model kind of the KA-VAE shape prior.
 pub const KA_VAE_KIND: &str = "ka-vae";
 /// The model kind of the pose and joint score network.
 pub const POSE_SCORE_KIND: &str = "pose-score";
@@ -39,39 +39,12 @@ pub const LATENT_REGRESSION_KIND: &str = "latent-regression";
 /// The model kind of the A-SDF-style auto-decoder baseline.
 pub const ASDF_KIND: &str = "asdf";
 
-/// The config fingerprint a checkpoint of `kind` carries: the KA-VAE's sections, or the
-/// `[pose]` section with the kind (a score run never resumes as a baseline).
-pub fn config_hash_for(kind: &str, config: &RunConfig) -> String {
-    match kind {
-        POSE_SCORE_KIND | POSE_REGRESSION_KIND => match &config.pose {
-            Some(p) => {
-                let mut p = p.clone();
-                if kind == POSE_REGRESSION_KIND {
-                    // The baseline has no score to parameterise: the same weights either way.
-                    p.model.preconditioning = crate::pose::config::Preconditioning::Epsilon;
-                }
-                format!("{:016x}", crate::shape_prior::config::fnv1a(format!("{kind}:{}", p.identity_hash()).as_bytes()))
-            }
-            None => "no-pose-section".into(),
-        },
-        LATENT_DIFFUSION_KIND | LATENT_REGRESSION_KIND => match &config.latent {
-            Some(l) => format!("{:016x}", crate::shape_prior::config::fnv1a(format!("{kind}:{}", l.identity_hash()).as_bytes())),
-            None => "no-latent-section".into(),
-        },
-        ASDF_KIND => match &config.asdf {
-            Some(a) => format!("{:016x}", crate::shape_prior::config::fnv1a(format!("{kind}:{}", a.identity_hash()).as_bytes())),
-            None => "no-asdf-section".into(),
-        },
-        _ => config.identity_hash(),
-    }
-}
-
 /// `header.json` of a checkpoint.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CheckpointHeader {
     /// Layout version.
     pub format_version: u32,
-    /// Model kind (`ka-vae`).
+    /// Model kind (one of the `*_KIND` constants).
     pub model: String,
     /// Program and version that wrote it.
     pub generator: String,
@@ -277,14 +250,8 @@ pub fn resolve_checkpoint(path: &Path, train: &str) -> Result<PathBuf> {
     }
 }
 
-/// Reads a KA-VAE checkpoint's header and config (no tensors), refusing unknown layouts and
-/// other models.
-pub fn read_checkpoint_info(dir: &Path) -> Result<CheckpointInfo> {
-    read_checkpoint_info_of(dir, &[KA_VAE_KIND])
-}
-
 /// Reads the header and config of a checkpoint holding one of the model `kinds`.
-pub fn read_checkpoint_info_of(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo> {
+pub fn read_checkpoint_info(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo> {
     let hp = dir.join("header.json");
     if !hp.exists() {
         return Err(ModelError::checkpoint(dir, "no header.json: not a kinediff checkpoint folder"));
@@ -312,16 +279,6 @@ pub fn read_checkpoint_info_of(dir: &Path, kinds: &[&str]) -> Result<CheckpointI
         ));
     }
     Ok(CheckpointInfo { dir: dir.to_path_buf(), header, config })
-}
-
-/// Loads a checkpoint's model onto `device`, after checking it against `expect` (when given).
-pub fn load_model(dir: &Path, expect: Option<&RunIdentity>, device: &Device) -> Result<(KaVae, CheckpointInfo)> {
-    let info = read_checkpoint_info(dir)?;
-    if let Some(e) = expect {
-        e.check(&info.header, dir)?;
-    }
-    let fresh = KaVae::new(&info.config.model, &info.header.kinematics, info.config.train.seed, device);
-    Ok((load_weights(dir, fresh)?, info))
 }
 
 /// Loads the parameters saved in a checkpoint folder into a freshly built `model`.

@@ -1,11 +1,21 @@
 //! The compute device a config asks for: Burn's `flex` CPU backend, or Vulkan (wgpu) with the
 //! `gpu` feature.
 
-use crate::shape_prior::config::DeviceChoice;
 #[cfg(not(feature = "gpu"))]
 use crate::error::ModelError;
 use crate::error::Result;
 use burn::prelude::Device;
+use serde::{Deserialize, Serialize};
+
+/// Compute device of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DeviceChoice {
+    /// Burn's `flex` CPU backend.
+    Cpu,
+    /// Burn's Vulkan (wgpu) backend; needs the crate's `gpu` feature.
+    Gpu,
+}
 
 /// The plain (inference) device for a choice; refused when this build cannot provide it.
 pub fn inference_device(choice: DeviceChoice) -> Result<Device> {

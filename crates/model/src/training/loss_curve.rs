@@ -2,14 +2,13 @@
 //! Mono font, PNG encoding by the `image` crate, written atomically).
 
 use crate::error::{ModelError, Result};
-use crate::shape_prior::loss::LossTerms;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::path::Path;
 use std::sync::Once;
 
 /// DejaVu Sans Mono (Bitstream Vera licence, see `assets/DejaVuSansMono-LICENSE.txt`).
-static FONT: &[u8] = include_bytes!("../assets/DejaVuSansMono.ttf");
+static FONT: &[u8] = include_bytes!("../../assets/DejaVuSansMono.ttf");
 static REGISTER: Once = Once::new();
 
 fn register_font() {
@@ -17,21 +16,6 @@ fn register_font() {
         // The bundled font is a valid TrueType file; a failure only leaves text undrawn.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     });
-}
-
-/// Draws the KA-VAE's loss terms against the step (log scale) into `path` (PNG, 960 x 540).
-pub fn plot_loss_curve(path: &Path, title: &str, log: &[(usize, LossTerms)]) -> Result<()> {
-    let terms: [(&str, fn(&LossTerms) -> f32); 6] = [
-        ("total", |t| t.total),
-        ("sdf L1", |t| t.sdf),
-        ("seg CE", |t| t.seg),
-        ("joint state L1", |t| t.joint_state),
-        ("joint params L1", |t| t.joint_params),
-        ("KL", |t| t.kl),
-    ];
-    let series: Vec<(&str, Vec<(usize, f32)>)> =
-        terms.iter().map(|(name, f)| (*name, log.iter().map(|(s, t)| (*s, f(t))).collect())).collect();
-    plot_series(path, title, &series)
 }
 
 /// Draws named series of (step, value) against the step (log scale) into `path` (PNG,

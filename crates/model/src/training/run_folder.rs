@@ -2,9 +2,10 @@
 //! resume from (checked against the run's identity), keep the JSONL loss log consistent with
 //! that checkpoint, and write text files atomically.
 
-use crate::training::checkpoint::{RunIdentity, config_hash_for, latest_checkpoint, read_checkpoint_info_of};
-use crate::shape_prior::config::RunConfig;
 use crate::error::{ModelError, Result};
+use crate::training::checkpoint::{RunIdentity, latest_checkpoint, read_checkpoint_info};
+use crate::training::run_config::RunConfig;
+use crate::training::run_config::config_hash_for;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
@@ -36,7 +37,7 @@ pub fn prepare_run_folder(out: &Path, resume: bool, identity: &RunIdentity, kind
     }
     match latest_checkpoint(out)? {
         Some(dir) => {
-            let info = read_checkpoint_info_of(&dir, &[kind])?;
+            let info = read_checkpoint_info(&dir, &[kind])?;
             identity.check(&info.header, &dir)?;
             Ok(Some(dir))
         }
@@ -88,13 +89,4 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
     })
 }
 
-/// Median of a slice (0 when empty; the mean of the two middle values for even lengths).
-pub fn median(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let mut s = v.to_vec();
-    s.sort_by(|a, b| a.total_cmp(b));
-    let n = s.len();
-    if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
-}
+

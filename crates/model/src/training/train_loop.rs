@@ -1,15 +1,16 @@
-//! The optimisation loop shared by the pose and latent trainers: Adam with a step-decayed
+//! The optimisation loop every trainer shares (KA-VAE, pose, latent, A-SDF): Adam with a step-decayed
 //! learning rate, a JSONL loss log kept consistent with the resumed checkpoint, a progress bar,
 //! periodic atomic checkpoints (with optional extra files) and a loss-curve PNG.
 //!
 //! Every random draw belongs to the caller's `loss(model, step)`, which must be a function of
 //! the step, so that a resumed run continues exactly like an uninterrupted one.
 
-use crate::training::checkpoint::{CheckpointHeader, load_optimizer, load_weights, read_checkpoint_info_of, write_checkpoint_with};
-use crate::shape_prior::config::RunConfig;
 use crate::error::{ModelError, Result};
+use crate::eval::metrics::median;
+use crate::training::checkpoint::{CheckpointHeader, load_optimizer, load_weights, read_checkpoint_info, write_checkpoint_with};
 use crate::training::loss_curve::plot_series;
-use crate::training::run_folder::{LogStep, median, read_log, rewrite_log, write_text};
+use crate::training::run_config::RunConfig;
+use crate::training::run_folder::{LogStep, read_log, rewrite_log, write_text};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::prelude::*;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -57,6 +58,8 @@ pub struct LoopSpec<'a> {
     pub config: &'a RunConfig,
     /// Model kind (checkpoint headers).
     pub kind: &'a str,
+    /// The run's name in progress lines (`train <label>: step ...`).
+    pub label: &'a str,
     /// Header of the run's checkpoints (its `step` is set per checkpoint).
     pub header: CheckpointHeader,
     /// Total steps of the config.
@@ -110,7 +113,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
     let mut optim: ModuleOptimizer = AdamConfig::new().init();
     let (mut model, start_step, mut checkpoint) = match &resume_from {
         Some(dir) => {
-            let info = read_checkpoint_info_of(dir, &[spec.kind])?;
+            let info = read_checkpoint_info(dir, &[spec.kind])?;
             optim = load_optimizer(dir, optim)?;
             (load_weights(dir, fresh)?, info.header.step, Some(dir.clone()))
         }
@@ -125,7 +128,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
     rewrite_log(&log_path, &log)?;
     let bar = if spec.progress { ProgressBar::new(spec.steps as u64) } else { ProgressBar::hidden() };
     bar.set_style(
-        ProgressStyle::with_template(&format!("train {} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})", spec.kind))
+        ProgressStyle::with_template(&format!("train {} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})", spec.label))
             .unwrap_or_else(|_| ProgressStyle::default_bar())
             .progress_chars("=> "),
     );
@@ -161,7 +164,9 @@ pub fn run_loop<M: Module, T: LossTerms>(
         bar.set_message(terms.message());
         bar.set_position(done as u64);
         if done % spec.checkpoint_every == 0 || done == end_step {
-            let metrics = serde_json::json!({ "step": done, "last": terms, "median_step_s": median(&times) });
+            let recent: Vec<f32> = log.iter().rev().take(10).map(|l| l.terms.total()).collect();
+            let recent_total = recent.iter().sum::<f32>() / recent.len().max(1) as f32;
+            let metrics = serde_json::json!({ "step": done, "last": terms, "recent_total": recent_total, "median_step_s": median(&times) });
             let mut header = spec.header.clone();
             header.step = done;
             checkpoint =
@@ -169,7 +174,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
             let series: Vec<(&str, Vec<(usize, f32)>)> =
                 T::series().into_iter().map(|(n, f)| (n, log.iter().map(|l| (l.step, f(&l.terms))).collect())).collect();
             plot_series(&spec.out.join("loss.png"), &spec.title, &series)?;
-            report_checkpoint(&bar, spec.progress, spec.kind, (done, spec.steps), median(&times), &terms.message());
+            report_checkpoint(&bar, spec.progress, spec.label, (done, spec.steps), median(&times), &terms.message());
         }
     }
     bar.finish_and_clear();
@@ -179,7 +184,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
 /// Writes one plain line per checkpoint to stderr where progress was asked for but the bar cannot
 /// draw (stderr is a log file, not a terminal), so that a long run in the background still
 /// says how far it is.
-pub(crate) fn report_checkpoint(bar: &ProgressBar, asked: bool, what: &str, (done, steps): (usize, usize), step_s: f64, msg: &str) {
+fn report_checkpoint(bar: &ProgressBar, asked: bool, what: &str, (done, steps): (usize, usize), step_s: f64, msg: &str) {
     if asked && bar.is_hidden() {
         let left_s = steps.saturating_sub(done) as f64 * step_s;
         let left = if done >= steps {

@@ -1,7 +1,8 @@
 //! Typed configuration of the A-SDF-style baseline (Mu et al. 2021): the `[asdf.model]`,
 //! `[asdf.train]` and `[asdf.fit]` sections of a run config.
 
-use crate::shape_prior::config::{DeviceChoice, fnv1a};
+use crate::training::device::DeviceChoice;
+use crate::training::fingerprint::fnv1a;
 use serde::{Deserialize, Serialize};
 
 /// Network sizes of the auto-decoder.

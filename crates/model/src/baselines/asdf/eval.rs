@@ -5,12 +5,12 @@
 //! and at a held-out state of the same instance (generation) and compared with the ground truth:
 //! CD-w for A-SDF (one SDF, no parts), CD-w/s/m for ours (x1000, unit sphere).
 
-use crate::error::{ModelError, Result};
-use crate::shape_prior::eval::{Cd, Truth, compare_mesh, mean, mean_cd, read_truth};
-use crate::latent::data::canonicalise;
-use crate::pose::data::{PoseDataset, PoseSelection};
 use crate::baselines::asdf::inference::TrainedAsdf;
+use crate::error::{ModelError, Result};
+use crate::eval::metrics::{Cd, Truth, compare_mesh, mean, mean_cd, read_truth};
 use crate::latent::inference::{Sampler, TrainedLatent};
+use crate::latent::preprocess::canonicalise;
+use crate::pose::data::{PoseDataset, PoseSelection};
 use crate::shape_prior::inference::TrainedVae;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use kinediff_geom::{JointKind, Vec3};

@@ -8,15 +8,16 @@
 
 use crate::baselines::asdf::config::AsdfConfig;
 use crate::baselines::asdf::net::AsdfNet;
-use crate::training::checkpoint::{ASDF_KIND, CheckpointInfo, load_weights, read_checkpoint_info_of, resolve_checkpoint};
-use crate::shape_prior::config::{DeviceChoice, MeshConfig};
-use crate::training::device::{host, inference_device};
-use crate::error::{ModelError, Result};
-use crate::training::host_adam::HostAdam;
-use crate::nn::kinematics::Kinematics;
-use crate::latent::data::subsample;
-use crate::shape_prior::meshing::{PartField, PartMeshes, mesh_parts};
 use crate::baselines::asdf::train::{CodeRows, asdf_section};
+use crate::error::{ModelError, Result};
+use crate::nn::kinematics::Kinematics;
+use crate::pose::preprocess::subsample;
+use crate::shape_prior::config::MeshConfig;
+use crate::shape_prior::meshing::{PartField, PartMeshes, mesh_parts};
+use crate::training::checkpoint::{ASDF_KIND, CheckpointInfo, load_weights, read_checkpoint_info, resolve_checkpoint};
+use crate::training::device::DeviceChoice;
+use crate::training::device::{host, inference_device};
+use crate::training::host_adam::HostAdam;
 use burn::prelude::*;
 use kinediff_data::files::read_json;
 use kinediff_geom::Vec3;
@@ -59,7 +60,7 @@ impl TrainedAsdf {
     /// Loads an A-SDF run folder's latest checkpoint, or the checkpoint folder `path` itself.
     pub fn load(path: &Path) -> Result<Self> {
         let dir = resolve_checkpoint(path, "kinediff train asdf")?;
-        let info = read_checkpoint_info_of(&dir, &[ASDF_KIND])?;
+        let info = read_checkpoint_info(&dir, &[ASDF_KIND])?;
         let cfg = asdf_section(&info.config)?.clone();
         let rows: CodeRows = read_json(&dir.join("codes.json"))?;
         let device = inference_device(cfg.train.device).or_else(|_| inference_device(DeviceChoice::Cpu))?;

@@ -6,13 +6,14 @@
 
 use crate::baselines::asdf::config::AsdfConfig;
 use crate::baselines::asdf::net::AsdfNet;
-use crate::training::checkpoint::{ASDF_KIND, CheckpointHeader, RunIdentity, config_hash_for};
-use crate::shape_prior::config::RunConfig;
-use crate::training::device::training_device;
 use crate::error::{ModelError, Result};
+use crate::shape_prior::data::{Selection, VaeDataset};
+use crate::training::checkpoint::{ASDF_KIND, CheckpointHeader, RunIdentity};
+use crate::training::device::training_device;
+use crate::training::run_config::RunConfig;
+use crate::training::run_config::config_hash_for;
 use crate::training::run_folder::prepare_run_folder;
 use crate::training::train_loop::{LogLine, LoopSpec, LossTerms, run_loop};
-use crate::shape_prior::data::{Selection, VaeDataset};
 use burn::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -118,6 +119,7 @@ pub fn train_asdf(opts: &AsdfTrainOptions) -> Result<AsdfTrainSummary> {
         out: &opts.out,
         config: cfg,
         kind: ASDF_KIND,
+        label: ASDF_KIND,
         header: CheckpointHeader::for_run(ASDF_KIND, &data.category, &data.part_names, kin, data.scale, cfg),
         steps: t.steps,
         stop_after: opts.stop_after,
