@@ -16,9 +16,8 @@ use kinediff_model::shape_prior::data::{Selection, VaeDataset};
 use kinediff_model::shape_prior::inference::LatentFit;
 use kinediff_model::shape_prior::loss::clamp_prediction;
 use kinediff_model::shape_prior::train::{VaeLogLine, run_identity};
-use kinediff_model::training::checkpoint::{
-    CheckpointHeader, KA_VAE_KIND, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint,
-};
+use kinediff_model::training::checkpoint::{CheckpointHeader, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint};
+use kinediff_model::training::model_kind::KA_VAE_KIND;
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};

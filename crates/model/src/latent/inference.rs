@@ -11,12 +11,10 @@ use crate::latent::model::LatentDiffusionNet;
 use crate::latent::train::{LatentMethod, VaeReference, latent_section, read_stats, read_vae_reference};
 use crate::pose::preprocess::subsample;
 use crate::shape_prior::inference::TrainedVae;
-use crate::training::checkpoint::{
-    CheckpointInfo, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, load_weights, read_checkpoint_info,
-    resolve_checkpoint,
-};
+use crate::training::checkpoint::{CheckpointInfo, load_weights, read_checkpoint_info, resolve_checkpoint};
 use crate::training::device::DeviceChoice;
 use crate::training::device::{host, inference_device};
+use crate::training::model_kind::{LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND};
 use burn::prelude::*;
 use kinediff_geom::Vec3;
 use rand::SeedableRng;

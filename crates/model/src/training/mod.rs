@@ -6,6 +6,7 @@
 //! - [`device`]: `cpu` (Burn flex) or `gpu` (Vulkan, feature `gpu`);
 //! - [`fingerprint`]: FNV-1a config fingerprints;
 //! - [`checkpoint`]: atomic checkpoint folders, headers, refusal of foreign checkpoints;
+//! - [`model_kind`]: the kinds of model a checkpoint can hold;
 //! - [`run_folder`]: refuse, resume, JSONL log, atomic text;
 //! - [`train_loop`]: Adam, log, checkpoints, resume and curve for every trainer;
 //! - [`loss_curve`]: the loss-curve PNG;
@@ -17,6 +18,7 @@ pub mod device;
 pub mod fingerprint;
 pub(crate) mod host_adam;
 pub mod loss_curve;
+pub mod model_kind;
 pub mod peak_memory;
 pub mod run_config;
 pub mod run_folder;

@@ -14,11 +14,9 @@ use crate::error::{ModelError, Result};
 use crate::latent::config::LatentConfig;
 use crate::pose::config::{PoseConfig, Preconditioning};
 use crate::shape_prior::config::{MeshConfig, ModelConfig, TrainConfig};
-use crate::training::checkpoint::{
-    ASDF_KIND, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, POSE_REGRESSION_KIND, POSE_SCORE_KIND,
-};
 use crate::training::device::DeviceChoice;
 use crate::training::fingerprint::fingerprint;
+use crate::training::model_kind::{ASDF_KIND, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, POSE_REGRESSION_KIND, POSE_SCORE_KIND};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
