@@ -1,14 +1,12 @@
 //! `kinediff`: category-level reconstruction, pose estimation and generation of articulated
 //! objects from a single depth view (KineDiff3D).
 
-mod bench_cmd;
+mod bench;
 mod data_cmd;
 mod demo;
-mod eval_cmd;
-mod eval_summary;
+mod eval;
 mod generate_cmd;
 mod mesh_args;
-mod paired_views;
 mod paper_numbers;
 mod progress;
 mod reconstruct_canonical_cmd;
@@ -29,7 +27,7 @@ struct Cli {
 enum Command {
     /// The benchmark: a suite's datasets from fixed seeds, every model trained (or resumed) and
     /// evaluated, the paper's tables written to docs/bench/<suite>.md and .json.
-    Bench(bench_cmd::BenchArgs),
+    Bench(bench::BenchArgs),
     /// Synthetic single-view datasets: generate, inspect, preview.
     #[command(subcommand)]
     Data(data_cmd::DataCommand),
@@ -42,7 +40,7 @@ enum Command {
     /// Evaluates trained models on a dataset's test instances: `eval vae`, `eval pose`,
     /// `eval latent`, `eval recon`.
     #[command(subcommand)]
-    Eval(eval_cmd::EvalCommand),
+    Eval(eval::EvalCommand),
     /// Encodes a complete object with a KA-VAE and decodes it at any joint states (meshes per
     /// part, GLB, preview strips), optionally interpolating towards a second object.
     Generate(generate_cmd::GenerateArgs),
@@ -65,11 +63,11 @@ fn main() {
     }
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Bench(args) => bench_cmd::run(args),
+        Command::Bench(args) => bench::run(args),
         Command::Data(cmd) => data_cmd::run(cmd),
         Command::Demo(args) => demo::run(args),
         Command::Train(cmd) => train_cmd::run(cmd),
-        Command::Eval(cmd) => eval_cmd::run(cmd),
+        Command::Eval(cmd) => eval::run(cmd),
         Command::Generate(args) => generate_cmd::run(args),
         Command::ReconstructCanonical(args) => reconstruct_canonical_cmd::run(args),
         Command::Reconstruct(args) => reconstruct_cmd::run(args),

@@ -1,7 +1,7 @@
 //! Articulated object models: rigid parts in the canonical rest frame, a kinematic tree, and the
 //! exact per-part signed distance and part label at any point and joint state.
 //!
-//! Canonical frame (DESIGN.md): the base part's frame at the zero joint state, metres, +y up,
+//! Canonical frame (docs/design.md "Conventions"): the base part's frame at the zero joint state, metres, +y up,
 //! +z towards the object's front (the side a user faces), x = y cross z.
 
 use crate::error::{DataError, Result};

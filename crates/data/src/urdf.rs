@@ -16,9 +16,9 @@
 //!    frame of the first link (breadth-first from the root) of the root group that carries
 //!    geometry. For PartNet-Mobility this skips the empty `base` link and picks the body
 //!    (`link_3` for 45940), whose frame is PartNet's native one (+y up, +z towards the front),
-//!    matching DESIGN.md's canonical frame. A joint's axis point `l` is its child link's origin
-//!    and its direction `d` the URDF axis (given in the child link's frame) rotated into the
-//!    canonical frame, both at the zero state.
+//!    matching the canonical frame of docs/design.md "Conventions". A joint's axis point `l` is
+//!    its child link's origin and its direction `d` the URDF axis (given in the child link's
+//!    frame) rotated into the canonical frame, both at the zero state.
 //! 5. Loads every `<visual>` (meshes relative to the URDF's directory, `package://name/` and
 //!    `file://` prefixes stripped; `box`, `cylinder`, `sphere`, `capsule` tessellated), applies
 //!    the mesh `scale`, the visual `<origin>` and the link's canonical transform, and merges a

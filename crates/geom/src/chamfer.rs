@@ -1,4 +1,4 @@
-//! Nearest-neighbour Chamfer distances (both conventions of DESIGN.md "Metrics") and A-SDF's
+//! Nearest-neighbour Chamfer distances (both conventions of docs/design.md "Metrics") and A-SDF's
 //! unit-sphere normalisation.
 //!
 //! Values are un-scaled: reports multiply by 1000.

@@ -1,6 +1,7 @@
 //! Iso-surfacing of sampled signed distance fields with naive surface nets (fast-surface-nets),
-//! densely on a grid or coarse-to-fine in a narrow band (DESIGN.md: "Meshing", thin parts need an
-//! effective 256^3 or finer, which a dense decode cannot afford).
+//! densely on a grid or coarse-to-fine in a narrow band (docs/design.md "Meshing": thin parts need
+//! a fine lattice, which a dense decode cannot afford; the default `[mesh]`, 32 coarse cells a side
+//! refined twice, meshes on 129 nodes a side, an effective 129^3).
 //!
 //! Both paths run surface nets chunk by chunk over a lattice padded with positive values, so that
 //! a surface touching the border still closes, and weld the chunks by global cube index. The
@@ -131,9 +132,10 @@ pub fn extract_isosurface(grid: &SdfGrid) -> Result<TriMesh, GeomError> {
 /// narrow band (every corner with `|f|` below the cell diagonal, or corners of both signs) and
 /// evaluates only their new nodes. Every other node of the final lattice takes the trilinear
 /// interpolation of the finest cell around it whose corners were evaluated: that cell was left
-/// unrefined, so for a distance field all its corners share a sign and one of them lies farther
-/// than its diagonal from the surface, which therefore misses the cell. For a distance field the mesh is then identical to dense extraction on the fine
-/// lattice, at a fraction of the evaluations (see [`IsoStats`]).
+/// unrefined, so for a distance field all its corners share a sign and one of them lies at least
+/// its diagonal from the surface, which therefore misses the cell. For a distance field the mesh
+/// is then identical to dense extraction on the fine lattice, at a fraction of the evaluations
+/// (see [`IsoStats`]).
 pub fn extract_isosurface_adaptive(
     f: &dyn Fn(&[Vec3]) -> Vec<f32>,
     bounds_min: Vec3,
@@ -351,12 +353,11 @@ impl SparseLattice {
     }
 }
 
-/// Inside the narrow band: corners of both signs, or one closer to the surface than `diag`.
-/// Whether the surface may cross a cell of diagonal `diag` with corner values `v`: corners of
-/// both signs, or every corner within `diag` of the surface. For a distance field one corner
-/// farther than the diagonal puts the whole cell on its side (the cell lies in the ball of that
-/// radius around it), so requiring all eight is exact and refines a band about half as thick as
-/// requiring one.
+/// Inside the narrow band, i.e. whether the surface may cross a cell of diagonal `diag` with
+/// corner values `v`: corners of both signs, or **every** corner closer to the surface than `diag`
+/// (`|v| < diag` for all eight). For a distance field one corner at `diag` or farther puts the
+/// whole cell on its side (the cell lies in the ball of that radius around it), so requiring all
+/// eight is exact and refines a band about half as thick as requiring one.
 fn in_band(v: &[f32; 8], diag: f32) -> bool {
     let neg = v.iter().any(|&x| x < 0.0);
     let pos = v.iter().any(|&x| x >= 0.0);

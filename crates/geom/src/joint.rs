@@ -1,4 +1,4 @@
-//! Revolute and prismatic joints and kinematic trees (DESIGN.md "Conventions").
+//! Revolute and prismatic joints and kinematic trees (docs/design.md "Conventions").
 //!
 //! Joint parameters live in the canonical frame (the base part's frame at the zero joint state):
 //! revolute `(theta, l, d)` with `J = Tr(l) Rot(d, theta) Tr(-l)`, prismatic `(theta, d)` with

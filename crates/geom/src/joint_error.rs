@@ -1,4 +1,4 @@
-//! Joint errors of A-NCSH (DESIGN.md "Metrics"): axis angle `min(a, 180 - a)` and the distance
+//! Joint errors of A-NCSH (docs/design.md "Metrics"): axis angle `min(a, 180 - a)` and the distance
 //! between two axis lines.
 
 use glam::Vec3;

@@ -1,4 +1,4 @@
-//! CD-w, CD-s and CD-m (DESIGN.md "Metrics"): Chamfer distances of a part-labelled prediction
+//! CD-w, CD-s and CD-m (docs/design.md "Metrics"): Chamfer distances of a part-labelled prediction
 //! against a part-labelled ground truth, on the whole object, its static parts and its movable
 //! parts, after A-SDF's unit-sphere normalisation of the ground truth.
 

@@ -1,6 +1,6 @@
 //! Area-weighted uniform sampling of points on a triangle mesh surface.
 //!
-//! The Chamfer metrics (DESIGN.md "Metrics") sample 30,000 points per surface; the sampler keeps a
+//! The Chamfer metrics (docs/design.md "Metrics") sample 30,000 points per surface; the sampler keeps a
 //! cumulative area table so that each sample costs one binary search.
 
 use crate::error::GeomError;

@@ -44,7 +44,8 @@ pub struct ReconConfig {
     pub pose_modes: usize,
     /// A further mode replaces the densest only where its objective is below this share of the
     /// densest's (1: whichever fits best). Below 1 it keeps the first answer where a nearly
-    /// symmetric object's flip fits hardly better (docs/RESULTS.md, "A margin for switching pose modes").
+    /// symmetric object's flip fits hardly better (docs/history/results-2026.md, "A margin for
+    /// switching pose modes").
     #[serde(default = "unit_ratio")]
     pub mode_switch_ratio: f32,
 }
@@ -62,7 +63,7 @@ fn unit_ratio() -> f32 {
 
 impl ReconConfig {
     /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count,
-    /// two pose modes (docs/RESULTS.md, "Two pose modes").
+    /// two pose modes (docs/history/results-2026.md, "Two pose modes").
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
         Self {
@@ -187,8 +188,8 @@ pub struct ModeLog {
 /// Which of `modes` is kept after `round` rounds: the densest, unless a further mode's objective
 /// is below `switch_ratio` times its own, then the best-fitting such mode (ties to the denser).
 /// Before any refinement the densest: unrefined, a flipped mode often fits a few-degree-off
-/// densest one better (on the cutter, 5 of 48 views flipped against 3; docs/RESULTS.md), so
-/// round 0 stays the modules' first answer.
+/// densest one better (on the cutter, 5 of 48 views flipped against 3; docs/history/results-2026.md,
+/// "Two pose modes"), so round 0 stays the modules' first answer.
 pub fn kept_mode(modes: &[ModeLog], round: usize, switch_ratio: f32) -> usize {
     let obj = |m: &ModeLog| m.objective_after.get(round).copied().unwrap_or(f32::INFINITY);
     let Some(densest) = modes.first().filter(|_| round > 0) else { return 0 };

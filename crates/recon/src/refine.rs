@@ -10,7 +10,8 @@
 //! surface and the chain holds by construction. The objective is `sum_k mean_{o in O_k} f^2`
 //! (m^2), residuals beyond `outlier_m` are truncated. Why not a Chamfer against the mesh: one
 //! view shows one side, and the mesh-to-points half pulls hidden surfaces toward the camera
-//! (DESIGN.md); the SDF half needs no mesh, so a round costs decoder calls, not a meshing.
+//! (docs/design.md "Models"); the SDF half needs no mesh, so a round costs decoder calls, not a
+//! meshing.
 //!
 //! The minimiser is damped Gauss-Newton (Levenberg-Marquardt) on the gradient of that sum:
 //! a handful of parameters (6 pose + one per joint) and residuals that are nearly linear in
@@ -57,7 +58,8 @@ pub struct RefineConfig {
     /// the rounds started from (the pose module's estimate); a step beyond it is shortened back
     /// into it, or refused. `None`
     /// (the default): unbounded. Where the decoded shape is wrong (the drawer's cabinet), the fit
-    /// turns a right pose to suit it (docs/RESULTS.md, "A trust region for the refinement").
+    /// turns a right pose to suit it (docs/history/results-2026.md, "A trust region for the
+    /// refinement").
     pub max_rotation_deg: Option<f32>,
 }
 

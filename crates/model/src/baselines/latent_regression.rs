@@ -30,6 +30,11 @@ impl LatentRegressionNet {
     }
 
     /// Standardised Z0 of canonicalised clouds, `[B, D]`.
+    ///
+    /// # Shapes
+    ///
+    /// - clouds: `batch` clouds of `n_points` each (normalised canonical frame)
+    /// - output: `[batch, latent_dim]`
     pub fn forward(&self, clouds: &[Vec<Vec3>], device: &Device) -> Tensor<2> {
         let tokens = self.gamma.forward(clouds, device);
         let [b, _, c] = tokens.dims();
@@ -40,4 +45,33 @@ impl LatentRegressionNet {
 /// Squared error of the baseline's one-shot estimate.
 pub fn regression_loss(net: &LatentRegressionNet, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
     mse(net.forward(&b.clouds, device), b, d, device)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::training::run_config::RunConfig;
+    use rand::Rng;
+    use std::path::Path;
+
+    #[test]
+    fn latent_regression_gives_one_latent_per_cloud() {
+        let device = Device::flex();
+        let run = RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
+        let net = LatentRegressionNet::new(&run.latent.unwrap().model, 16, 1, &device);
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let clouds: Vec<Vec<Vec3>> = (0..2)
+            .map(|_| {
+                (0..40)
+                    .map(|_| {
+                        Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+                    })
+                    .collect()
+            })
+            .collect();
+        let z0 = net.forward(&clouds, &device);
+        assert_eq!(z0.dims(), [2, 16]);
+        let v: Vec<f32> = z0.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
+    }
 }

@@ -27,6 +27,11 @@ impl RegressionNet {
     }
 
     /// Clouds `[B, N, 3]` -> estimated states `[B, dim]`.
+    ///
+    /// # Shapes
+    ///
+    /// - cloud: `[batch, n_points, 3]`
+    /// - output: `[batch, 6 + 3 + joint_dim]`
     pub fn forward(&self, cloud: Tensor<3>) -> Tensor<2> {
         self.heads.forward(self.cond.forward(cloud))
     }
@@ -36,4 +41,24 @@ impl RegressionNet {
 pub fn regression_loss(net: &RegressionNet, b: &PoseBatch, device: &Device) -> (Tensor<1>, PoseTerms) {
     let (cloud, x0) = upload(b, device);
     block_terms((net.forward(cloud) - x0).powi_scalar(2), b.dim)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::training::run_config::RunConfig;
+    use burn::tensor::Distribution;
+    use std::path::Path;
+
+    #[test]
+    fn regression_net_gives_one_state_per_cloud() {
+        let device = Device::flex();
+        let run = RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
+        let cfg = run.pose.unwrap().model;
+        let net = RegressionNet::new(&cfg, 4, 1, &device);
+        let x = net.forward(Tensor::<3>::random([2, 5, 3], Distribution::Uniform(-1.0, 1.0), &device));
+        assert_eq!(x.dims(), [2, 6 + 3 + 4]);
+        let v: Vec<f32> = x.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
+    }
 }

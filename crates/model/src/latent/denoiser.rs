@@ -49,6 +49,13 @@ impl CrossBlock {
         }
     }
 
+    /// Cross-attention of the queries to `kv`, then the residual MLP.
+    ///
+    /// # Shapes
+    ///
+    /// - q: `[batch, n_queries, width]`
+    /// - kv: `[batch, n_tokens, width]`
+    /// - output: `[batch, n_queries, width]`
     fn forward(&self, q: Tensor<3>, kv: Tensor<3>) -> Tensor<3> {
         let a = self.attn.forward(MhaInput::new(q.clone(), kv.clone(), kv)).context;
         let q = self.norm1.forward(q + a);
@@ -86,6 +93,11 @@ impl LatentDenoiser {
     }
 
     /// Sinusoidal features of integer timesteps (Vaswani et al.), `[B, time_features]`.
+    ///
+    /// # Shapes
+    ///
+    /// - t: `batch` timesteps
+    /// - output: `[batch, time_features]` (sines, then cosines)
     pub fn time_embedding(&self, t: &[usize], device: &Device) -> Tensor<2> {
         let half = self.time_features / 2;
         let mut v = Vec::with_capacity(t.len() * 2 * half);
@@ -103,6 +115,13 @@ impl LatentDenoiser {
     }
 
     /// `Z0_hat [B, D]` from noisy latents `z_t [B, D]` at timesteps `t` and tokens `[B, M, C]`.
+    ///
+    /// # Shapes
+    ///
+    /// - z_t: `[batch, latent_dim]`
+    /// - t: `batch` timesteps
+    /// - tokens: `[batch, n_tokens, token_dim]`
+    /// - output: `[batch, latent_dim]`
     pub fn forward(&self, z_t: Tensor<2>, t: &[usize], tokens: Tensor<3>) -> Tensor<2> {
         let [b, _] = z_t.dims();
         let device = z_t.device();
@@ -136,5 +155,24 @@ mod tests {
         assert_eq!(a.len(), 36);
         assert!(a.iter().zip(&b).any(|(x, y)| (x - y).abs() > 1e-4), "the condition changes the output");
         assert!(a[..12].iter().zip(&a[12..24]).any(|(x, y)| (x - y).abs() > 1e-5), "the timestep changes the output");
+    }
+
+    #[test]
+    fn denoiser_shapes() {
+        let device = Device::flex();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let cfg = DenoiserConfig { width: 8, heads: 2, blocks: 1, time_features: 6 };
+        let net = LatentDenoiser::new(&cfg, 5, 7, &mut rng, &device);
+        let emb = net.time_embedding(&[0, 3], &device);
+        assert_eq!(emb.dims(), [2, 6]);
+        let e: Vec<f32> = emb.try_into_vec_as().unwrap();
+        assert_eq!(&e[..6], &[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], "t = 0: sines 0, cosines 1");
+        let block = &net.blocks[0];
+        let q = Tensor::<3>::ones([2, 1, 8], &device);
+        assert_eq!(block.forward(q, Tensor::<3>::ones([2, 3, 8], &device)).dims(), [2, 1, 8]);
+        let z0 = net.forward(Tensor::<2>::zeros([2, 5], &device), &[0, 3], Tensor::<3>::ones([2, 3, 7], &device));
+        assert_eq!(z0.dims(), [2, 5]);
+        let v: Vec<f32> = z0.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
     }
 }

@@ -52,6 +52,11 @@ impl Mlp {
     }
 
     /// Applies the layers to the last axis of `x`.
+    ///
+    /// # Shapes
+    ///
+    /// - x: `[..., widths[0]]`
+    /// - output: `[..., widths[last]]`
     pub fn forward<const D: usize>(&self, mut x: Tensor<D>) -> Tensor<D> {
         let n = self.layers.len();
         for (i, l) in self.layers.iter().enumerate() {
@@ -61,5 +66,26 @@ impl Mlp {
             }
         }
         x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn mlp_maps_the_last_axis_of_any_rank() {
+        let device = Device::flex();
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let mlp = Mlp::new(&[3, 8, 5], &mut rng, &device);
+        let y = mlp.forward(Tensor::<3>::ones([2, 4, 3], &device));
+        assert_eq!(y.dims(), [2, 4, 5]);
+        let v: Vec<f32> = y.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
+        assert_eq!(mlp.forward(Tensor::<2>::ones([2, 3], &device)).dims(), [2, 5]);
+        let lin = seeded_linear(3, 7, false, &mut rng, &device);
+        assert!(lin.bias.is_none());
+        assert_eq!(lin.forward(Tensor::<2>::ones([2, 3], &device)).dims(), [2, 7]);
     }
 }

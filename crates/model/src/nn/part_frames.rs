@@ -2,7 +2,7 @@
 //! constraint of the articulation decoder).
 //!
 //! A part's motion is its parent's motion composed with its own joint, `M_c = M_p J_c`
-//! (DESIGN.md: revolute `J = Tr(l) Rot(d, theta) Tr(-l)`, prismatic `J = Tr(theta d)`), so a
+//! (docs/design.md "Conventions": revolute `J = Tr(l) Rot(d, theta) Tr(-l)`, prismatic `J = Tr(theta d)`), so a
 //! query `x` of the articulated object sits in the child's rest frame at
 //! `M_c^{-1} x = J_c^{-1}(M_p^{-1} x)`: the inverse joint applied to the parent's rest-frame
 //! point. Everything is in the normalised canonical frame (canonical metres / scale): origins
@@ -26,6 +26,11 @@ pub struct JointParams {
 
 impl JointParams {
     /// Parameters of `trees[b]` at states `q[b]` (radians / metres), normalised by `scale`.
+    ///
+    /// # Shapes
+    ///
+    /// - trees: `batch` trees of `n_joints` joints each; q: `batch` vectors of `n_joints` states
+    /// - output: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
     pub fn from_trees(trees: &[&KinematicTree], q: &[Vec<f32>], scale: f32, device: &Device) -> Result<Self> {
         let b = trees.len();
         if b == 0 || q.len() != b {
@@ -60,6 +65,12 @@ impl JointParams {
 
 /// Query points `[B, Q, 3]` of the articulated object -> the same points in each part's rest
 /// frame, one `[B, Q, 3]` tensor per part (part 0, the base, is the identity).
+///
+/// # Shapes
+///
+/// - queries: `[batch, n_queries, 3]`
+/// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+/// - output: `n_parts` tensors `[batch, n_queries, 3]`, in part order
 pub fn part_frames(queries: Tensor<3>, params: &JointParams, kin: &Kinematics) -> Vec<Tensor<3>> {
     let [b, q, _] = queries.dims();
     let mut frames: Vec<Option<Tensor<3>>> = vec![None; kin.n_parts];
@@ -86,4 +97,47 @@ pub fn part_frames(queries: Tensor<3>, params: &JointParams, kin: &Kinematics) -
         frames[slot.child] = Some(child);
     }
     frames.into_iter().map(|f| f.unwrap_or_else(|| queries.clone())).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::kinematics::JointSlot;
+
+    #[test]
+    fn part_frames_gives_one_rest_frame_cloud_per_part() {
+        let device = Device::flex();
+        let kin = Kinematics {
+            n_parts: 3,
+            joints: vec![
+                JointSlot { name: "hinge".into(), kind: JointKind::Revolute, parent: 0, child: 1, limits: [0.0, 2.0] },
+                JointSlot { name: "slide".into(), kind: JointKind::Prismatic, parent: 0, child: 2, limits: [0.0, 1.0] },
+            ],
+        };
+        let (b, q) = (2, 3);
+        // Revolute about z (given unnormalised) through the origin by 90 degrees; prismatic along x by 0.5.
+        let per_item = |v: [f32; 6]| -> Vec<f32> { (0..b).flat_map(|_| v).collect() };
+        let params = JointParams {
+            origin: Tensor::from_data(TensorData::new(per_item([0.0; 6]), [b, 2, 3]), &device),
+            axis: Tensor::from_data(TensorData::new(per_item([0.0, 0.0, 2.0, 1.0, 0.0, 0.0]), [b, 2, 3]), &device),
+            state: Tensor::from_data(
+                TensorData::new((0..b).flat_map(|_| [std::f32::consts::FRAC_PI_2, 0.5]).collect::<Vec<f32>>(), [b, 2]),
+                &device,
+            ),
+        };
+        let queries = Tensor::<3>::from_data(
+            TensorData::new((0..b * q).flat_map(|_| [1.0f32, 0.0, 0.0]).collect::<Vec<f32>>(), [b, q, 3]),
+            &device,
+        );
+        let frames = part_frames(queries, &params, &kin);
+        assert_eq!(frames.len(), 3);
+        let want = [[1.0f32, 0.0, 0.0], [0.0, -1.0, 0.0], [0.5, 0.0, 0.0]];
+        for (f, w) in frames.into_iter().zip(want) {
+            assert_eq!(f.dims(), [b, q, 3]);
+            let v: Vec<f32> = f.try_into_vec_as().unwrap();
+            for p in v.chunks(3) {
+                assert!(p.iter().zip(w).all(|(x, y)| (x - y).abs() < 1e-5), "{p:?} against {w:?}");
+            }
+        }
+    }
 }

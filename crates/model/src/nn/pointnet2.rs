@@ -60,6 +60,12 @@ impl SetAbstraction {
     }
 
     /// Centres and ball-query groups of every cloud (`points[b]` all of one length).
+    ///
+    /// # Shapes
+    ///
+    /// - points: `batch` clouds of `n_points` each
+    /// - output: `centres` `[batch][n_centres]`, `groups` `[batch][n_centres][group]`, with
+    ///   `n_centres = min(centres, n_points)`
     pub fn group(&self, points: &[Vec<Vec3>]) -> Grouping {
         let mut centres = Vec::with_capacity(points.len());
         let mut groups = Vec::with_capacity(points.len());
@@ -75,6 +81,13 @@ impl SetAbstraction {
     }
 
     /// Tokens `[B, M, C']` of clouds `points` with optional per-point features `[B, N, C]`.
+    ///
+    /// # Shapes
+    ///
+    /// - points: `batch` clouds of `n_points` each
+    /// - features: `[batch, n_points, in_features]` (`None` where `in_features` is 0)
+    /// - output: `(tokens [batch, n_centres, out_dim], centres [batch][n_centres])`, with
+    ///   `n_centres = min(centres, n_points)`
     pub fn forward(&self, points: &[Vec<Vec3>], features: Option<Tensor<3>>, device: &Device) -> (Tensor<3>, Vec<Vec<Vec3>>) {
         let g = self.group(points);
         let b = points.len();
@@ -133,6 +146,12 @@ impl PointNet2 {
     }
 
     /// Clouds (normalised canonical, one length) -> the last layer's tokens `[B, M, C]`.
+    ///
+    /// # Shapes
+    ///
+    /// - clouds: `batch` clouds of `n_points` each
+    /// - output: `[batch, n_centres, out_dim]`, `n_centres` the last layer's centres (fewer where
+    ///   a layer has fewer input points than centres; `[batch, 1, 3]` zeros without layers)
     pub fn forward(&self, clouds: &[Vec<Vec3>], device: &Device) -> Tensor<3> {
         let mut pts = clouds.to_vec();
         let mut feat: Option<Tensor<3>> = None;
@@ -170,5 +189,45 @@ mod tests {
         assert!(v[..8 * 48].iter().zip(&v[8 * 48..]).any(|(x, y)| (x - y).abs() > 1e-4));
         let again: Vec<f32> = net.forward(&[a], &device).try_into_vec_as().unwrap();
         assert_eq!(&again[..], &v[..8 * 48], "one cloud alone gives the same tokens");
+    }
+
+    #[test]
+    fn set_abstraction_tokens_and_centres_have_the_configured_shape() {
+        let device = Device::flex();
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let first = SetAbstraction::new(
+            &SetAbstractionConfig { centres: 4, radius: 0.5, group: 3, widths: vec![8, 12] },
+            0,
+            &mut rng,
+            &device,
+        );
+        let second = SetAbstraction::new(
+            &SetAbstractionConfig { centres: 8, radius: 1.0, group: 2, widths: vec![6] },
+            first.out_dim(),
+            &mut rng,
+            &device,
+        );
+        let clouds: Vec<Vec<Vec3>> = (0..2)
+            .map(|_| {
+                (0..10).map(|_| Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), 0.0)).collect()
+            })
+            .collect();
+        let g = first.group(&clouds);
+        assert_eq!(g.centres.len(), 2);
+        assert!(g.centres.iter().all(|c| c.len() == 4));
+        assert!(
+            g.groups
+                .iter()
+                .all(|gs| gs.len() == 4 && gs.iter().all(|grp| grp.len() == 3 && grp.iter().all(|&i| i < 10)))
+        );
+        let (tokens, centres) = first.forward(&clouds, None, &device);
+        assert_eq!(tokens.dims(), [2, 4, 12]);
+        assert!(centres.iter().all(|c| c.len() == 4));
+        // Fewer input points (4) than centres (8): every point is a centre.
+        let (tokens2, centres2) = second.forward(&centres, Some(tokens), &device);
+        assert_eq!(tokens2.dims(), [2, 4, 6]);
+        assert!(centres2.iter().all(|c| c.len() == 4));
+        let v: Vec<f32> = tokens2.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
     }
 }

@@ -1,5 +1,5 @@
 //! Evaluation of a trained pose model on a dataset's test views (`kinediff eval pose`), with
-//! DESIGN.md's (A-NCSH's) definitions:
+//! A-NCSH's definitions (docs/design.md "Metrics"):
 //!
 //! - per-part rotation error: geodesic angle of `R_pred R_gt^T` (degrees), averaged over parts;
 //! - per-part translation error (metres), averaged over parts;

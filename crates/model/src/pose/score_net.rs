@@ -1,5 +1,5 @@
-//! The pose and joint networks: the GenPose-style score network `s(x(t), t | O)` and the
-//! direct-regression baseline that shares its PointNet condition encoder.
+//! The pose and joint network: the GenPose-style score network `s(x(t), t | O)`, and the block
+//! heads it shares with the direct-regression baseline ([`crate::baselines::pose_regression`]).
 //!
 //! Score network: condition feature `F = PointNet(O)` of the zero-centred, scale-normalised cloud;
 //! the noisy state through an MLP; Gaussian Fourier features of t through a linear layer;
@@ -41,6 +41,11 @@ impl BlockHeads {
     }
 
     /// Feature `[M, d_in]` -> x-shaped output `[M, dim]`.
+    ///
+    /// # Shapes
+    ///
+    /// - h: `[rows, d_in]`
+    /// - output: `[rows, 6 + 3 + joint_dim]` (rotation, translation, joint blocks in x's order)
     pub fn forward(&self, h: Tensor<2>) -> Tensor<2> {
         Tensor::cat(self.heads.iter().map(|m| m.forward(h.clone())).collect(), 1)
     }
@@ -85,6 +90,11 @@ impl ScoreNet {
     }
 
     /// Condition features of clouds `[B, N, 3]` -> `[B, C]` (computed once per cloud).
+    ///
+    /// # Shapes
+    ///
+    /// - cloud: `[batch, n_points, 3]`
+    /// - output: `[batch, cond_dim]` (`cond_dim = pointnet_widths[last]`)
     pub fn condition(&self, cloud: Tensor<3>) -> Tensor<2> {
         self.cond.forward(cloud)
     }
@@ -92,6 +102,14 @@ impl ScoreNet {
     /// The raw head output at noisy states `x [M, dim]`, times `t [M, 1]` with noise levels
     /// `sigma [M, 1]`, for condition features `cond [M, C]`: `sigma * score` (epsilon) or the
     /// denoiser's `F` (EDM).
+    ///
+    /// # Shapes
+    ///
+    /// - cond: `[rows, cond_dim]` (a cloud's feature repeated for each of its noise draws or
+    ///   hypotheses)
+    /// - x: `[rows, dim]`, `dim = 6 + 3 + joint_dim`
+    /// - t, sigma: `[rows, 1]`
+    /// - output: `[rows, dim]`
     pub fn raw(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
         let x_in = match self.precond {
             Preconditioning::Epsilon => x / (sigma.powf_scalar(2.0) + 1.0).sqrt(),
@@ -104,6 +122,13 @@ impl ScoreNet {
     }
 
     /// The score `grad log p_t(x | O)` at `x [M, dim]` (same arguments as [`ScoreNet::raw`]).
+    ///
+    /// # Shapes
+    ///
+    /// - cond: `[rows, cond_dim]`
+    /// - x: `[rows, dim]`, `dim = 6 + 3 + joint_dim`
+    /// - t, sigma: `[rows, 1]`
+    /// - output: `[rows, dim]`
     pub fn score(&self, cond: Tensor<2>, x: Tensor<2>, t: Tensor<2>, sigma: Tensor<2>) -> Tensor<2> {
         let out = self.raw(cond, x.clone(), t, sigma.clone());
         match self.precond {
@@ -115,6 +140,59 @@ impl ScoreNet {
                 let c_out = sigma.clone().mul_scalar(SIGMA_DATA) / (s2.clone() + d2).sqrt();
                 let denoised = x.clone() * c_skip + out * c_out;
                 (denoised - x) / s2
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::training::run_config::RunConfig;
+    use burn::tensor::Distribution;
+    use std::path::Path;
+
+    fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
+        let v: Vec<f32> = t.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
+        v
+    }
+
+    #[test]
+    fn score_net_and_heads_give_x_shaped_outputs() {
+        let device = Device::flex();
+        let run = RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
+        let mut cfg = run.pose.unwrap().model;
+        // One revolute (7) and one prismatic (4) joint.
+        let (b, n, joint_dim) = (2, 5, 11);
+        let dim = ROT_DIM + TRANS_DIM + joint_dim;
+        let c = *cfg.pointnet_widths.last().unwrap();
+        let uniform = Distribution::Uniform(-1.0, 1.0);
+        let cloud = Tensor::<3>::random([b, n, 3], uniform, &device);
+        let x = Tensor::<2>::random([b, dim], uniform, &device);
+        let t = Tensor::<2>::from_data(TensorData::new(vec![0.1f32, 0.7], [b, 1]), &device);
+        let sigma = Tensor::<2>::from_data(TensorData::new(vec![0.02f32, 3.0], [b, 1]), &device);
+
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let heads = BlockHeads::new(&cfg, 10, joint_dim, &mut rng, &device);
+        assert_eq!(heads.forward(Tensor::<2>::ones([b, 10], &device)).dims(), [b, dim]);
+
+        for precond in [Preconditioning::Epsilon, Preconditioning::Edm] {
+            cfg.preconditioning = precond;
+            let net = ScoreNet::new(&cfg, joint_dim, 1, &device);
+            assert_eq!(net.preconditioning(), precond);
+            let cond = net.condition(cloud.clone());
+            assert_eq!(cond.dims(), [b, c]);
+            let raw = net.raw(cond.clone(), x.clone(), t.clone(), sigma.clone());
+            assert_eq!(raw.dims(), [b, dim]);
+            let score = net.score(cond, x.clone(), t.clone(), sigma.clone());
+            assert_eq!(score.dims(), [b, dim]);
+            let (raw, score) = (values(raw), values(score));
+            if precond == Preconditioning::Epsilon {
+                for (row, (r, s)) in raw.chunks(dim).zip(score.chunks(dim)).enumerate() {
+                    let sg = [0.02f32, 3.0][row];
+                    assert!(r.iter().zip(s).all(|(r, s)| (r / sg - s).abs() <= 1e-4 * s.abs().max(1.0)));
+                }
             }
         }
     }

@@ -1,4 +1,4 @@
-//! Articulation decoder Omega: the kinematics-constrained decoder of DESIGN.md.
+//! Articulation decoder Omega: the kinematics-constrained decoder of docs/design.md "Models".
 //!
 //! Each query is mapped into every part's own rest frame by undoing that part's joint transform
 //! ([`crate::nn::part_frames`]); one SDF MLP shared by the parts (told apart by a one-hot part code
@@ -94,6 +94,14 @@ impl ArticulationDecoder {
 
     /// Per-part SDFs, object SDF and segmentation logits of `queries [B, Q, 3]` (articulated
     /// object, normalised canonical frame) for features `f_kg [B, F]` and joint parameters.
+    ///
+    /// # Shapes
+    ///
+    /// - f_kg: `[batch, feature_dim]`
+    /// - queries: `[batch, n_queries, 3]`
+    /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - output: part_sdf `[batch, n_parts, n_queries]`, sdf `[batch, n_queries]`, seg_logits
+    ///   `[batch, n_queries, n_parts]`
     pub fn decode_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams) -> Decoded {
         let [b, q, _] = queries.dims();
         let k = self.kin.n_parts;
@@ -109,6 +117,13 @@ impl ArticulationDecoder {
 
     /// Part `part`'s own SDF alone at `queries [B, Q, 3]` -> `[B, Q]` (what meshing asks for
     /// where the other parts cannot be the nearest).
+    ///
+    /// # Shapes
+    ///
+    /// - f_kg: `[batch, feature_dim]`
+    /// - queries: `[batch, n_queries, 3]`
+    /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - output: `[batch, n_queries]` (a `part` beyond the last is read as the last)
     pub fn decode_part_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams, part: usize) -> Tensor<2> {
         let [b, q, _] = queries.dims();
         let k = self.kin.n_parts;
@@ -145,6 +160,11 @@ impl ArticulationDecoder {
     }
 
     /// The joint-state head: `F_kg [B, F]` -> normalised joint states `A_hat [B, J]`.
+    ///
+    /// # Shapes
+    ///
+    /// - f_kg: `[batch, feature_dim]`
+    /// - output: `[batch, n_joints]` (`n_joints` at least 1: one output for a jointless category)
     pub fn predict_state(&self, f_kg: Tensor<2>) -> Tensor<2> {
         let [b, _] = f_kg.dims();
         self.state_head.forward(f_kg).narrow(1, 0, self.kin.n_joints().max(1)).reshape([b, self.kin.n_joints().max(1)])
@@ -152,6 +172,11 @@ impl ArticulationDecoder {
 
     /// The joint-parameter head: `Z [B, D_z]` -> origins `[B, J, 3]` (normalised canonical) and
     /// unit axes `[B, J, 3]`.
+    ///
+    /// # Shapes
+    ///
+    /// - z: `[batch, latent_dim]`
+    /// - output: `(origin [batch, n_joints, 3], axis [batch, n_joints, 3])`
     pub fn predict_joints(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
         let (origin, raw) = self.predict_joints_raw(z);
         (origin, unit_axes(raw))
@@ -159,6 +184,11 @@ impl ArticulationDecoder {
 
     /// The joint-parameter head before the axes are normalised: origins `[B, J, 3]` and raw axis
     /// vectors `[B, J, 3]` (the training loss supervises these, see [`crate::shape_prior::loss`]).
+    ///
+    /// # Shapes
+    ///
+    /// - z: `[batch, latent_dim]`
+    /// - output: `(origin [batch, n_joints, 3], raw_axis [batch, n_joints, 3])`
     pub fn predict_joints_raw(&self, z: Tensor<2>) -> (Tensor<3>, Tensor<3>) {
         let [b, _] = z.dims();
         let j = self.kin.n_joints().max(1);
@@ -168,6 +198,88 @@ impl ArticulationDecoder {
 }
 
 /// Normalises `[B, J, 3]` axis vectors to unit length.
+///
+/// # Shapes
+///
+/// - raw: `[batch, n_joints, 3]`
+/// - output: `[batch, n_joints, 3]`
 pub fn unit_axes(raw: Tensor<3>) -> Tensor<3> {
     raw.clone() / raw.powi_scalar(2).sum_dim(2).add_scalar(1e-12).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::kinematics::JointSlot;
+    use crate::training::run_config::RunConfig;
+    use burn::tensor::Distribution;
+    use kinediff_geom::JointKind;
+    use rand::SeedableRng;
+    use std::path::Path;
+
+    fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
+        let v: Vec<f32> = t.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
+        v
+    }
+
+    #[test]
+    fn decoder_outputs_have_the_documented_shapes() {
+        let device = Device::flex();
+        let mut cfg =
+            RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap().model;
+        let kin = Kinematics {
+            n_parts: 3,
+            joints: vec![
+                JointSlot { name: "hinge".into(), kind: JointKind::Revolute, parent: 0, child: 1, limits: [0.0, 2.0] },
+                JointSlot { name: "slide".into(), kind: JointKind::Prismatic, parent: 0, child: 2, limits: [0.0, 0.3] },
+            ],
+        };
+        let (b, q, j, k) = (2, 4, 2, 3);
+        let uniform = Distribution::Uniform(-1.0, 1.0);
+        let queries = Tensor::<3>::random([b, q, 3], uniform, &device);
+        let params = JointParams {
+            origin: Tensor::random([b, j, 3], uniform, &device),
+            axis: Tensor::random([b, j, 3], uniform, &device),
+            state: Tensor::random([b, j], uniform, &device),
+        };
+        for every_layer in [false, true] {
+            cfg.latent_every_layer = every_layer;
+            let omega = ArticulationDecoder::new(&cfg, &kin, &mut ChaCha8Rng::seed_from_u64(2), &device);
+            let f_kg = Tensor::<2>::random([b, cfg.feature_dim], uniform, &device);
+            let z = Tensor::<2>::random([b, cfg.latent_dim], uniform, &device);
+
+            let dec = omega.decode_sdf(f_kg.clone(), queries.clone(), &params);
+            assert_eq!(dec.part_sdf.dims(), [b, k, q]);
+            assert_eq!(dec.sdf.dims(), [b, q]);
+            assert_eq!(dec.seg_logits.dims(), [b, q, k]);
+            let part_sdf = values(dec.part_sdf);
+            let sdf = values(dec.sdf);
+            values(dec.seg_logits);
+            for (bi, s) in sdf.chunks(q).enumerate() {
+                for (qi, &v) in s.iter().enumerate() {
+                    let min = (0..k).map(|p| part_sdf[(bi * k + p) * q + qi]).fold(f32::INFINITY, f32::min);
+                    assert!((v - min).abs() < 1e-6, "the object SDF is the minimum over parts");
+                }
+            }
+            let part1 = omega.decode_part_sdf(f_kg.clone(), queries.clone(), &params, 1);
+            assert_eq!(part1.dims(), [b, q]);
+            let part1 = values(part1);
+            for bi in 0..b {
+                for qi in 0..q {
+                    assert!(
+                        (part1[bi * q + qi] - part_sdf[(bi * k + 1) * q + qi]).abs() < 1e-5,
+                        "one part alone as among all"
+                    );
+                }
+            }
+
+            assert_eq!(omega.predict_state(f_kg).dims(), [b, j]);
+            let (origin, raw) = omega.predict_joints_raw(z.clone());
+            assert_eq!((origin.dims(), raw.dims()), ([b, j, 3], [b, j, 3]));
+            let (origin, axis) = omega.predict_joints(z);
+            assert_eq!((origin.dims(), axis.dims()), ([b, j, 3], [b, j, 3]));
+            assert!(values(axis).chunks(3).all(|a| (a.iter().map(|x| x * x).sum::<f32>() - 1.0).abs() < 1e-4));
+        }
+    }
 }

@@ -59,8 +59,9 @@ pub struct FittedLatent {
 
 impl Default for LatentFit {
     fn default() -> Self {
-        // Measured on the laptop (docs/RESULTS.md, "Fitting the latent"): a weaker pull lets Z
-        // leave the training manifold (generation worsens), a stronger one holds it at the start.
+        // Measured on the laptop (docs/history/results-2026.md, "Fitting the latent to the input
+        // cloud"): a weaker pull lets Z leave the training manifold (generation worsens), a
+        // stronger one holds it at the start.
         Self { iterations: 0, lr: 0.02, points: 2048, pull: 0.001 }
     }
 }

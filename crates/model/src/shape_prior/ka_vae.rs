@@ -90,6 +90,11 @@ impl KaVae {
 
     /// Complete surface clouds `[B, N, 3]` (normalised canonical) -> `(mu, log sigma^2)`, each
     /// `[B, D_z]` (log-variances clamped to [-12, 6] for stability).
+    ///
+    /// # Shapes
+    ///
+    /// - points: `[batch, n_points, 3]`
+    /// - output: `(mu [batch, latent_dim], logvar [batch, latent_dim])`
     pub fn encode(&self, points: Tensor<3>) -> (Tensor<2>, Tensor<2>) {
         let h = self.theta_enc.forward(self.phi.forward(points));
         let mu = h.clone().narrow(1, 0, self.latent_dim);
@@ -98,12 +103,23 @@ impl KaVae {
     }
 
     /// The reparameterisation trick: `Z = mu + exp(log sigma^2 / 2) * eps`.
+    ///
+    /// # Shapes
+    ///
+    /// - mu, logvar, eps: `[batch, latent_dim]`
+    /// - output: `[batch, latent_dim]`
     pub fn reparameterise(mu: Tensor<2>, logvar: Tensor<2>, eps: Tensor<2>) -> Tensor<2> {
         mu + logvar.mul_scalar(0.5).exp() * eps
     }
 
     /// `F_kg = Theta_dec(concat(Z, Psi(A)))` for latents `[B, D_z]` and normalised joint states
     /// `[B, J]`.
+    ///
+    /// # Shapes
+    ///
+    /// - z: `[batch, latent_dim]`
+    /// - a: `[batch, n_joints]` (`n_joints` at least 1: a jointless category reads one state)
+    /// - output: `[batch, feature_dim]`
     pub fn fuse(&self, z: Tensor<2>, a: Tensor<2>) -> Tensor<2> {
         let alpha = self.psi.forward(a);
         self.theta_dec.forward(Tensor::cat(vec![z, alpha], 1))
@@ -111,6 +127,14 @@ impl KaVae {
 
     /// Decodes latents at normalised joint states `a`: SDFs and segmentation at `queries`
     /// (placed by `params`), and the predicted joint states.
+    ///
+    /// # Shapes
+    ///
+    /// - z: `[batch, latent_dim]`
+    /// - a: `[batch, n_joints]`
+    /// - queries: `[batch, n_queries, 3]`
+    /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - output: `(decoded, state [batch, n_joints])`, decoded as [`ArticulationDecoder::decode_sdf`]
     pub fn decode(&self, z: Tensor<2>, a: Tensor<2>, queries: Tensor<3>, params: &JointParams) -> (Decoded, Tensor<2>) {
         let f_kg = self.fuse(z, a);
         let decoded = self.omega.decode_sdf(f_kg.clone(), queries, params);
@@ -119,6 +143,18 @@ impl KaVae {
 
     /// The whole pass: encode `points`, sample `Z` with `eps` (or take `mu` when `None`), decode
     /// at `queries` for joint states `a` with joint parameters `params`.
+    ///
+    /// # Shapes
+    ///
+    /// - points: `[batch, n_points, 3]`
+    /// - a: `[batch, n_joints]`
+    /// - queries: `[batch, n_queries, 3]`
+    /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - eps: `[batch, latent_dim]`
+    /// - output: [`VaeOutput`]: mu, logvar and z `[batch, latent_dim]`; decoded part_sdf
+    ///   `[batch, n_parts, n_queries]`, sdf `[batch, n_queries]`, seg_logits
+    ///   `[batch, n_queries, n_parts]`; state `[batch, n_joints]`; joint_origin, joint_axis and
+    ///   joint_axis_raw `[batch, n_joints, 3]`
     pub fn forward(
         &self,
         points: Tensor<3>,
@@ -136,5 +172,68 @@ impl KaVae {
         let (joint_origin, joint_axis_raw) = self.omega.predict_joints_raw(z.clone());
         let joint_axis = unit_axes(joint_axis_raw.clone());
         VaeOutput { mu, logvar, z, decoded, state, joint_origin, joint_axis, joint_axis_raw }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nn::kinematics::JointSlot;
+    use crate::training::run_config::RunConfig;
+    use burn::tensor::Distribution;
+    use kinediff_geom::JointKind;
+
+    fn finite<const D: usize>(t: Tensor<D>) -> bool {
+        t.try_into_vec_as::<f32>().unwrap().iter().all(|x| x.is_finite())
+    }
+
+    #[test]
+    fn ka_vae_outputs_have_the_documented_shapes() {
+        let device = Device::flex();
+        let cfg =
+            RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap().model;
+        let kin = Kinematics {
+            n_parts: 3,
+            joints: vec![
+                JointSlot { name: "hinge".into(), kind: JointKind::Revolute, parent: 0, child: 1, limits: [0.0, 2.0] },
+                JointSlot { name: "slide".into(), kind: JointKind::Prismatic, parent: 0, child: 2, limits: [0.0, 0.3] },
+            ],
+        };
+        let vae = KaVae::new(&cfg, &kin, 1, &device);
+        let (b, n, q, j, k, d) = (2, 5, 4, 2, 3, cfg.latent_dim);
+        assert_eq!(vae.latent_dim(), d);
+        let uniform = Distribution::Uniform(-1.0, 1.0);
+        let points = Tensor::<3>::random([b, n, 3], uniform, &device);
+        let a = Tensor::<2>::random([b, j], Distribution::Uniform(0.0, 1.0), &device);
+        let queries = Tensor::<3>::random([b, q, 3], uniform, &device);
+        let params = JointParams {
+            origin: Tensor::random([b, j, 3], uniform, &device),
+            axis: Tensor::random([b, j, 3], uniform, &device),
+            state: Tensor::random([b, j], uniform, &device),
+        };
+
+        let (mu, logvar) = vae.encode(points.clone());
+        assert_eq!((mu.dims(), logvar.dims()), ([b, d], [b, d]));
+        let f_kg = vae.fuse(mu.clone(), a.clone());
+        assert_eq!(f_kg.dims(), [b, cfg.feature_dim]);
+        let (decoded, state) = vae.decode(mu, a.clone(), queries.clone(), &params);
+        assert_eq!(decoded.part_sdf.dims(), [b, k, q]);
+        assert_eq!(decoded.sdf.dims(), [b, q]);
+        assert_eq!(decoded.seg_logits.dims(), [b, q, k]);
+        assert_eq!(state.dims(), [b, j]);
+
+        let eps = Tensor::<2>::random([b, d], Distribution::Normal(0.0, 1.0), &device);
+        let out = vae.forward(points, a, queries, &params, Some(eps));
+        for t in [&out.mu, &out.logvar, &out.z] {
+            assert_eq!(t.dims(), [b, d]);
+        }
+        assert_eq!(out.decoded.part_sdf.dims(), [b, k, q]);
+        assert_eq!(out.decoded.sdf.dims(), [b, q]);
+        assert_eq!(out.decoded.seg_logits.dims(), [b, q, k]);
+        assert_eq!(out.state.dims(), [b, j]);
+        for t in [&out.joint_origin, &out.joint_axis, &out.joint_axis_raw] {
+            assert_eq!(t.dims(), [b, j, 3]);
+        }
+        assert!(finite(out.z) && finite(out.decoded.part_sdf) && finite(out.state) && finite(out.joint_axis));
     }
 }

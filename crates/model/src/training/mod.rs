@@ -10,7 +10,7 @@
 //! - [`run_folder`]: refuse, resume, JSONL log, atomic text;
 //! - [`train_loop`]: Adam, log, checkpoints, resume and curve for every trainer;
 //! - [`loss_curve`]: the loss-curve PNG;
-//! - [`host_adam`]: Adam on a host vector;
+//! - `host_adam`: Adam on a host vector (crate-private);
 //! - [`peak_memory`]: the process's peak resident set.
 
 pub mod checkpoint;

@@ -54,6 +54,11 @@ impl AsdfNet {
     }
 
     /// The learned codes of training instances `rows`, `[B, D]`.
+    ///
+    /// # Shapes
+    ///
+    /// - rows: `batch` row indices below the number of codes
+    /// - output: `[batch, code_dim]`
     pub fn codes_of(&self, rows: &[usize]) -> Tensor<2> {
         let device = self.codes.val().device();
         let idx: Vec<i64> = rows.iter().map(|&r| r as i64).collect();
@@ -62,12 +67,23 @@ impl AsdfNet {
     }
 
     /// Every training code, `[N, D]`.
+    ///
+    /// # Shapes
+    ///
+    /// - output: `[n_codes, code_dim]` (`n_codes` at least 1)
     pub fn all_codes(&self) -> Tensor<2> {
         self.codes.val()
     }
 
     /// SDF `[B, Q]` (normalised units) at `x [B, Q, 3]` for codes `[B, D]` and normalised joint
     /// states `a [B, J]`.
+    ///
+    /// # Shapes
+    ///
+    /// - x: `[batch, n_queries, 3]`
+    /// - code: `[batch, code_dim]`
+    /// - a: `[batch, n_joints]` (`n_joints` as built, at least 1)
+    /// - output: `[batch, n_queries]`
     pub fn forward(&self, x: Tensor<3>, code: Tensor<2>, a: Tensor<2>) -> Tensor<2> {
         let [b, q, _] = x.dims();
         let cond = Tensor::cat(vec![code, a], 1);
@@ -86,5 +102,30 @@ impl AsdfNet {
     /// Joints the network was built for (at least 1).
     pub fn n_joints(&self) -> usize {
         self.n_joints
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::training::run_config::RunConfig;
+    use burn::tensor::Distribution;
+    use std::path::Path;
+
+    #[test]
+    fn asdf_net_gives_one_sdf_per_query() {
+        let device = Device::flex();
+        let run = RunConfig::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
+        let cfg = run.asdf.unwrap().model;
+        let net = AsdfNet::new(&cfg, 3, 2, 1, &device);
+        assert_eq!((net.code_dim(), net.n_joints()), (cfg.code_dim, 2));
+        assert_eq!(net.all_codes().dims(), [3, cfg.code_dim]);
+        let code = net.codes_of(&[2, 0]);
+        assert_eq!(code.dims(), [2, cfg.code_dim]);
+        let x = Tensor::<3>::random([2, 4, 3], Distribution::Uniform(-1.0, 1.0), &device);
+        let sdf = net.forward(x, code, Tensor::<2>::full([2, 2], 0.5, &device));
+        assert_eq!(sdf.dims(), [2, 4]);
+        let v: Vec<f32> = sdf.try_into_vec_as().unwrap();
+        assert!(v.iter().all(|x| x.is_finite()));
     }
 }
