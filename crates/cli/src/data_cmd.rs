@@ -84,7 +84,8 @@ pub struct GenerateArgs {
     /// Apply the Kinect-like depth noise model (axial noise, edge dropout, 1 mm quantisation).
     #[arg(long)]
     noise: bool,
-    /// Overwrite a non-empty output folder.
+    /// Replace a dataset kinediff generated (once the new one is complete; never a folder
+    /// holding files kinediff did not write, the current folder, one holding it, or home).
     #[arg(long, conflicts_with = "resume")]
     force: bool,
     /// Finish an interrupted run with the same settings, keeping finished states.

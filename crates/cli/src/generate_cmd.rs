@@ -59,7 +59,8 @@ pub struct GenerateArgs {
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
-    /// Replace a non-empty output folder.
+    /// Replace the output folder of an earlier kinediff run (never a folder holding files
+    /// kinediff did not write, the current folder, one holding it, or the home folder).
     #[arg(long)]
     force: bool,
     /// Seed of the encoder's input resampling.
@@ -100,6 +101,7 @@ struct GenerateResult {
 
 /// Runs `generate`.
 pub fn run(a: GenerateArgs) -> Result<()> {
+    kinediff_data::output_folder::check_output(&a.out, a.force)?;
     let mut vae = TrainedVae::load(&a.model).with_context(|| format!("loading the KA-VAE {}", a.model.display()))?;
     a.mesh.apply(&mut vae)?;
     let kin = vae.kinematics().clone();
@@ -122,7 +124,7 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     }
     let cloud = read_point_cloud(&a.from).context("reading --from")?;
     let other = a.interpolate.as_deref().map(read_point_cloud).transpose().context("reading --interpolate")?;
-    write_atomically(&a.out, a.force, |tmp| write_all(&vae, &a, &states, &cloud, other.as_deref(), tmp))?;
+    write_atomically(&a.out, a.force, "generate", |tmp| write_all(&vae, &a, &states, &cloud, other.as_deref(), tmp))?;
     println!("sweep strip: {}", a.out.join("sweep.png").display());
     if a.interpolate.is_some() {
         println!("interpolation strip: {}", a.out.join("interpolation.png").display());
@@ -258,45 +260,11 @@ pub(crate) fn file_stem(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
-fn sibling(path: &Path, tag: &str) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out".into());
-    path.with_file_name(format!(".{name}.{tag}"))
-}
-
-/// Writes an output folder through a sibling `.NAME.partial` folder renamed at the end, so a
-/// refused or failed run leaves nothing; a non-empty `out` is refused unless `force`.
-pub(crate) fn write_atomically(out: &Path, force: bool, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    prepare_out(out, force)?;
-    let tmp = sibling(out, "partial");
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).with_context(|| format!("removing {}", tmp.display()))?;
-    }
-    std::fs::create_dir_all(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
-    if let Err(e) = write(&tmp) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    if out.exists() {
-        std::fs::remove_dir_all(out).with_context(|| format!("replacing {}", out.display()))?;
-    }
-    std::fs::rename(&tmp, out).with_context(|| format!("moving the output to {}", out.display()))
-}
-
-/// Refuses a non-empty output folder unless `force`.
-fn prepare_out(out: &Path, force: bool) -> Result<()> {
-    if out.exists() {
-        if !out.is_dir() {
-            bail!("--out {} exists and is not a folder", out.display());
-        }
-        let non_empty = std::fs::read_dir(out)?.next().is_some();
-        if non_empty && !force {
-            bail!("--out {} is not empty; pass --force to replace it", out.display());
-        }
-    }
-    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).with_context(|| format!("creating {}", parent.display()))?;
-    }
-    Ok(())
+/// Writes `command`'s output folder through a sibling `.NAME.partial` folder put in place at the
+/// end, so a refused or failed run leaves nothing; an existing `out` is replaced only with
+/// `force` and only when kinediff wrote everything in it ([`kinediff_data::output_folder`]).
+pub(crate) fn write_atomically(out: &Path, force: bool, command: &str, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    kinediff_data::output_folder::write_folder(out, force, command, write)
 }
 
 #[cfg(test)]
@@ -311,5 +279,36 @@ mod tests {
         assert!(parse_states("a", 1).is_err());
         assert!(parse_states("nan", 1).is_err());
         assert!(parse_states(" ; ", 1).is_err());
+    }
+
+    /// The old output stays readable until the new one is in place: a reader polling it during
+    /// repeated `--force` replacements never finds it missing.
+    #[test]
+    fn a_forced_replacement_never_leaves_the_output_missing() {
+        use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("rec");
+        let write = |d: &Path| -> Result<()> {
+            for i in 0..20 {
+                std::fs::write(d.join(format!("part_{i}.ply")), b"ply")?;
+            }
+            Ok(std::fs::write(d.join("result.json"), b"{}")?)
+        };
+        write_atomically(&out, false, "test", write).unwrap();
+        let (stop, missing) = (AtomicBool::new(false), AtomicUsize::new(0));
+        std::thread::scope(|s| {
+            s.spawn(|| {
+                while !stop.load(Ordering::Relaxed) {
+                    if !out.join("result.json").is_file() {
+                        missing.fetch_add(1, Ordering::Relaxed);
+                    }
+                }
+            });
+            for _ in 0..200 {
+                write_atomically(&out, true, "test", write).unwrap();
+            }
+            stop.store(true, Ordering::Relaxed);
+        });
+        assert_eq!(missing.load(Ordering::Relaxed), 0, "the output was missing during a replacement");
     }
 }

@@ -48,10 +48,11 @@ pub struct ReconstructCanonicalArgs {
     /// Samples drawn in one batch (their mean latent is decoded; default: the run config's).
     #[arg(long)]
     samples: Option<usize>,
-    /// Output folder (created; refused when not empty unless --force).
+    /// Output folder (created; a non-empty one is refused unless --force).
     #[arg(long)]
     out: PathBuf,
-    /// Replace a non-empty output folder.
+    /// Replace the output folder of an earlier kinediff run (never a folder holding files
+    /// kinediff did not write, the current folder, one holding it, or the home folder).
     #[arg(long)]
     force: bool,
     /// Seed of the subsample and the sampler.
@@ -66,6 +67,7 @@ pub struct ReconstructCanonicalArgs {
 /// `frames/frame_KK/` (the mean latent at each requested state), `samples/frame_KK/` (each
 /// sample at the first state), `reconstruction.png`, `samples.png`, `result.json`, `config.json`.
 pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
+    kinediff_data::output_folder::check_output(&a.out, a.force)?;
     let mut vae = TrainedVae::load(&a.vae).with_context(|| format!("loading the KA-VAE {}", a.vae.display()))?;
     a.mesh.apply(&mut vae)?;
     let latent =
@@ -96,7 +98,7 @@ pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
         SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(cfg.strided_steps).max(1)),
     };
     let samples = a.samples.unwrap_or(cfg.samples).max(1);
-    write_atomically(&a.out, a.force, |tmp| write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, tmp))?;
+    write_atomically(&a.out, a.force, "reconstruct-canonical", |tmp| write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, tmp))?;
     println!("reconstruction of {} ({} samples): {}", a.input.display(), samples, a.out.display());
     println!("preview: {}", a.out.join("reconstruction.png").display());
     if samples > 1 {

@@ -83,10 +83,11 @@ pub struct ReconstructArgs {
     /// Seed of every random choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Output folder (created; refused when not empty unless --force).
+    /// Output folder (created; a non-empty one is refused unless --force).
     #[arg(long)]
     pub out: PathBuf,
-    /// Replace a non-empty output folder.
+    /// Replace the output folder of an earlier kinediff run (never a folder holding files
+    /// kinediff did not write, the current folder, one holding it, or the home folder).
     #[arg(long)]
     pub force: bool,
     #[command(flatten)]
@@ -126,6 +127,7 @@ pub fn load_models(category: &str, models: Option<&Path>) -> Result<ModelSet> {
 
 /// Runs the command.
 pub fn run(a: ReconstructArgs) -> Result<()> {
+    kinediff_data::output_folder::check_output(&a.out, a.force)?;
     let t0 = Instant::now();
     let mut models = load_models(&a.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
@@ -149,7 +151,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
         SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(models.latent.config().sample.strided_steps).max(1)),
     };
     let out = Outputs::compute(&models, &points, &cfg)?;
-    write_atomically(&a.out, a.force, |tmp| out.write(&models, &a, &points, &source, &states, &cfg, load_ms, tmp))?;
+    write_atomically(&a.out, a.force, "reconstruct", |tmp| out.write(&models, &a, &points, &source, &states, &cfg, load_ms, tmp))?;
     let best = out.rec.best();
     println!(
         "reconstructed a {} from {} points in {:.0} ms (pose {:.0}, latent {:.0}, refinement {:.0}, meshing {:.0})",

@@ -9,6 +9,7 @@ use crate::camera::{Intrinsics, Viewpoint};
 use crate::error::{DataError, Result};
 use crate::files::{encode_png, read_json, write_depth_png, write_json, write_npz};
 use crate::object::ArticulatedObject;
+use crate::output_folder::{self, MARKER, OutputState, OwnerMarker};
 use crate::sdf_samples::{SdfSampleConfig, sample_sdf};
 use crate::surface::sample_surface;
 use crate::templates::Category;
@@ -383,7 +384,7 @@ impl Progress for Silent {
 pub enum Existing {
     /// Refuse a non-empty folder.
     Refuse,
-    /// Replace our files in it.
+    /// Replace the folder if kinediff wrote it (atomically, once the new dataset is complete).
     Overwrite,
     /// Continue an unfinished run with the same config, keeping finished states.
     Resume,
@@ -391,8 +392,50 @@ pub enum Existing {
 
 /// Generates a dataset into `out`. Inputs are validated and objects built before anything is
 /// written; each state's files are written atomically and the manifest last.
+/// With [`Existing::Overwrite`], a dataset folder kinediff wrote is replaced only once the new
+/// one is complete (see [`crate::output_folder`]); a folder with files kinediff did not write is
+/// refused.
 pub fn generate(cfg: &GenerateConfig, out: &Path, existing: Existing, progress: &dyn Progress) -> Result<Manifest> {
+    let replace = match existing {
+        Existing::Overwrite => output_folder::check_writable(out, true, &is_dataset_file)? == OutputState::Owned,
+        _ => {
+            check_folder(cfg, out, existing)?;
+            false
+        }
+    };
     let objects = build_objects(cfg)?;
+    if replace {
+        let tmp = output_folder::start_partial(out, GENERATE_COMMAND)?;
+        let res = generate_into(cfg, &objects, &tmp, Existing::Refuse, progress);
+        if res.is_err() {
+            let _ = std::fs::remove_dir_all(&tmp);
+        }
+        let manifest = res?;
+        output_folder::swap_in(&tmp, out, OutputState::Owned)?;
+        return Ok(manifest);
+    }
+    generate_into(cfg, &objects, out, existing, progress)
+}
+
+/// The command named in a dataset's [`output_folder::MARKER`].
+pub const GENERATE_COMMAND: &str = "data generate";
+
+/// A file of a dataset folder's layout (relative, `/`-separated): what an unfinished generation
+/// run may leave, so that `--force` may replace it.
+pub fn is_dataset_file(rel: &str) -> bool {
+    match rel.split_once('/') {
+        None => matches!(rel, "config.json" | "manifest.json"),
+        Some((dir, name)) => matches!(dir, "objects" | "samples" | "views") && !name.contains('/') && name.starts_with('i'),
+    }
+}
+
+fn generate_into(
+    cfg: &GenerateConfig,
+    objects: &[(u64, ArticulatedObject)],
+    out: &Path,
+    existing: Existing,
+    progress: &dyn Progress,
+) -> Result<Manifest> {
     prepare_folder(cfg, out, existing)?;
     let first = &objects[0].1;
     let n_test = cfg.test_instances();
@@ -456,6 +499,7 @@ pub fn generate(cfg: &GenerateConfig, out: &Path, existing: Existing, progress: 
         instances,
     };
     write_json(&out.join("manifest.json"), &manifest)?;
+    OwnerMarker::seal(out, GENERATE_COMMAND)?;
     Ok(manifest)
 }
 
@@ -463,44 +507,55 @@ fn state_file(i: usize, s: usize) -> String {
     format!("samples/i{i:04}_s{s:02}.state.json")
 }
 
-fn prepare_folder(cfg: &GenerateConfig, out: &Path, existing: Existing) -> Result<()> {
-    let non_empty = out.exists() && std::fs::read_dir(out).map_err(|e| DataError::io(out, e))?.next().is_some();
-    if non_empty {
-        match existing {
-            Existing::Refuse => {
-                return Err(DataError::Invalid(format!(
-                    "{} is not empty; pass --force to overwrite it or --resume to finish an interrupted run",
-                    out.display()
-                )));
-            }
-            Existing::Resume => {
-                let saved: GenerateConfig = read_json(&out.join("config.json"))?;
+/// Refuses an output folder that `existing` does not allow writing into.
+fn check_folder(cfg: &GenerateConfig, out: &Path, existing: Existing) -> Result<()> {
+    let state = match existing {
+        Existing::Resume => None,
+        _ => Some(output_folder::check_writable(out, false, &is_dataset_file)),
+    };
+    match state {
+        Some(Ok(_)) => {}
+        Some(Err(DataError::OutputRefused { why, .. })) if why.contains("pass --force") => {
+            return Err(DataError::Invalid(format!(
+                "{} is not empty; pass --force to overwrite it or --resume to finish an interrupted run",
+                out.display()
+            )));
+        }
+        Some(Err(e)) => return Err(e),
+        None => {
+            let saved = out.join("config.json");
+            if saved.exists() {
+                let saved: GenerateConfig = read_json(&saved)?;
                 if saved != *cfg {
                     return Err(DataError::Invalid(format!(
                         "{} was generated with a different configuration (see its config.json); use --force to start over",
                         out.display()
                     )));
                 }
-            }
-            Existing::Overwrite => {
-                for sub in ["objects", "samples", "views"] {
-                    let p = out.join(sub);
-                    if p.exists() {
-                        std::fs::remove_dir_all(&p).map_err(|e| DataError::io(&p, e))?;
-                    }
-                }
-                for f in ["manifest.json", "config.json"] {
-                    let _ = std::fs::remove_file(out.join(f));
-                }
+            } else if out.exists() && output_folder::list_files(out)?.iter().any(|f| f != MARKER) {
+                return Err(DataError::Invalid(format!(
+                    "{} holds no config.json: it is not an interrupted kinediff dataset, so --resume cannot continue it",
+                    out.display()
+                )));
             }
         }
     }
+    Ok(())
+}
+
+fn prepare_folder(cfg: &GenerateConfig, out: &Path, existing: Existing) -> Result<()> {
+    check_folder(cfg, out, existing)?;
     for sub in ["objects", "samples", "views"] {
         let p = out.join(sub);
         std::fs::create_dir_all(&p).map_err(|e| DataError::io(&p, e))?;
     }
-    // The manifest goes last; remove a stale one so an interrupted run never looks finished.
+    // Temporary files of a killed run are never finished: remove them.
+    output_folder::remove_temporaries(out)?;
+    // The manifest goes last; remove a stale one so an interrupted run never looks finished,
+    // and mark the folder unfinished (keeping the files an earlier marker listed).
     let _ = std::fs::remove_file(out.join("manifest.json"));
+    let files = OwnerMarker::read(out).ok().flatten().map(|m| m.files).unwrap_or_default();
+    OwnerMarker::new(GENERATE_COMMAND, false, files).write(out)?;
     write_json(&out.join("config.json"), cfg)
 }
 

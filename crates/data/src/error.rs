@@ -17,6 +17,9 @@ pub enum DataError {
     /// A category name that is not one of ours.
     #[error("unknown category '{given}'; valid categories: {valid}")]
     UnknownCategory { given: String, valid: String },
+    /// An output folder kinediff will not write or replace; `why` says why and what to do.
+    #[error("{path}: {why}")]
+    OutputRefused { path: PathBuf, why: String },
     /// A request that cannot be satisfied (zero counts, states out of limits, ...).
     #[error("{0}")]
     Invalid(String),

@@ -8,6 +8,7 @@ pub mod error;
 pub mod files;
 pub mod inspect;
 pub mod object;
+pub mod output_folder;
 pub mod preview;
 pub mod render;
 pub mod sdf_samples;
