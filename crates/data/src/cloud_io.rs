@@ -1,12 +1,107 @@
-//! Point clouds from files: PLY (ascii or binary), NPY (`[N, 3]` float32/float64), NPZ (array
-//! `points`, as the dataset's surface and view files) and plain text (XYZ: three numbers a line,
-//! separated by spaces, tabs or commas; `#` starts a comment).
+//! Point clouds from files: PLY (ascii or binary), NPY and NPZ (float32 or float64; the NPZ
+//! array `points`, or its only array) and plain text (XYZ: three numbers a line, separated by
+//! spaces, tabs or commas; `#` starts a comment).
+//!
+//! A NumPy array is a cloud by [`CLOUD_ARRAY_RULE`]; a rank-2 `.npy` with both sides above
+//! [`MAX_CLOUD_COLUMNS`] is a depth image instead (read by `kinediff reconstruct` with
+//! `--intrinsics`).
 
 use crate::error::{DataError, Result};
+use crate::numpy::{NpyArray, Npz, read_npy};
 use glam::Vec3;
-use ndarray::ArrayD;
-use ndarray_npy::ReadNpyExt;
 use std::path::Path;
+
+/// Most columns of an `(N, k)` cloud array (x, y, z and per-point extras: colour, normal, label).
+pub const MAX_CLOUD_COLUMNS: usize = 16;
+
+/// How a NumPy array is read: the rule stated in every refusal.
+pub const CLOUD_ARRAY_RULE: &str = "a point-cloud array is (N, 3); (3, N) with N > 16; or (N, 4..16) with x, y, z in \
+    its first three columns (leading axes of length 1 are dropped); a depth-image .npy is (H, W) metres with H and W above 16";
+
+/// What a NumPy array holds, by its shape ([`CLOUD_ARRAY_RULE`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ArrayLayout {
+    /// One point a row, x, y, z in the first three of `columns`.
+    Rows {
+        /// Values a row.
+        columns: usize,
+    },
+    /// One point a column (`(3, N)`).
+    Columns,
+    /// A depth image `(H, W)`.
+    DepthImage {
+        /// Rows.
+        height: usize,
+        /// Columns.
+        width: usize,
+    },
+    /// Neither; why.
+    Neither(String),
+}
+
+/// The layout of an array of `shape`.
+pub fn classify(shape: &[usize]) -> ArrayLayout {
+    let mut s = shape;
+    while s.len() > 2 && s[0] == 1 {
+        s = &s[1..];
+    }
+    let [a, b] = s else {
+        return ArrayLayout::Neither(format!("an array of rank {} is neither", s.len()));
+    };
+    let (a, b) = (*a, *b);
+    match (a, b) {
+        (_, 3) => ArrayLayout::Rows { columns: 3 },
+        (3, n) if n > MAX_CLOUD_COLUMNS => ArrayLayout::Columns,
+        (3, _) if b >= 4 => ArrayLayout::Neither(format!(
+            "(3, {b}) is ambiguous (3 points of {b} values, or {b} points as columns): save it as (N, 3)"
+        )),
+        (_, k) if (4..=MAX_CLOUD_COLUMNS).contains(&k) => ArrayLayout::Rows { columns: k },
+        (h, w) if h > MAX_CLOUD_COLUMNS && w > MAX_CLOUD_COLUMNS => ArrayLayout::DepthImage { height: h, width: w },
+        _ => ArrayLayout::Neither(format!("({a}, {b}) is neither")),
+    }
+}
+
+/// The points of a float array `a` read from `path` (`what` names it in messages).
+pub fn cloud_from_array(a: &NpyArray, path: &Path, what: &str) -> Result<Vec<Vec3>> {
+    a.require_float().map_err(|e| DataError::format(path, format!("{what} {e}")))?;
+    let v = a.to_f32();
+    match classify(&a.shape) {
+        ArrayLayout::Rows { columns } => Ok(v.chunks_exact(columns).map(|r| Vec3::new(r[0], r[1], r[2])).collect()),
+        ArrayLayout::Columns => {
+            let n = v.len() / 3;
+            Ok((0..n).map(|i| Vec3::new(v[i], v[n + i], v[2 * n + i])).collect())
+        }
+        ArrayLayout::DepthImage { .. } => Err(DataError::format(
+            path,
+            format!(
+                "{what} of shape {:?} is a depth image, not a point cloud ({CLOUD_ARRAY_RULE}); \
+                 `kinediff reconstruct` reads it with --intrinsics fx,fy,cx,cy",
+                a.shape
+            ),
+        )),
+        ArrayLayout::Neither(why) => Err(DataError::format(
+            path,
+            format!("{what} of shape {:?} is not a point cloud: {why} ({CLOUD_ARRAY_RULE})", a.shape),
+        )),
+    }
+}
+
+/// The array of an NPZ cloud: `points`, or the archive's only array.
+pub fn npz_cloud_array(path: &Path) -> Result<(NpyArray, String)> {
+    let mut npz = Npz::open(path)?;
+    let names = npz.names();
+    let name = if names.iter().any(|n| n == "points") {
+        "points".to_string()
+    } else if let [only] = &names[..] {
+        only.clone()
+    } else {
+        return Err(DataError::format(
+            path,
+            format!("no array 'points' and {} arrays ({}): name the cloud 'points'", names.len(), names.join(", ")),
+        ));
+    };
+    Ok((npz.array(&name)?, name))
+}
 
 /// Reads a point cloud, refusing empty clouds and non-finite values with the file and point at fault.
 pub fn read_point_cloud(path: &Path) -> Result<Vec<Vec3>> {
@@ -16,22 +111,10 @@ pub fn read_point_cloud(path: &Path) -> Result<Vec<Vec3>> {
     let ext = path.extension().map(|e| e.to_string_lossy().to_lowercase()).unwrap_or_default();
     let pts = match ext.as_str() {
         "ply" => kinediff_geom::mesh_io::read_ply_points(path).map_err(|e| DataError::format(path, e.to_string()))?.0,
-        "npy" => {
-            let f = std::fs::File::open(path).map_err(|e| DataError::io(path, e))?;
-            let a = match ArrayD::<f32>::read_npy(f) {
-                Ok(a) => a,
-                Err(_) => {
-                    let f = std::fs::File::open(path).map_err(|e| DataError::io(path, e))?;
-                    ArrayD::<f64>::read_npy(f)
-                        .map_err(|e| DataError::format(path, format!("not a float32/float64 NPY array: {e}")))?
-                        .mapv(|v| v as f32)
-                }
-            };
-            rows(a, path, "the array")?
-        }
+        "npy" => cloud_from_array(&read_npy(path)?, path, "the array")?,
         "npz" => {
-            let mut npz = crate::files::open_npz(path)?;
-            rows(crate::files::npz_array::<f32>(&mut npz, path, "points")?, path, "array 'points'")?
+            let (a, name) = npz_cloud_array(path)?;
+            cloud_from_array(&a, path, &format!("array '{name}'"))?
         }
         "xyz" | "txt" | "pts" | "csv" => read_text(path)?,
         _ => {
@@ -56,16 +139,10 @@ pub fn check_cloud(pts: &[Vec3], path: &Path) -> Result<()> {
     Ok(())
 }
 
-fn rows(a: ArrayD<f32>, path: &Path, what: &str) -> Result<Vec<Vec3>> {
-    if a.ndim() != 2 || a.shape()[1] != 3 {
-        return Err(DataError::format(path, format!("{what} has shape {:?}, expected [N, 3]", a.shape())));
-    }
-    let v: Vec<f32> = a.iter().copied().collect();
-    Ok(v.chunks_exact(3).map(Vec3::from_slice).collect())
-}
-
 fn read_text(path: &Path) -> Result<Vec<Vec3>> {
-    let text = std::fs::read_to_string(path).map_err(|e| DataError::io(path, e))?;
+    let f = crate::numpy::open_regular(path)?;
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut std::io::BufReader::new(f), &mut text).map_err(|e| DataError::io(path, e))?;
     let mut pts = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
@@ -115,7 +192,49 @@ mod tests {
         assert!(bad("u.obj", "v 0 0 0\n").contains("unknown point-cloud extension"));
         let wrong = dir.path().join("w.npy");
         ndarray_npy::write_npy(&wrong, &ndarray::arr2(&[[1.0f32, 2.0]])).unwrap();
-        assert!(read_point_cloud(&wrong).unwrap_err().to_string().contains("expected [N, 3]"));
+        assert!(read_point_cloud(&wrong).unwrap_err().to_string().contains("not a point cloud"));
         assert!(read_point_cloud(&dir.path().join("missing.ply")).is_err());
+    }
+
+    /// Finding 2 of issue 25: NumPy's default float64 in an `.npz` was refused, and a `(3, N)`
+    /// array was taken for a depth image.
+    #[test]
+    fn numpy_clouds_in_float64_npz_transposed_and_with_extra_columns_are_read() {
+        let dir = tempfile::tempdir().unwrap();
+        let pts: Vec<[f64; 3]> = (0..20).map(|i| [i as f64, 0.5, -(i as f64)]).collect();
+        let rows = ndarray::Array2::from_shape_fn((20, 3), |(i, k)| pts[i][k]);
+        let want: Vec<Vec3> = pts.iter().map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)).collect();
+        let npz = |name: &str, arrays: &[(&str, ndarray::Array2<f64>)]| {
+            let p = dir.path().join(name);
+            let mut w = ndarray_npy::NpzWriter::new(std::fs::File::create(&p).unwrap());
+            for (n, a) in arrays {
+                w.add_array(*n, a).unwrap();
+            }
+            w.finish().unwrap();
+            p
+        };
+        // np.savez("cloud.npz", points=p) with float64, and np.savez("cloud.npz", p) (arr_0).
+        assert_eq!(read_point_cloud(&npz("named.npz", &[("points", rows.clone())])).unwrap(), want);
+        assert_eq!(read_point_cloud(&npz("only.npz", &[("arr_0", rows.clone())])).unwrap(), want);
+        let two = npz("two.npz", &[("a", rows.clone()), ("b", rows.clone())]);
+        assert!(read_point_cloud(&two).unwrap_err().to_string().contains("name the cloud 'points'"));
+        // (3, N), and (N, 6) with colours after x, y, z.
+        let t = dir.path().join("t.npy");
+        ndarray_npy::write_npy(&t, &rows.t().to_owned()).unwrap();
+        assert_eq!(read_point_cloud(&t).unwrap(), want);
+        let wide = ndarray::Array2::from_shape_fn((20, 6), |(i, k)| if k < 3 { pts[i][k] } else { 0.7 });
+        ndarray_npy::write_npy(&t, &wide).unwrap();
+        assert_eq!(read_point_cloud(&t).unwrap(), want);
+        ndarray_npy::write_npy(&t, &ndarray::Array3::<f32>::zeros((1, 20, 3))).unwrap();
+        assert_eq!(read_point_cloud(&t).unwrap().len(), 20);
+        // Ambiguous and depth-image shapes are refused, stating the rule.
+        ndarray_npy::write_npy(&t, &ndarray::Array2::<f32>::zeros((3, 5))).unwrap();
+        let e = read_point_cloud(&t).unwrap_err().to_string();
+        assert!(e.contains("ambiguous") && e.contains("(N, 3)"), "{e}");
+        ndarray_npy::write_npy(&t, &ndarray::Array2::<f32>::zeros((48, 64))).unwrap();
+        let e = read_point_cloud(&t).unwrap_err().to_string();
+        assert!(e.contains("depth image") && e.contains("--intrinsics"), "{e}");
+        ndarray_npy::write_npy(&t, &ndarray::Array2::<i32>::zeros((5, 3))).unwrap();
+        assert!(read_point_cloud(&t).unwrap_err().to_string().contains("float32 or float64 expected"));
     }
 }

@@ -2,7 +2,8 @@
 
 use crate::error::{DataError, Result};
 use ndarray::{Array1, Array2, ArrayD};
-use ndarray_npy::{NpzReader, NpzWriter, ReadableElement, WritableElement};
+use crate::numpy::{NpyArray, Npz};
+use ndarray_npy::NpzWriter;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::fs::File;
@@ -94,19 +95,35 @@ pub fn write_npz(path: &Path, arrays: Vec<(&str, NpzArray)>) -> Result<()> {
     }
 }
 
-/// Opens an NPZ archive for reading.
-pub fn open_npz(path: &Path) -> Result<NpzReader<File>> {
-    let f = File::open(path).map_err(|e| DataError::io(path, e))?;
-    NpzReader::new(f).map_err(|e| DataError::format(path, format!("not an NPZ archive: {e}")))
+/// Opens an NPZ archive for reading (sizes checked against the file: [`crate::numpy`]).
+pub fn open_npz(path: &Path) -> Result<Npz> {
+    Npz::open(path)
+}
+
+/// An element type an NPZ array can be read as.
+pub trait NpzElement: Sized {
+    /// The array's values as `Self`, or why they cannot be.
+    fn values(a: &NpyArray) -> std::result::Result<Vec<Self>, String>;
+}
+
+impl NpzElement for f32 {
+    fn values(a: &NpyArray) -> std::result::Result<Vec<Self>, String> {
+        a.require_float()?;
+        Ok(a.to_f32())
+    }
+}
+
+impl NpzElement for u8 {
+    fn values(a: &NpyArray) -> std::result::Result<Vec<Self>, String> {
+        a.to_u8()
+    }
 }
 
 /// Reads one array from an open archive, naming the file and array at fault.
-pub fn npz_array<T: ReadableElement + WritableElement>(
-    npz: &mut NpzReader<File>,
-    path: &Path,
-    name: &str,
-) -> Result<ArrayD<T>> {
-    npz.by_name(name).map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
+pub fn npz_array<T: NpzElement>(npz: &mut Npz, path: &Path, name: &str) -> Result<ArrayD<T>> {
+    let a = npz.array(name)?;
+    let v = T::values(&a).map_err(|e| DataError::format(path, format!("array '{name}' {e}")))?;
+    ArrayD::from_shape_vec(ndarray::IxDyn(&a.shape), v).map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
 }
 
 /// Writes depth (metres, 0 = none) as a 16-bit PNG in millimetres, the usual sensor format.
@@ -117,9 +134,32 @@ pub fn write_depth_png(path: &Path, depth: &[f32], width: u32, height: u32) -> R
     encode_png(path, &image::DynamicImage::ImageLuma16(img))
 }
 
+/// Decodes a PNG after checking the dimensions in its header against the file's size: a
+/// deflated image cannot hold more than about 1032 raw bytes per stored byte, so a small file
+/// claiming a huge image is refused before its pixels are allocated.
+pub fn open_png(path: &Path) -> Result<image::DynamicImage> {
+    let f = crate::numpy::open_regular(path)?;
+    let size = f.metadata().map_err(|e| DataError::io(path, e))?.len();
+    let reader = png::Decoder::new(std::io::BufReader::new(f))
+        .read_info()
+        .map_err(|e| DataError::format(path, format!("unreadable PNG: {e}")))?;
+    let info = reader.info();
+    let raw = info.raw_row_length() as u64 * info.height as u64;
+    if raw > size.saturating_mul(1032).saturating_add(1 << 16) {
+        return Err(DataError::format(
+            path,
+            format!("the PNG header claims {}x{} pixels, more than its {size} bytes can hold", info.width, info.height),
+        ));
+    }
+    drop(reader);
+    let mut r = image::ImageReader::open(path).map_err(|e| DataError::io(path, e))?;
+    r.set_format(image::ImageFormat::Png);
+    r.decode().map_err(|e| DataError::format(path, format!("unreadable PNG: {e}")))
+}
+
 /// Reads a 16-bit millimetre depth PNG into metres.
 pub fn read_depth_png(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
-    let img = image::open(path).map_err(|e| DataError::format(path, format!("unreadable PNG: {e}")))?;
+    let img = open_png(path)?;
     let img = match img {
         image::DynamicImage::ImageLuma16(i) => i,
         other => {

@@ -111,7 +111,7 @@ pub fn inspect(dir: &Path) -> Result<InspectReport> {
                     Ok(_) => {}
                     Err(e) => problems.push(e.to_string()),
                 }
-                if let Err(e) = image::open(dir.join(&v.label_png)) {
+                if let Err(e) = crate::files::open_png(&dir.join(&v.label_png)) {
                     problems.push(format!("{}: {e}", v.label_png));
                 }
             }

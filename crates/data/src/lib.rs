@@ -7,6 +7,7 @@ pub mod dataset;
 pub mod error;
 pub mod files;
 pub mod inspect;
+pub mod numpy;
 pub mod object;
 pub mod output_folder;
 pub mod preview;

@@ -277,11 +277,63 @@ pub fn write_point_cloud_ply(
 }
 
 /// Parses a PLY file (ascii or binary) into the crate's element representation.
+/// The header's element counts are checked against the bytes after it before any element is
+/// read, so a short file claiming billions of vertices is refused at once.
 fn parse_ply(path: &Path) -> Result<Ply<PlyIn>, GeomError> {
+    let meta = std::fs::metadata(path).map_err(|e| GeomError::io(path, e))?;
+    if !meta.is_file() {
+        return Err(GeomError::format(path, "not a regular file"));
+    }
     let file = File::open(path).map_err(|e| GeomError::io(path, e))?;
-    Parser::<PlyIn>::new()
-        .read_ply(&mut BufReader::new(file))
-        .map_err(|e| GeomError::format(path, format!("malformed or truncated PLY: {e}")))
+    let malformed = |e: ply_rs_bw::parser::ParseError| GeomError::format(path, format!("malformed or truncated PLY: {e}"));
+    let parser = Parser::<PlyIn>::new();
+    let mut reader = ply_rs_bw::parser::Reader::new(BufReader::new(file));
+    let header = parser.read_header(&mut reader).map_err(malformed)?;
+    let at = std::io::Seek::stream_position(reader.get_mut()).map_err(|e| GeomError::io(path, e))?;
+    check_ply_counts(&header, meta.len().saturating_sub(at)).map_err(|what| GeomError::format(path, what))?;
+    let payload = parser.read_payload(&mut reader, &header).map_err(malformed)?;
+    let mut ply = Ply::new();
+    ply.header = header;
+    ply.payload = payload;
+    Ok(ply)
+}
+
+/// Refuses element counts that need more than the `available` bytes after the header (each
+/// binary property takes its size, a list at least its count; each ascii value at least two
+/// characters) or an element without properties.
+fn check_ply_counts(header: &ply_rs_bw::ply::Header, available: u64) -> Result<(), String> {
+    let binary = header.encoding != Encoding::Ascii;
+    let mut need: u64 = 0;
+    for (name, e) in &header.elements {
+        if e.count > 0 && e.properties.is_empty() {
+            return Err(format!("PLY element '{name}' has {} entries but no property", e.count));
+        }
+        let per: u64 = e
+            .properties
+            .values()
+            .map(|p| match (&p.data_type, binary) {
+                (PropertyType::Scalar(t), true) | (PropertyType::List(t, _), true) => scalar_size(t),
+                (_, false) => 2,
+            })
+            .sum();
+        need = (e.count as u64).checked_mul(per).and_then(|b| need.checked_add(b)).unwrap_or(u64::MAX);
+        if need > available {
+            return Err(format!(
+                "truncated PLY: the header's element counts ('{name}': {}) need at least {need} bytes, but {available} follow the header",
+                e.count
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn scalar_size(t: &ScalarType) -> u64 {
+    match t {
+        ScalarType::Char | ScalarType::UChar => 1,
+        ScalarType::Short | ScalarType::UShort => 2,
+        ScalarType::Int | ScalarType::UInt | ScalarType::Float => 4,
+        ScalarType::Double => 8,
+    }
 }
 
 /// The vertex positions of a parsed PLY; checks the element and its coordinates.
@@ -391,6 +443,10 @@ pub fn read_ply_points(path: impl AsRef<Path>) -> Result<(Vec<Vec3>, Option<Vec<
 /// file merged into one mesh; materials are not loaded).
 pub fn read_obj(path: impl AsRef<Path>) -> Result<TriMesh, GeomError> {
     let path = path.as_ref();
+    // A device or a pipe (a URDF may name /dev/zero) could be read forever.
+    if !std::fs::metadata(path).map_err(|e| GeomError::io(path, e))?.is_file() {
+        return Err(GeomError::format(path, "not a regular file"));
+    }
     let file = File::open(path).map_err(|e| GeomError::io(path, e))?;
     let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     // Materials are irrelevant to geometry; skipping them also avoids failing on a missing .mtl.
@@ -778,6 +834,12 @@ mod tests {
             "'z'",
         );
         expect_format_error(&path, b"not a ply at all\n", "malformed");
+        // Counts far beyond the file are refused before anything is read or allocated.
+        let huge = "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n\
+            property float y\nproperty float z\nend_header\n";
+        expect_format_error(&path, format!("{huge}0123456789").as_bytes(), "need at least 12000000000000 bytes");
+        let empty = "ply\nformat binary_little_endian 1.0\nelement junk 18446744073709551615\nend_header\n";
+        expect_format_error(&path, empty.as_bytes(), "no property");
         // A binary file cut short.
         write_ply(&path, &cube(), None).unwrap();
         let mut bytes = std::fs::read(&path).unwrap();

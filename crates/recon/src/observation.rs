@@ -4,8 +4,8 @@
 use crate::error::{ReconError, Result};
 use glam::Vec3;
 use kinediff_data::camera::Intrinsics;
-use ndarray::ArrayD;
-use ndarray_npy::ReadNpyExt;
+use kinediff_data::cloud_io::{ArrayLayout, CLOUD_ARRAY_RULE, classify};
+use kinediff_data::numpy::{open_regular, read_header, read_npy};
 use std::path::Path;
 
 /// Pinhole numbers given on the command line (`fx,fy,cx,cy`, pixels).
@@ -36,34 +36,24 @@ impl std::str::FromStr for PinholeParams {
     }
 }
 
-/// True for a depth image file: a `.png`, or an `.npy` of rank 2 that is not `[N, 3]` (a cloud).
+/// True for a depth image file: a `.png`, or an `.npy` whose shape is a depth image's by
+/// [`CLOUD_ARRAY_RULE`] (rank 2, both sides above 16); only the header is read.
 pub fn is_depth_image(path: &Path) -> Result<bool> {
     let ext = path.extension().map(|e| e.to_string_lossy().to_lowercase()).unwrap_or_default();
     match ext.as_str() {
         "png" => Ok(true),
         "npy" => {
-            let f = std::fs::File::open(path).map_err(|e| ReconError::io(path, e))?;
-            let a = read_npy_f32(f, path)?;
-            Ok(a.ndim() == 2 && a.shape()[1] != 3)
+            let f = open_regular(path)?;
+            let total = f.metadata().map_err(|e| ReconError::io(path, e))?.len();
+            let header = read_header(&mut std::io::BufReader::new(f), total).map_err(|e| ReconError::input(path, e))?;
+            Ok(matches!(classify(&header.shape), ArrayLayout::DepthImage { .. }))
         }
         _ => Ok(false),
     }
 }
 
-fn read_npy_f32(f: std::fs::File, path: &Path) -> Result<ArrayD<f32>> {
-    match ArrayD::<f32>::read_npy(f) {
-        Ok(a) => Ok(a),
-        Err(_) => {
-            let f = std::fs::File::open(path).map_err(|e| ReconError::io(path, e))?;
-            Ok(ArrayD::<f64>::read_npy(f)
-                .map_err(|e| ReconError::input(path, format!("not a float32/float64 NPY array: {e}")))?
-                .mapv(|v| v as f32))
-        }
-    }
-}
-
-/// A depth image as metres, row-major, with its size: a 16-bit PNG in millimetres, or an NPY
-/// array `[H, W]` in metres. Zero, negative and non-finite depths mean "no return".
+/// A depth image as metres, row-major, with its size: a 16-bit PNG in millimetres, or a float
+/// NPY array `[H, W]` in metres. Zero, negative and non-finite depths mean "no return".
 pub fn read_depth(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
     if !path.is_file() {
         return Err(ReconError::input(path, "no such file"));
@@ -72,13 +62,19 @@ pub fn read_depth(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
     match ext.as_str() {
         "png" => Ok(kinediff_data::files::read_depth_png(path)?),
         "npy" => {
-            let f = std::fs::File::open(path).map_err(|e| ReconError::io(path, e))?;
-            let a = read_npy_f32(f, path)?;
-            if a.ndim() != 2 {
-                return Err(ReconError::input(path, format!("a depth NPY must be [H, W] metres, found shape {:?}", a.shape())));
-            }
-            let (h, w) = (a.shape()[0] as u32, a.shape()[1] as u32);
-            Ok((a.iter().copied().collect(), w, h))
+            let a = read_npy(path)?;
+            a.require_float().map_err(|e| ReconError::input(path, format!("a depth NPY {e}")))?;
+            let ArrayLayout::DepthImage { height, width } = classify(&a.shape) else {
+                return Err(ReconError::input(
+                    path,
+                    format!("shape {:?} is not a depth image ({CLOUD_ARRAY_RULE})", a.shape),
+                ));
+            };
+            let (w, h) = (u32::try_from(width), u32::try_from(height));
+            let (Ok(w), Ok(h)) = (w, h) else {
+                return Err(ReconError::input(path, format!("a {height}x{width} depth image is too large")));
+            };
+            Ok((a.to_f32(), w, h))
         }
         _ => Err(ReconError::input(path, format!("unknown depth-image extension '.{ext}' (use a 16-bit .png in mm or a .npy in m)"))),
     }
@@ -86,9 +82,7 @@ pub fn read_depth(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
 
 /// A mask image (any PNG; non-zero = object) of `w x h` pixels.
 pub fn read_mask(path: &Path, w: u32, h: u32) -> Result<Vec<bool>> {
-    let img = image::ImageReader::open(path)
-        .map_err(|e| ReconError::io(path, e))?
-        .decode()
+    let img = kinediff_data::files::open_png(path)
         .map_err(|e| ReconError::input(path, format!("not a readable mask image: {e}")))?
         .into_luma8();
     if img.dimensions() != (w, h) {
@@ -120,8 +114,8 @@ pub enum Source {
     Depth(Intrinsics),
 }
 
-/// Reads the observation at `path`: a cloud file (PLY, NPY `[N, 3]`, NPZ, XYZ), or a depth
-/// image, which needs `intrinsics` and may take a `mask`. The cloud is refused when empty or
+/// Reads the observation at `path`: a cloud file (PLY, NPY, NPZ, XYZ; NumPy arrays by
+/// [`CLOUD_ARRAY_RULE`]), or a depth image, which needs `intrinsics` and may take a `mask`. The cloud is refused when empty or
 /// when a coordinate is NaN or infinite.
 pub fn read_observation(path: &Path, intrinsics: Option<PinholeParams>, mask: Option<&Path>) -> Result<(Vec<Vec3>, Source)> {
     if !path.is_file() {
@@ -129,7 +123,15 @@ pub fn read_observation(path: &Path, intrinsics: Option<PinholeParams>, mask: Op
     }
     if is_depth_image(path)? {
         let Some(k) = intrinsics else {
-            return Err(ReconError::input(path, "a depth image needs the camera intrinsics (--intrinsics fx,fy,cx,cy)"));
+            let why = if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("npy")) {
+                format!(" (this .npy is read as a depth image by its shape: {CLOUD_ARRAY_RULE})")
+            } else {
+                String::new()
+            };
+            return Err(ReconError::input(
+                path,
+                format!("a depth image needs the camera intrinsics (--intrinsics fx,fy,cx,cy){why}"),
+            ));
         };
         let (depth, w, h) = read_depth(path)?;
         let intr = Intrinsics { fx: k.fx, fy: k.fy, cx: k.cx, cy: k.cy, width: w, height: h };
@@ -173,8 +175,16 @@ mod tests {
         assert_eq!(read_observation(&png, Some(k), Some(&mpath)).unwrap().0.len(), 1);
 
         let npy = dir.path().join("d.npy");
-        ndarray_npy::write_npy(&npy, &ndarray::Array2::<f32>::from_elem((3, 4), 0.5)).unwrap();
-        assert_eq!(read_observation(&npy, Some(k), None).unwrap().0.len(), 12);
+        ndarray_npy::write_npy(&npy, &ndarray::Array2::<f32>::from_elem((30, 40), 0.5)).unwrap();
+        assert_eq!(read_observation(&npy, Some(k), None).unwrap().0.len(), 1200);
+        let e = read_observation(&npy, None, None).unwrap_err().to_string();
+        assert!(e.contains("intrinsics") && e.contains("depth image by its shape"), "{e}");
+        // A (3, N) cloud is a cloud, read without intrinsics (finding 2 of issue 25).
+        let cols = ndarray::Array2::<f64>::from_shape_fn((3, 50), |(k, i)| if k == 2 { 1.0 } else { i as f64 * 1e-3 });
+        ndarray_npy::write_npy(&npy, &cols).unwrap();
+        let (pts, src) = read_observation(&npy, None, None).unwrap();
+        assert_eq!((pts.len(), src), (50, Source::Cloud));
+        assert_eq!(pts[7], Vec3::new(0.007, 0.007, 1.0));
 
         let err = |r: Result<(Vec<Vec3>, Source)>| r.unwrap_err().to_string();
         assert!(err(read_observation(&png, None, None)).contains("intrinsics"));
