@@ -240,12 +240,32 @@ pub fn preview_view(
     npz: &str,
     depth_png: &str,
 ) -> Result<image::RgbImage> {
-    let meta: ViewMeta = read_json(&dir.join(meta))?;
-    let (depth, _, _) = read_depth_png(&dir.join(depth_png))?;
+    let meta_path = dir.join(meta);
+    let meta: ViewMeta = read_json(&meta_path)?;
+    meta.intrinsics.validate().with_context(|| format!("{}: field 'intrinsics'", meta_path.display()))?;
+    let depth_path = dir.join(depth_png);
+    let (depth, w, h) = read_depth_png(&depth_path)?;
+    if (w, h) != (meta.intrinsics.width, meta.intrinsics.height) {
+        bail!(
+            "{}: the depth image is {w}x{h} but {} records a {}x{} camera",
+            depth_path.display(),
+            meta_path.display(),
+            meta.intrinsics.width,
+            meta.intrinsics.height
+        );
+    }
     let npz_path = dir.join(npz);
     let mut f = open_npz(&npz_path)?;
     let points = npz_array::<f32>(&mut f, &npz_path, "points")?;
     let labels = npz_array::<u8>(&mut f, &npz_path, "labels")?;
+    if points.ndim() != 2 || points.shape()[1] != 3 || labels.len() != points.shape()[0] {
+        bail!(
+            "{}: array 'points' has shape {:?} and 'labels' {} values; expected [N, 3] and N",
+            npz_path.display(),
+            points.shape(),
+            labels.len()
+        );
+    }
     let intr = meta.intrinsics;
     let mut pixels = Vec::with_capacity(labels.len());
     let mut labs = Vec::with_capacity(labels.len());
@@ -272,9 +292,8 @@ pub fn preview_view(
 fn rebuild_object(dir: &Path, m: &Manifest, object: &str) -> Result<kinediff_data::ArticulatedObject> {
     let info: ObjectInfo = read_json(&dir.join(object))?;
     let inst = m.instances.iter().find(|i| i.object == object).context("instance not in manifest")?;
-    if !m.config.urdf.is_empty() {
-        let path = &m.config.urdf[inst.id];
-        return Ok(kinediff_data::urdf::load_urdf(path, Some(&m.category))?);
+    if let Some(path) = m.urdf_of(dir, inst.id) {
+        return Ok(kinediff_data::urdf::load_urdf(&path, Some(&m.category))?);
     }
     let obj = Category::parse(&info.category)?.instance(inst.seed)?;
     Ok(obj)

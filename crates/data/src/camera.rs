@@ -56,10 +56,15 @@ impl Intrinsics {
             && self.cx.is_finite()
             && self.cy.is_finite()
             && self.width > 0
-            && self.height > 0;
+            && self.height > 0
+            && self.width <= MAX_IMAGE_SIDE
+            && self.height <= MAX_IMAGE_SIDE;
         if ok { Ok(()) } else { Err(crate::DataError::Invalid(format!("unusable camera intrinsics {self:?}"))) }
     }
 }
+
+/// Largest image side of a camera, in pixels (a bound for every image allocated from one).
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
 
 /// How viewpoints are drawn around an object.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

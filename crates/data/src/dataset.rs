@@ -250,7 +250,65 @@ impl Manifest {
                 format!("format_version {} is not the supported {FORMAT_VERSION}", m.format_version),
             ));
         }
+        m.check_consistent(&path)?;
         Ok(m)
+    }
+
+    /// Refuses a manifest that contradicts itself (`path` names it): the instance list against
+    /// the config's count and URDF list, instance ids, joint counts of the part names and of
+    /// every state, the camera, and file paths that leave the dataset folder.
+    pub fn check_consistent(&self, path: &Path) -> Result<()> {
+        let bad = |field: String, what: String| Err(DataError::inconsistent(path, field, what));
+        let n = self.instances.len();
+        if self.config.instances != n {
+            return bad("instances".into(), format!("lists {n} instances but 'config.instances' is {}", self.config.instances));
+        }
+        if !self.config.urdf.is_empty() && self.config.urdf.len() != n {
+            return bad("config.urdf".into(), format!("lists {} URDF files for {n} instances", self.config.urdf.len()));
+        }
+        if self.part_names.len() != self.joints.len() + 1 {
+            return bad("part_names".into(), format!("lists {} parts for {} joints", self.part_names.len(), self.joints.len()));
+        }
+        if let Err(e) = self.camera.validate() {
+            return bad("camera".into(), e.to_string());
+        }
+        if !(self.scale.is_finite() && self.scale > 0.0) {
+            return bad("scale".into(), format!("is {}, not a positive length", self.scale));
+        }
+        let relative = |field: String, p: &str| {
+            let q = Path::new(p);
+            if q.is_absolute() || q.components().any(|c| !matches!(c, std::path::Component::Normal(_))) || p.is_empty() {
+                return bad(field, format!("'{p}' is not a path inside the dataset folder"));
+            }
+            Ok(())
+        };
+        for (i, inst) in self.instances.iter().enumerate() {
+            if inst.id != i {
+                return bad(format!("instances[{i}].id"), format!("is {} (instances are listed in order)", inst.id));
+            }
+            relative(format!("instances[{i}].object"), &inst.object)?;
+            for (s, st) in inst.states.iter().enumerate() {
+                let f = |name: &str| format!("instances[{i}].states[{s}].{name}");
+                if st.q.len() != self.joints.len() {
+                    return bad(f("q"), format!("has {} values for {} joints", st.q.len(), self.joints.len()));
+                }
+                relative(f("sdf"), &st.sdf)?;
+                relative(f("surface"), &st.surface)?;
+                for (v, view) in st.views.iter().enumerate() {
+                    for (name, p) in [("npz", &view.npz), ("meta", &view.meta), ("depth_png", &view.depth_png), ("label_png", &view.label_png)] {
+                        relative(f(&format!("views[{v}].{name}")), p)?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The URDF file of instance `id` of an imported dataset (`None` for a procedural one); a
+    /// relative path is relative to the dataset folder `dir`.
+    pub fn urdf_of(&self, dir: &Path, id: usize) -> Option<PathBuf> {
+        let p = self.config.urdf.get(id)?;
+        Some(if p.is_relative() { dir.join(p) } else { p.clone() })
     }
 
     /// Every view with its instance and state, in manifest order.

@@ -14,6 +14,9 @@ pub enum DataError {
     /// A file's content is malformed; `what` names the field or element at fault.
     #[error("{path}: {what}")]
     Format { path: PathBuf, what: String },
+    /// A file contradicts itself (a manifest's instance list against its config, ...).
+    #[error("{path}: field '{field}' {what}")]
+    Inconsistent { path: PathBuf, field: String, what: String },
     /// A category name that is not one of ours.
     #[error("unknown category '{given}'; valid categories: {valid}")]
     UnknownCategory { given: String, valid: String },
@@ -29,6 +32,10 @@ impl DataError {
     /// An I/O error tagged with the file at fault.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Self::Io { path: path.into(), source }
+    }
+    /// A contradiction in `path`'s `field`.
+    pub fn inconsistent(path: impl Into<PathBuf>, field: impl Into<String>, what: impl Into<String>) -> Self {
+        Self::Inconsistent { path: path.into(), field: field.into(), what: what.into() }
     }
     /// A format error tagged with the file and field at fault.
     pub fn format(path: impl Into<PathBuf>, what: impl Into<String>) -> Self {

@@ -37,14 +37,15 @@ pub fn depth_with_points(depth: &[f32], intr: &Intrinsics, pixels: &[[u32; 2]], 
     let (lo, hi) = valid.iter().fold((f32::INFINITY, 0.0f32), |(lo, hi), d| (lo.min(*d), hi.max(*d)));
     let span = (hi - lo).max(1e-3);
     let mut img = RgbImage::from_pixel(intr.width, intr.height, Rgb([20, 20, 24]));
-    for (i, d) in depth.iter().enumerate() {
+    // A depth buffer of another size than the camera is drawn as far as it fits.
+    for (i, d) in depth.iter().enumerate().take(intr.width as usize * intr.height as usize) {
         if *d > 0.0 {
             let g = (230.0 - 170.0 * (d - lo) / span) as u8;
             img.put_pixel(i as u32 % intr.width, i as u32 / intr.width, Rgb([g, g, g]));
         }
     }
     // Blend part colours over the depth shading so the depth structure stays readable.
-    for (px, &l) in pixels.iter().zip(labels) {
+    for (px, &l) in pixels.iter().zip(labels).filter(|(px, _)| px[0] < intr.width && px[1] < intr.height) {
         let c = part_color(l as usize);
         let p = img.get_pixel_mut(px[0], px[1]);
         for ch in 0..3 {

@@ -47,6 +47,17 @@ pub enum ModelError {
         /// This run's value.
         expected: String,
     },
+    /// A file contradicts itself or the files beside it (a checkpoint header's part count
+    /// against its part names, `z_stats.json`'s lengths, ...).
+    #[error("{path}: field '{field}' {what}")]
+    Inconsistent {
+        /// The file at fault.
+        path: PathBuf,
+        /// The field that disagrees.
+        field: String,
+        /// With what, and how.
+        what: String,
+    },
     /// The requested compute device is not available in this build or on this machine.
     #[error("device: {0}")]
     Device(String),
@@ -63,6 +74,10 @@ impl ModelError {
     /// A config error tagged with the file and field at fault.
     pub fn config(path: impl Into<PathBuf>, what: impl Into<String>) -> Self {
         Self::Config { path: path.into(), what: what.into() }
+    }
+    /// A contradiction in `path`'s `field`.
+    pub fn inconsistent(path: impl Into<PathBuf>, field: &str, what: impl Into<String>) -> Self {
+        Self::Inconsistent { path: path.into(), field: field.into(), what: what.into() }
     }
     /// A checkpoint error tagged with the folder or file at fault.
     pub fn checkpoint(path: impl Into<PathBuf>, what: impl Into<String>) -> Self {

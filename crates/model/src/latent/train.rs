@@ -174,9 +174,21 @@ fn json_bytes<T: Serialize>(v: &T) -> Result<Vec<u8>> {
     serde_json::to_vec_pretty(v).map_err(|e| ModelError::Invalid(e.to_string()))
 }
 
-/// Reads a checkpoint's `z_stats.json`.
+/// Reads a checkpoint's `z_stats.json`, refusing a mean and a deviation of other lengths, an
+/// empty one, or a value that is not finite (a deviation must be positive).
 pub fn read_stats(dir: &std::path::Path) -> Result<ZStats> {
-    kinediff_data::files::read_json(&dir.join("z_stats.json")).map_err(ModelError::from)
+    let path = dir.join("z_stats.json");
+    let s: ZStats = kinediff_data::files::read_json(&path)?;
+    if s.mean.is_empty() || s.mean.len() != s.std.len() {
+        return Err(ModelError::inconsistent(&path, "std", format!("has {} values, 'mean' {}", s.std.len(), s.mean.len())));
+    }
+    if let Some(i) = s.mean.iter().position(|v| !v.is_finite()) {
+        return Err(ModelError::inconsistent(&path, "mean", format!("value {i} is {}", s.mean[i])));
+    }
+    if let Some(i) = s.std.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+        return Err(ModelError::inconsistent(&path, "std", format!("value {i} is {}, not a positive deviation", s.std[i])));
+    }
+    Ok(s)
 }
 
 /// Reads a checkpoint's `vae.json`.

@@ -51,6 +51,39 @@ impl Kinematics {
         Self { n_parts: tree.n_parts, joints }
     }
 
+    /// Checks the structure is a tree over `n_parts` parts rooted at part 0: K - 1 joints, each
+    /// moving its own child (not the base) from a parent already placed by an earlier joint,
+    /// with finite limits `lower <= upper`. Says what is wrong otherwise.
+    pub fn check(&self) -> std::result::Result<(), String> {
+        if self.n_parts == 0 {
+            return Err("has no part".into());
+        }
+        if self.joints.len() + 1 != self.n_parts {
+            return Err(format!("has {} joints for {} parts (a tree has one joint fewer)", self.joints.len(), self.n_parts));
+        }
+        let mut placed = vec![false; self.n_parts];
+        placed[0] = true;
+        for (i, j) in self.joints.iter().enumerate() {
+            if j.parent >= self.n_parts || j.child >= self.n_parts {
+                return Err(format!(
+                    "joint {i} ('{}') links parts {} -> {} of {} parts",
+                    j.name, j.parent, j.child, self.n_parts
+                ));
+            }
+            if !placed[j.parent] || placed[j.child] {
+                return Err(format!(
+                    "joint {i} ('{}') moves part {} from part {}: not a parent-first tree rooted at part 0",
+                    j.name, j.child, j.parent
+                ));
+            }
+            placed[j.child] = true;
+            if !(j.limits[0].is_finite() && j.limits[1].is_finite() && j.limits[0] <= j.limits[1]) {
+                return Err(format!("joint {i} ('{}') has limits {:?}", j.name, j.limits));
+            }
+        }
+        Ok(())
+    }
+
     /// Number of joints (K - 1).
     pub fn n_joints(&self) -> usize {
         self.joints.len()

@@ -71,6 +71,34 @@ impl CheckpointHeader {
     }
 }
 
+impl CheckpointHeader {
+    /// Refuses a header that contradicts itself (`path` names it in the error): the part
+    /// count against the part names and the kinematics, the joint count, the joints' part
+    /// indices, the scale.
+    pub fn check_consistent(&self, path: &Path) -> Result<()> {
+        let bad = |field: &str, what: String| Err(ModelError::inconsistent(path, field, what));
+        if self.part_names.len() != self.n_parts {
+            return bad("part_names", format!("lists {} names but 'n_parts' is {}", self.part_names.len(), self.n_parts));
+        }
+        if let Some(i) = self.part_names.iter().position(|n| n.trim().is_empty()) {
+            return bad("part_names", format!("entry {i} is empty"));
+        }
+        if self.kinematics.n_parts != self.n_parts {
+            return bad("kinematics.n_parts", format!("is {} but 'n_parts' is {}", self.kinematics.n_parts, self.n_parts));
+        }
+        if self.kinematics.n_joints() != self.n_joints {
+            return bad("kinematics.joints", format!("lists {} joints but 'n_joints' is {}", self.kinematics.n_joints(), self.n_joints));
+        }
+        if let Err(what) = self.kinematics.check() {
+            return bad("kinematics", what);
+        }
+        if !(self.scale.is_finite() && self.scale > 0.0) {
+            return bad("scale", format!("is {}, not a positive length", self.scale));
+        }
+        Ok(())
+    }
+}
+
 /// What a run or a caller expects of a checkpoint.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunIdentity {
@@ -250,6 +278,12 @@ pub fn read_checkpoint_info(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo
             &hp,
             format!("format_version {} is not the supported {CHECKPOINT_FORMAT}", header.format_version),
         ));
+    }
+    header.check_consistent(&hp)?;
+    if let Some(step) = dir.file_name().and_then(|n| n.to_str()?.strip_prefix("step_")?.parse::<usize>().ok())
+        && step != header.step
+    {
+        return Err(ModelError::inconsistent(&hp, "step", format!("is {} but the folder is {}", header.step, dir.display())));
     }
     if !kinds.contains(&header.model.as_str()) {
         return Err(ModelError::checkpoint(
