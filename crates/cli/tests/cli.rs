@@ -123,3 +123,21 @@ fn eval_summary_tables_every_committed_category_beside_the_paper() {
     let e = err(&kinediff(&["eval", "summary", "--models", tmp.path().to_str().unwrap()]));
     assert!(e.contains("no <category>/eval/ folder"), "{e}");
 }
+
+/// Finding 7 of issue 25: CI runs the README's test command under a per-test time limit (a
+/// nextest profile), so one hung test fails instead of hanging the run.
+#[test]
+fn ci_runs_the_readmes_test_command_with_a_time_limit_per_test() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let read = |f: &str| std::fs::read_to_string(root.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+    let command = "cargo nextest run --workspace";
+    assert!(read("README.md").contains(&format!("{command}   ")), "the README's test command is not `{command}`");
+    let ci = read(".ci/run");
+    let line = ci.lines().find(|l| l.starts_with(command)).unwrap_or_else(|| panic!(".ci/run does not run `{command}`"));
+    assert!(line.contains("--profile ci"), "{line}");
+    let cfg: toml::Table = toml::from_str(&read(".config/nextest.toml")).unwrap();
+    for profile in ["default", "ci"] {
+        let slow = &cfg["profile"][profile]["slow-timeout"];
+        assert!(slow["terminate-after"].as_integer().is_some_and(|n| n > 0), "{profile}: {slow}");
+    }
+}

@@ -717,14 +717,31 @@ mod tests {
     }
 
     /// The PartNet-Mobility object, or `None` (with a note on stderr) when the test data is not
-    /// beside this checkout: it is not ours to commit, so a bare clone skips these tests.
+    /// beside this checkout: it is not ours to commit, so a bare clone skips these tests; under
+    /// `CI=true` (CI has the data) a missing file fails the test instead.
     fn urdf_45940() -> Option<PathBuf> {
-        let p = testdata().join("partnet-mobility/45940/mobility.urdf");
-        if !p.is_file() {
-            eprintln!("skipped: test object missing: {} (set KINEDIFF_TESTDATA to the testdata folder)", p.display());
-            return None;
+        let ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
+        present_or_skip(testdata().join("partnet-mobility/45940/mobility.urdf"), ci)
+    }
+
+    fn present_or_skip(p: PathBuf, ci: bool) -> Option<PathBuf> {
+        if p.is_file() {
+            return Some(p);
         }
-        Some(p)
+        let note = format!("test object missing: {} (set KINEDIFF_TESTDATA to the testdata folder)", p.display());
+        assert!(!ci, "{note}; CI=true, so the PartNet-Mobility tests fail instead of skipping");
+        eprintln!("skipped: {note}");
+        None
+    }
+
+    /// Finding 7 of issue 25: the PartNet-Mobility tests passed silently in CI without the data.
+    #[test]
+    fn missing_test_data_fails_under_ci_and_skips_elsewhere() {
+        let missing = PathBuf::from("/nonexistent/partnet-mobility/45940/mobility.urdf");
+        assert_eq!(present_or_skip(missing.clone(), false), None);
+        let ci = std::panic::catch_unwind(|| present_or_skip(missing, true)).unwrap_err();
+        let msg = ci.downcast_ref::<String>().cloned().unwrap_or_default();
+        assert!(msg.contains("CI=true") && msg.contains("mobility.urdf"), "{msg}");
     }
 
     fn object() -> Option<&'static ArticulatedObject> {

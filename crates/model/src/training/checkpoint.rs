@@ -301,6 +301,24 @@ pub fn read_checkpoint_info(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo
     Ok(CheckpointInfo { dir: dir.to_path_buf(), header, config })
 }
 
+/// A burnpack parameter file's bytes with Burn's parameter ids zeroed: Burn draws them at random
+/// in every process, so two files of equal weights differ only there (this is how a resumed
+/// run is checked to end on the same bytes as an uninterrupted one).
+pub fn without_param_ids(bytes: &[u8]) -> Vec<u8> {
+    const KEY: &[u8] = b"hparam_id\x1b"; // CBOR: the text "param_id", then an 8-byte integer
+    let mut out = bytes.to_vec();
+    let mut i = 0;
+    while i + KEY.len() + 8 <= out.len() {
+        if &out[i..i + KEY.len()] == KEY {
+            out[i + KEY.len()..i + KEY.len() + 8].fill(0);
+            i += KEY.len() + 8;
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
 /// Loads the parameters saved in a checkpoint folder into a freshly built `model`.
 pub fn load_weights<M: Module>(dir: &Path, model: M) -> Result<M> {
     let p = dir.join("model.bpk");

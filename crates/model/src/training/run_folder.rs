@@ -35,6 +35,7 @@ pub fn prepare_run_folder(out: &Path, resume: bool, identity: &RunIdentity, kind
         std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
         return Ok(None);
     }
+    remove_temporaries(out)?;
     match latest_checkpoint(out)? {
         Some(dir) => {
             let info = read_checkpoint_info(&dir, &[kind])?;
@@ -58,6 +59,29 @@ pub fn prepare_run_folder(out: &Path, resume: bool, identity: &RunIdentity, kind
             Ok(None)
         }
     }
+}
+
+/// Removes what a killed run left under temporary names: checkpoint folders being written
+/// (`checkpoints/.step_N.tmpPID`) or replaced (`.step_N.oldPID`), and files being written
+/// (`.NAME.tmpPID`). Only one run may use a run folder at a time, so none of them is live.
+pub fn remove_temporaries(out: &Path) -> Result<usize> {
+    let mut n = 0;
+    for dir in [out.to_path_buf(), out.join("checkpoints")] {
+        let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+        for entry in entries {
+            let entry = entry.map_err(|e| ModelError::io(&dir, e))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if !kinediff_data::output_folder::is_temporary(&name) || name.ends_with(".partial") {
+                continue;
+            }
+            let p = entry.path();
+            let is_dir = entry.file_type().map_err(|e| ModelError::io(&p, e))?.is_dir();
+            let res = if is_dir { std::fs::remove_dir_all(&p) } else { std::fs::remove_file(&p) };
+            res.map_err(|e| ModelError::io(&p, e))?;
+            n += 1;
+        }
+    }
+    Ok(n)
 }
 
 /// The log lines of a run up to `max_step` (a torn last line is dropped).
