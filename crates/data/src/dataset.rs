@@ -590,7 +590,9 @@ fn check_folder(cfg: &GenerateConfig, out: &Path, existing: Existing) -> Result<
                         out.display()
                     )));
                 }
-            } else if out.exists() && output_folder::list_files(out)?.iter().any(|f| f != MARKER) {
+            } else if out.exists()
+                && output_folder::list_files(out)?.iter().any(|f| f != MARKER && !output_folder::is_temporary(f))
+            {
                 return Err(DataError::Invalid(format!(
                     "{} holds no config.json: it is not an interrupted kinediff dataset, so --resume cannot continue it",
                     out.display()

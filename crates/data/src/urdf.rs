@@ -53,6 +53,7 @@ pub const SCALE_MARGIN: f32 = 1.05;
 /// each part's links, mesh and triangle counts, and the clean-up statistics.
 pub fn load_urdf(path: &Path, category: Option<&str>) -> Result<ArticulatedObject> {
     let text = std::fs::read_to_string(path).map_err(|e| DataError::io(path, e))?;
+    check_xml_depth(&text).map_err(|e| DataError::format(path, e))?;
     let robot = urdf_rs::read_from_string(&add_missing_limit_velocity(&text))
         .map_err(|e| DataError::format(path, format!("not a valid URDF: {e}")))?;
     let base_dir = path.parent().unwrap_or(Path::new("."));
@@ -148,6 +149,52 @@ pub fn resolve_mesh_path(base_dir: &Path, filename: &str) -> PathBuf {
     };
     let p = Path::new(name);
     if p.is_absolute() { p.to_path_buf() } else { base_dir.join(p) }
+}
+
+/// Deepest element nesting accepted (a URDF needs five: robot, link, visual, geometry, mesh).
+pub const MAX_XML_DEPTH: usize = 64;
+
+/// Refuses XML nested deeper than [`MAX_XML_DEPTH`] before it is parsed: urdf-rs's XML tree
+/// parser takes time quadratic in the depth (200 000 nested tags: minutes) and recurses over it.
+/// A cheap scan: comments, declarations and quoted attribute values are skipped.
+fn check_xml_depth(text: &str) -> std::result::Result<(), String> {
+    let b = text.as_bytes();
+    let (mut i, mut depth) = (0usize, 0usize);
+    let find = |from: usize, pat: &[u8]| b[from..].windows(pat.len()).position(|w| w == pat).map(|p| from + p + pat.len());
+    while let Some(p) = b[i..].iter().position(|&c| c == b'<') {
+        let at = i + p;
+        let rest = &b[at + 1..];
+        if rest.starts_with(b"!--") {
+            i = find(at, b"-->").unwrap_or(b.len());
+        } else if rest.starts_with(b"![CDATA[") {
+            i = find(at, b"]]>").unwrap_or(b.len());
+        } else if rest.first().is_some_and(|c| *c == b'!' || *c == b'?') {
+            i = find(at, b">").unwrap_or(b.len());
+        } else if rest.first() == Some(&b'/') {
+            depth = depth.saturating_sub(1);
+            i = find(at, b">").unwrap_or(b.len());
+        } else {
+            // An opening tag: find its end outside quoted attribute values.
+            let (mut j, mut quote) = (at + 1, None);
+            while j < b.len() {
+                match (quote, b[j]) {
+                    (None, b'"' | b'\'') => quote = Some(b[j]),
+                    (Some(q), c) if c == q => quote = None,
+                    (None, b'>') => break,
+                    _ => {}
+                }
+                j += 1;
+            }
+            if j >= b.len() || b[j - 1] != b'/' {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return Err(format!("elements nested more than {MAX_XML_DEPTH} deep (not a URDF)"));
+                }
+            }
+            i = (j + 1).min(b.len());
+        }
+    }
+    Ok(())
 }
 
 /// Adds `velocity="0"` to every `<limit ...>` tag that lacks it (PartNet-Mobility omits it, and
@@ -732,6 +779,24 @@ mod tests {
         assert!(!ci, "{note}; CI=true, so the PartNet-Mobility tests fail instead of skipping");
         eprintln!("skipped: {note}");
         None
+    }
+
+    /// Found by the fuzzer (issue 25): 200 000 nested tags kept urdf-rs parsing for minutes.
+    #[test]
+    fn deeply_nested_xml_is_refused_at_once() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("deep.urdf");
+        let text = format!("<robot name=\"r\"><link name=\"l\">{}</link></robot>", "<a>".repeat(200_000));
+        std::fs::write(&p, text).unwrap();
+        let t = std::time::Instant::now();
+        let e = load_urdf(&p, None).unwrap_err().to_string();
+        assert!(e.contains("deep.urdf") && e.contains("nested more than 64"), "{e}");
+        assert!(t.elapsed().as_secs_f64() < 1.0, "took {:?}", t.elapsed());
+        // Comments, declarations, self-closing tags and quoted '>' do not count.
+        let ok = "<?xml version=\"1.0\"?><!-- <a><a> --><robot name=\"a>b\"><link name=\"x\"/><link name='y'/></robot>";
+        assert_eq!(check_xml_depth(ok), Ok(()));
+        assert!(check_xml_depth(&"<a>".repeat(65)).is_err());
+        assert!(check_xml_depth(&"<a/>".repeat(10_000)).is_ok());
     }
 
     /// Finding 7 of issue 25: the PartNet-Mobility tests passed silently in CI without the data.
