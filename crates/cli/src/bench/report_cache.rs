@@ -72,6 +72,13 @@ pub fn resume_evaluation(eval_dir: &Path, key: &ReportsKey, reevaluate: bool) ->
         return Ok(true);
     }
     if eval_dir.exists() {
+        // Only a folder of earlier reports (stamped with their key) is emptied: never delete
+        // what kinediff did not write.
+        let listing = std::fs::read_dir(eval_dir).with_context(|| format!("reading {}", eval_dir.display()))?;
+        let foreign = listing.count() > 0 && !stamp.is_file();
+        if foreign {
+            anyhow::bail!("{} holds files but no key.json: kinediff did not write it; move it away", eval_dir.display());
+        }
         std::fs::remove_dir_all(eval_dir).with_context(|| format!("emptying {}", eval_dir.display()))?;
     }
     std::fs::create_dir_all(eval_dir).with_context(|| format!("creating {}", eval_dir.display()))?;
@@ -88,4 +95,35 @@ pub fn report<T: Serialize + DeserializeOwned>(cat: &str, path: &Path, resume: b
     let r = f()?;
     write_json(path, &r)?;
     Ok(r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn key(views: usize) -> ReportsKey {
+        ReportsKey { generator: "test".into(), views, checkpoints: Vec::new() }
+    }
+
+    #[test]
+    fn a_folder_without_key_json_is_refused_not_emptied() {
+        let dir = tempfile::tempdir().unwrap();
+        let eval = dir.path().join("eval");
+        std::fs::create_dir(&eval).unwrap();
+        std::fs::write(eval.join("notes.txt"), "mine").unwrap();
+        let err = resume_evaluation(&eval, &key(3), false).unwrap_err().to_string();
+        assert!(err.contains("no key.json"), "{err}");
+        assert!(eval.join("notes.txt").is_file());
+    }
+
+    #[test]
+    fn reports_of_another_key_are_emptied_and_the_same_key_resumes() {
+        let dir = tempfile::tempdir().unwrap();
+        let eval = dir.path().join("eval");
+        assert!(!resume_evaluation(&eval, &key(3), false).unwrap());
+        std::fs::write(eval.join("vae.json"), "{}").unwrap();
+        assert!(resume_evaluation(&eval, &key(3), false).unwrap());
+        assert!(!resume_evaluation(&eval, &key(4), false).unwrap());
+        assert!(!eval.join("vae.json").exists());
+    }
 }
