@@ -36,14 +36,7 @@ fn edit_json(path: &Path, edit: impl FnOnce(&mut serde_json::Value)) {
 fn a_tiny_npy_claiming_a_huge_shape_is_refused_naming_the_file() {
     let tmp = tempfile::tempdir().unwrap();
     let npy = tmp.path().join("huge.npy");
-    let mut h = "{'descr': '<f4', 'fortran_order': False, 'shape': (100000000000, 3), }".to_string();
-    while (10 + h.len() + 1) % 64 != 0 {
-        h.push(' ');
-    }
-    h.push('\n');
-    let mut b = b"\x93NUMPY\x01\x00".to_vec();
-    b.extend_from_slice(&(h.len() as u16).to_le_bytes());
-    b.extend_from_slice(h.as_bytes());
+    let mut b = kinediff_data::numpy::npy_file_bytes("<f4", false, "(100000000000, 3)", &[]);
     b.resize(100.max(b.len()), 0);
     std::fs::write(&npy, &b).unwrap();
     let out = tmp.path().join("rec");

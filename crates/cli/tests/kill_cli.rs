@@ -74,6 +74,16 @@ const DATA: [&str; 14] = [
     "--surface-samples", "3000", "--seed", "5",
 ];
 
+/// The [`DATA`] dataset generated (uninterrupted) into `dir/ds`.
+fn dataset(dir: &Path) -> std::path::PathBuf {
+    let ds = dir.join("ds");
+    let mut args: Vec<&str> = vec!["data", "generate"];
+    args.extend(DATA);
+    args.extend(["--out", ds.to_str().unwrap()]);
+    ok(&kinediff(&args));
+    ds
+}
+
 #[test]
 fn a_killed_data_generation_resumes_to_the_same_bytes() {
     let tmp = tempfile::tempdir().unwrap();
@@ -104,11 +114,7 @@ fn a_killed_data_generation_resumes_to_the_same_bytes() {
 #[test]
 fn a_killed_training_resumes_to_the_same_weights() {
     let tmp = tempfile::tempdir().unwrap();
-    let ds = tmp.path().join("ds");
-    let mut data_args: Vec<&str> = vec!["data", "generate"];
-    data_args.extend(DATA);
-    data_args.extend(["--out", ds.to_str().unwrap()]);
-    ok(&kinediff(&data_args));
+    let ds = dataset(tmp.path());
     let tiny = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
     let cfg = tmp.path().join("kill.toml");
     std::fs::write(&cfg, tiny.replacen("steps = 40\n", "steps = 24\n", 1).replacen("checkpoint_every = 20\n", "checkpoint_every = 4\n", 1))
@@ -148,11 +154,7 @@ fn a_killed_training_resumes_to_the_same_weights() {
 #[test]
 fn a_killed_reconstruction_leaves_the_old_output_or_the_new_one_whole() {
     let tmp = tempfile::tempdir().unwrap();
-    let ds = tmp.path().join("ds");
-    let mut data_args: Vec<&str> = vec!["data", "generate"];
-    data_args.extend(DATA);
-    data_args.extend(["--out", ds.to_str().unwrap()]);
-    ok(&kinediff(&data_args));
+    let ds = dataset(tmp.path());
     let rec = |input: &str, out: &Path| {
         let input = ds.join("views").join(input);
         ["reconstruct", "--category", "laptop", "--rounds", "1", "--input", input.to_str().unwrap(), "--force", "--out", out.to_str().unwrap()]

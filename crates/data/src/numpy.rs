@@ -311,6 +311,22 @@ pub fn read_npy(path: &Path) -> Result<NpyArray> {
     read_data(&mut r, header, available, true).map_err(|e| DataError::format(path, e))
 }
 
+/// The bytes of an NPY 1.0 file with this header, written as given and unchecked (`shape` is a
+/// Python tuple such as `(2, 3)`), then `data`: for tests of hostile headers.
+pub fn npy_file_bytes(descr: &str, fortran: bool, shape: &str, data: &[u8]) -> Vec<u8> {
+    let mut h = format!("{{'descr': '{descr}', 'fortran_order': {}, 'shape': {shape}, }}", if fortran { "True" } else { "False" });
+    // The header ends in a newline, padded so that the data starts on a 64-byte boundary.
+    while (10 + h.len() + 1) % 64 != 0 {
+        h.push(' ');
+    }
+    h.push('\n');
+    let mut b = b"\x93NUMPY\x01\x00".to_vec();
+    b.extend_from_slice(&(h.len() as u16).to_le_bytes());
+    b.extend_from_slice(h.as_bytes());
+    b.extend_from_slice(data);
+    b
+}
+
 /// Opens a regular file (not a folder, a device or a pipe, which could be endless).
 pub fn open_regular(path: &Path) -> Result<File> {
     let meta = std::fs::metadata(path).map_err(|e| DataError::io(path, e))?;
@@ -375,19 +391,6 @@ impl Npz {
 mod tests {
     use super::*;
 
-    fn npy_bytes(descr: &str, fortran: bool, shape: &str, data: &[u8]) -> Vec<u8> {
-        let mut h = format!("{{'descr': '{descr}', 'fortran_order': {}, 'shape': {shape}, }}", if fortran { "True" } else { "False" });
-        while (10 + h.len() + 1) % 64 != 0 {
-            h.push(' ');
-        }
-        h.push('\n');
-        let mut b = b"\x93NUMPY\x01\x00".to_vec();
-        b.extend_from_slice(&(h.len() as u16).to_le_bytes());
-        b.extend_from_slice(h.as_bytes());
-        b.extend_from_slice(data);
-        b
-    }
-
     #[test]
     fn reads_what_ndarray_npy_writes_in_every_float_size_and_order() {
         let dir = tempfile::tempdir().unwrap();
@@ -399,9 +402,9 @@ mod tests {
         assert_eq!(r.to_f32(), vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
         // Fortran order and big-endian float32.
         let data: Vec<u8> = [1.0f32, 4.0, 2.0, 5.0, 3.0, 6.0].iter().flat_map(|v| v.to_be_bytes()).collect();
-        std::fs::write(&p, npy_bytes(">f4", true, "(2, 3)", &data)).unwrap();
+        std::fs::write(&p, npy_file_bytes(">f4", true, "(2, 3)", &data)).unwrap();
         assert_eq!(read_npy(&p).unwrap().to_f32(), vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
-        let labels = npy_bytes("|u1", false, "(3,)", &[0, 1, 255]);
+        let labels = npy_file_bytes("|u1", false, "(3,)", &[0, 1, 255]);
         std::fs::write(&p, labels).unwrap();
         assert_eq!(read_npy(&p).unwrap().to_u8().unwrap(), vec![0, 1, 255]);
     }
@@ -412,19 +415,19 @@ mod tests {
     fn a_header_claiming_more_data_than_the_file_holds_is_refused_before_allocating() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("huge.npy");
-        std::fs::write(&p, npy_bytes("<f4", false, "(100000000000, 3)", &[0; 24])).unwrap();
+        std::fs::write(&p, npy_file_bytes("<f4", false, "(100000000000, 3)", &[0; 24])).unwrap();
         let e = read_npy(&p).unwrap_err().to_string();
         assert!(e.contains("huge.npy") && e.contains("1200000000000 bytes"), "{e}");
-        std::fs::write(&p, npy_bytes("<f8", false, "(99999999999999999999, 3)", &[])).unwrap();
+        std::fs::write(&p, npy_file_bytes("<f8", false, "(99999999999999999999, 3)", &[])).unwrap();
         assert!(read_npy(&p).unwrap_err().to_string().contains("non-integer"));
-        std::fs::write(&p, npy_bytes("<f8", false, "(4611686018427387904, 4)", &[])).unwrap();
+        std::fs::write(&p, npy_file_bytes("<f8", false, "(4611686018427387904, 4)", &[])).unwrap();
         assert!(read_npy(&p).unwrap_err().to_string().contains("overflows"));
         let mut b = b"\x93NUMPY\x02\x00".to_vec();
         b.extend_from_slice(&u32::MAX.to_le_bytes());
         std::fs::write(&p, b).unwrap();
         assert!(read_npy(&p).unwrap_err().to_string().contains("header claims"));
         for (descr, shape, want) in [("<c8", "(1,)", "not supported"), ("<f4", "((1,),)", "non-integer"), ("<f4", "(2,)", "needs 8 bytes")] {
-            std::fs::write(&p, npy_bytes(descr, false, shape, &[0; 4])).unwrap();
+            std::fs::write(&p, npy_file_bytes(descr, false, shape, &[0; 4])).unwrap();
             let e = read_npy(&p).unwrap_err().to_string();
             assert!(e.contains(want), "{descr} {shape}: {e}");
         }
@@ -444,7 +447,7 @@ mod tests {
         // An entry whose header claims a huge shape.
         let mut w = zip::ZipWriter::new(File::create(&p).unwrap());
         w.start_file("points.npy", zip::write::SimpleFileOptions::default()).unwrap();
-        std::io::Write::write_all(&mut w, &npy_bytes("<f4", false, "(100000000000, 3)", &[0; 12])).unwrap();
+        std::io::Write::write_all(&mut w, &npy_file_bytes("<f4", false, "(100000000000, 3)", &[0; 12])).unwrap();
         w.finish().unwrap();
         let e = Npz::open(&p).unwrap().array("points").unwrap_err().to_string();
         assert!(e.contains("a.npz") && e.contains("'points'") && e.contains("needs"), "{e}");
