@@ -49,6 +49,12 @@ fn force_never_deletes_a_users_files() {
     let u = user.to_str().unwrap();
     let e = err(&rec(u));
     assert!(e.contains("kinediff did not write it"), "{e}");
+    // `generate` and `reconstruct-canonical` share the rule, checked before any model loads.
+    let e = err(&kinediff_in(&work, &home, &["generate", "--model", "m", "--from", "view.xyz", "--out", ".", "--force"]));
+    assert!(e.contains("is the current folder"), "{e}");
+    let args = ["reconstruct-canonical", "--vae", "v", "--latent", "l", "--input", "view.xyz", "--out", u, "--force"];
+    let e = err(&kinediff_in(&work, &home, &args));
+    assert!(e.contains("kinediff did not write it"), "{e}");
     // The demo replaces only an earlier demo.
     let e = err(&kinediff_in(&work, &home, &["demo", "--out", u]));
     assert!(e.contains("kinediff did not write it"), "{e}");

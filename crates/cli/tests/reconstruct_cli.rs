@@ -215,7 +215,7 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
         .filter_map(|s| s.parse().ok())
         .collect();
     let (rot, trans_mm, lid, lid_true) = (nums[0], nums[1], nums[2], nums[3]);
-    // About three times the errors measured on 2026-12-20 (0.58 deg, 8.3 mm, 0.21 deg).
+    // About three times the errors measured on 2026-12-18 (0.58 deg, 8.3 mm, 0.21 deg).
     assert!(rot < 1.8, "base rotation error {rot} deg: {line}");
     assert!(trans_mm < 25.0, "translation error {trans_mm} mm: {line}");
     assert!((lid - lid_true).abs() < 0.9, "lid angle {lid} vs {lid_true}: {line}");
