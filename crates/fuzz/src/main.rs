@@ -2,7 +2,7 @@
 //!
 //! ```sh
 //! cargo run --release -p kinediff-fuzz -- --reader npy --cases 100000
-//! nice -n 10 cargo run --release -p kinediff-fuzz -- --minutes 60 --report fuzz.json   # every reader
+//! nice -n 10 cargo run --release -p kinediff-fuzz -- --minutes 60 --report fuzz.json   # every reader, an hour
 //! ```
 //!
 //! Cases run in a child process that reports each outcome on its stdout; when the child aborts
@@ -32,9 +32,9 @@ struct Args {
     /// Readers to fuzz (repeat the flag; default: all).
     #[arg(long, value_enum)]
     reader: Vec<Reader>,
-    /// Cases per reader.
-    #[arg(long, default_value_t = 10_000)]
-    cases: u64,
+    /// Cases per reader (default: 10000, or no limit with --minutes).
+    #[arg(long)]
+    cases: Option<u64>,
     /// Stop after this many minutes in all, split evenly between the readers (default: no limit).
     #[arg(long)]
     minutes: Option<f64>,
@@ -56,6 +56,13 @@ struct Args {
     /// Internal: the worker stops at this time (milliseconds since the epoch).
     #[arg(long, hide = true)]
     deadline_ms: Option<u128>,
+}
+
+impl Args {
+    /// Cases per reader: as given, else 10000 without a time limit and no limit with one.
+    fn cases(&self) -> u64 {
+        self.cases.unwrap_or(if self.minutes.is_some() { u64::MAX } else { 10_000 })
+    }
 }
 
 fn now_ms() -> u128 {
@@ -108,7 +115,7 @@ fn main() -> Result<()> {
 /// Runs the cases in this process and reports each as `<case> ok|refused|crash [message]`.
 fn worker(reader: Reader, a: &Args) -> Result<()> {
     let deadline = a.deadline_ms.unwrap_or(u128::MAX);
-    run_cases(reader, a.seed, a.start, a.start + a.cases, |case, o| {
+    run_cases(reader, a.seed, a.start, a.start.saturating_add(a.cases()), |case, o| {
         let line = match o {
             Outcome::Accepted => format!("{case} ok"),
             Outcome::Refused => format!("{case} refused"),
@@ -127,7 +134,7 @@ fn supervise(reader: Reader, a: &Args, budget: Option<Duration>) -> Result<Tally
     let seeds_dir = tempfile::tempdir()?;
     let seeds = reader.setup(seeds_dir.path())?;
     let deadline = budget.map(|b| now_ms() + b.as_millis());
-    let (mut next, end) = (a.start, a.start + a.cases);
+    let (mut next, end) = (a.start, a.start.saturating_add(a.cases()));
     let mut tally = Tally::default();
     while next < end && deadline.is_none_or(|d| now_ms() < d) {
         let mut cmd = Command::new(std::env::current_exe()?);
