@@ -180,3 +180,37 @@ pub fn encode_png(path: &Path, img: &image::DynamicImage) -> Result<()> {
         .map_err(|e| DataError::format(path, e.to_string()))?;
     write_atomic(path, |w| w.write_all(&bytes))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// CRC-32 of PNG chunks (bitwise: a test needs no table).
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut c = !0u32;
+        for &b in bytes {
+            c ^= u32::from(b);
+            for _ in 0..8 {
+                c = if c & 1 == 1 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+            }
+        }
+        !c
+    }
+
+    #[test]
+    fn a_small_png_claiming_a_huge_image_is_refused_before_decoding() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("depth.png");
+        write_depth_png(&p, &[0.5; 4], 2, 2).unwrap();
+        assert_eq!(read_depth_png(&p).unwrap(), (vec![0.5; 4], 2, 2));
+        // IHDR follows the 8-byte signature: length, "IHDR", width, height, ..., CRC.
+        let mut b = std::fs::read(&p).unwrap();
+        b[16..20].copy_from_slice(&60_000u32.to_be_bytes());
+        b[20..24].copy_from_slice(&60_000u32.to_be_bytes());
+        let crc = crc32(&b[12..29]);
+        b[29..33].copy_from_slice(&crc.to_be_bytes());
+        std::fs::write(&p, &b).unwrap();
+        let e = read_depth_png(&p).unwrap_err().to_string();
+        assert!(e.contains("depth.png") && e.contains("claims 60000x60000 pixels"), "{e}");
+    }
+}
