@@ -23,6 +23,10 @@ pub enum DataCommand {
     /// Measures generation speed per (instance, state): surface, SDF and view phases, and the
     /// whole job with files, on one thread and on all cores.
     Bench(BenchArgs),
+    /// Audits the SDF targets per part: the share of samples inside, stored signs near the walls
+    /// against the winding number of the posed tessellation, and wall thickness against the
+    /// meshing lattice's finest cell.
+    Audit(crate::data_audit_cmd::AuditArgs),
 }
 
 /// Arguments of `data bench`.
@@ -125,6 +129,7 @@ pub fn run(cmd: DataCommand) -> Result<()> {
         DataCommand::Inspect(a) => run_inspect(a),
         DataCommand::Preview(a) => run_preview(a),
         DataCommand::Bench(a) => run_bench(a),
+        DataCommand::Audit(a) => crate::data_audit_cmd::run(a),
     }
 }
 

@@ -2,6 +2,7 @@
 //! objects from a single depth view (KineDiff3D).
 
 mod bench;
+mod data_audit_cmd;
 mod data_cmd;
 mod demo;
 mod eval;

@@ -1,4 +1,7 @@
-//! Command-line overrides of the meshing settings, shared by `generate`, `eval vae`, `eval latent` and `reconstruct-canonical`.
+//! Command-line overrides of the meshing settings, shared by `generate`, `eval vae`, `eval latent`, `eval floor` and
+//! `reconstruct-canonical`.
+
+use kinediff_geom::isosurface::Extractor;
 
 /// Overrides of the run's meshing settings.
 #[derive(clap::Args, Clone, Copy, Debug, serde::Serialize)]
@@ -17,12 +20,34 @@ pub struct MeshArgs {
     /// config's `mesh.lipschitz`; 0 decodes every part everywhere).
     #[arg(long)]
     pub mesh_lipschitz: Option<f32>,
+    /// How the lattice becomes triangles (default: the run config's `mesh.extractor`,
+    /// marching tetrahedra: watertight and manifold).
+    #[arg(long, value_enum)]
+    pub mesh_extractor: Option<ExtractorArg>,
+    /// Mesh the object once and split its faces by part (open part meshes) instead of meshing
+    /// every part into its own closed mesh.
+    #[arg(long)]
+    pub mesh_split_parts: bool,
+}
+
+/// `--mesh-extractor` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, serde::Serialize)]
+pub enum ExtractorArg {
+    /// Naive surface nets.
+    SurfaceNets,
+    /// Marching tetrahedra.
+    MarchingTetrahedra,
 }
 
 impl MeshArgs {
     /// Applies the overrides to a loaded model.
     pub fn apply(&self, vae: &mut kinediff_model::TrainedVae) -> anyhow::Result<()> {
-        let mut cfg = vae.mesh_config().clone();
+        Ok(vae.set_mesh_config(self.over(vae.mesh_config()))?)
+    }
+
+    /// `base` with the overrides applied.
+    pub fn over(&self, base: &kinediff_model::MeshConfig) -> kinediff_model::MeshConfig {
+        let mut cfg = base.clone();
         if let Some(c) = self.mesh_coarse {
             cfg.coarse = c;
         }
@@ -35,6 +60,15 @@ impl MeshArgs {
         if let Some(l) = self.mesh_lipschitz {
             cfg.lipschitz = l;
         }
-        Ok(vae.set_mesh_config(cfg)?)
+        if let Some(e) = self.mesh_extractor {
+            cfg.extractor = match e {
+                ExtractorArg::SurfaceNets => Extractor::SurfaceNets,
+                ExtractorArg::MarchingTetrahedra => Extractor::MarchingTetrahedra,
+            };
+        }
+        if self.mesh_split_parts {
+            cfg.closed_parts = false;
+        }
+        cfg
     }
 }

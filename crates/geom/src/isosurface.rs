@@ -9,6 +9,7 @@
 //! positions are in world coordinates (`origin + spacing * node index`).
 
 use crate::error::GeomError;
+use crate::marching_tetrahedra::TetMesher;
 use crate::mesh::TriMesh;
 use fast_surface_nets::ndshape::RuntimeShape;
 use fast_surface_nets::{SurfaceNetsBuffer, surface_nets};
@@ -106,8 +107,13 @@ pub struct IsoStats {
     pub fine_dims: [u32; 3],
 }
 
-/// Meshes the zero level set of a dense grid.
+/// Meshes the zero level set of a dense grid by surface nets.
 pub fn extract_isosurface(grid: &SdfGrid) -> Result<TriMesh, GeomError> {
+    extract_isosurface_with(Extractor::SurfaceNets, grid)
+}
+
+/// Meshes the zero level set of a dense grid with `extractor`.
+pub fn extract_isosurface_with(extractor: Extractor, grid: &SdfGrid) -> Result<TriMesh, GeomError> {
     grid.validate()?;
     let k = grid.dims.map(chunks_along);
     let mut chunks = Vec::new();
@@ -119,7 +125,7 @@ pub fn extract_isosurface(grid: &SdfGrid) -> Result<TriMesh, GeomError> {
         }
     }
     let d = grid.dims.map(|v| v as i64);
-    Ok(extract_chunks(grid.origin, grid.spacing, &chunks, &mut |chunk, arr| {
+    Ok(extract_chunks(extractor, grid.origin, grid.spacing, &chunks, &mut |chunk, arr| {
         for_each_chunk_node(chunk, d, |li, n| arr[li] = grid.values[(n[0] + d[0] * (n[1] + d[1] * n[2])) as usize]);
     }))
 }
@@ -137,6 +143,18 @@ pub fn extract_isosurface(grid: &SdfGrid) -> Result<TriMesh, GeomError> {
 /// is then identical to dense extraction on the fine lattice, at a fraction of the evaluations
 /// (see [`IsoStats`]).
 pub fn extract_isosurface_adaptive(
+    f: &dyn Fn(&[Vec3]) -> Vec<f32>,
+    bounds_min: Vec3,
+    bounds_max: Vec3,
+    coarse: u32,
+    levels: u32,
+) -> Result<(TriMesh, IsoStats), GeomError> {
+    extract_isosurface_adaptive_with(Extractor::SurfaceNets, f, bounds_min, bounds_max, coarse, levels)
+}
+
+/// [`extract_isosurface_adaptive`] with `extractor`.
+pub fn extract_isosurface_adaptive_with(
+    extractor: Extractor,
     f: &dyn Fn(&[Vec3]) -> Vec<f32>,
     bounds_min: Vec3,
     bounds_max: Vec3,
@@ -266,7 +284,7 @@ pub fn extract_isosurface_adaptive(
     let d = fine_dims.map(|v| v as i64);
     let cd = coarse_dims.map(|v| v as usize);
     let fac = factor as i64;
-    let mesh = extract_chunks(bounds_min, hf, &chunks, &mut |chunk, arr| {
+    let mesh = extract_chunks(extractor, bounds_min, hf, &chunks, &mut |chunk, arr| {
         // Background: trilinear interpolation of the coarse grid.
         for_each_chunk_node(chunk, d, |li, n| {
             let c = [0, 1, 2].map(|a| (n[a] / fac).min(cells0[a] as i64 - 1).max(0));
@@ -386,6 +404,25 @@ const MAX_TOTAL_NODES: u64 = 1 << 32;
 const CHUNK: i64 = 32;
 /// Nodes of one chunk array along each axis: its cubes plus one layer of overlap on each side.
 const CHUNK_NODES: i64 = CHUNK + 2;
+/// [`extract_chunks`] by marching tetrahedra.
+fn tet_chunks(origin: Vec3, spacing: f32, chunks: &[[u32; 3]], fill: &mut dyn FnMut([u32; 3], &mut [f32])) -> TriMesh {
+    let s = CHUNK_NODES as usize;
+    let mut arr = vec![0.0f32; s * s * s];
+    // Padded node g is lattice node g - 1: the mesher works in lattice units from `origin`.
+    let mut mesher = TetMesher::new(origin - Vec3::splat(spacing), spacing);
+    let pack = |n: [i64; 3]| key(n.map(|v| v as u32));
+    for &chunk in chunks {
+        arr.fill(PAD * spacing);
+        fill(chunk, &mut arr);
+        if !arr.iter().any(|&v| v < 0.0) || arr.iter().all(|&v| v < 0.0) {
+            continue;
+        }
+        let base = chunk.map(|k| k as i64 * CHUNK);
+        mesher.add_chunk(&arr, CHUNK_NODES, CHUNK, base, &pack);
+    }
+    mesher.mesh
+}
+
 /// Value of the padding nodes around the lattice, in units of the spacing (positive = outside).
 const PAD: f32 = 1.0;
 /// Whether to reverse fast-surface-nets' winding: for a negative-inside field it already winds
@@ -416,14 +453,31 @@ fn for_each_chunk_node(chunk: [u32; 3], dims: [i64; 3], mut f: impl FnMut(usize,
     }
 }
 
-/// Runs surface nets on every listed chunk (each filled by `fill`, over a background of
+/// How a lattice's zero level set becomes triangles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Extractor {
+    /// Naive surface nets (one vertex per cube): smooth and light, but a wall thinner than a
+    /// cube shares its vertices between both sides, which leaves non-manifold edges.
+    SurfaceNets,
+    /// Marching tetrahedra ([`crate::marching_tetrahedra`]): watertight and manifold, about
+    /// twice the triangles.
+    #[default]
+    MarchingTetrahedra,
+}
+
+/// Runs the extractor on every listed chunk (each filled by `fill`, over a background of
 /// padding) and welds the pieces into one mesh in world coordinates.
 fn extract_chunks(
+    extractor: Extractor,
     origin: Vec3,
     spacing: f32,
     chunks: &[[u32; 3]],
     fill: &mut dyn FnMut([u32; 3], &mut [f32]),
 ) -> TriMesh {
+    if extractor == Extractor::MarchingTetrahedra {
+        return tet_chunks(origin, spacing, chunks, fill);
+    }
     let s = CHUNK_NODES as u32;
     let shape = RuntimeShape::<u32, 3>::new([s, s, s]);
     let mut arr = vec![0.0f32; (s * s * s) as usize];
@@ -520,6 +574,49 @@ mod tests {
         }
         let (l1, l2) = chamfer_to_sphere(&mesh, c, r);
         assert!(l1 < 0.05 * h as f64 && l2 < 1e-5, "chamfer {l1} {l2}");
+    }
+
+    #[test]
+    fn tetrahedra_mesh_a_sphere_watertight_outward_and_accurate() {
+        use crate::mesh_topology::Topology;
+        let (c, r) = (Vec3::new(0.05, -0.02, 0.1), 0.6);
+        let h = 0.05;
+        let grid = SdfGrid::from_fn(Vec3::splat(-1.0), h, [41, 41, 41], sphere(c, r)).unwrap();
+        let mesh = extract_isosurface_with(Extractor::MarchingTetrahedra, &grid).unwrap();
+        let t = Topology::of(&mesh);
+        assert!(t.is_watertight() && t.bodies == 1, "{t:?}");
+        let vol = mesh.signed_volume();
+        let want = 4.0 / 3.0 * std::f32::consts::PI * r.powi(3);
+        assert!((vol - want).abs() < 0.03 * want, "volume {vol} vs {want}");
+        let (l1, l2) = chamfer_to_sphere(&mesh, c, r);
+        assert!(l1 < 0.05 * h as f64 && l2 < 1e-5, "chamfer {l1} {l2}");
+        // The adaptive path gives the same kind of surface.
+        let f = |pts: &[Vec3]| pts.iter().map(|p| p.distance(c) - r).collect::<Vec<_>>();
+        let (adaptive, _) =
+            extract_isosurface_adaptive_with(Extractor::MarchingTetrahedra, &f, Vec3::splat(-1.0), Vec3::splat(1.0), 10, 2)
+                .unwrap();
+        assert!(Topology::of(&adaptive).is_watertight());
+    }
+
+    #[test]
+    fn tetrahedra_keep_thin_walls_rods_and_touching_shapes_manifold() {
+        use crate::mesh_topology::Topology;
+        // Shapes one node thick (a wall, a rod) and two spheres touching at a point.
+        let fields: [(&str, Box<dyn Fn(Vec3) -> f32>); 3] = [
+            ("wall", Box::new(|p: Vec3| p.y.abs() - 0.008)),
+            ("rod", Box::new(|p: Vec3| Vec3::new(p.x, 0.0, p.z).length() - 0.01)),
+            (
+                "spheres",
+                Box::new(|p: Vec3| {
+                    (p.distance(Vec3::new(-0.2, 0.0, 0.0)) - 0.2).min(p.distance(Vec3::new(0.2, 0.0, 0.0)) - 0.2)
+                }),
+            ),
+        ];
+        for (name, f) in fields {
+            let grid = SdfGrid::from_fn(Vec3::splat(-0.5), 0.05, [21, 21, 21], f).unwrap();
+            let t = Topology::of(&extract_isosurface_with(Extractor::MarchingTetrahedra, &grid).unwrap());
+            assert!(t.faces > 0 && t.is_watertight(), "{name}: {t:?}");
+        }
     }
 
     #[test]

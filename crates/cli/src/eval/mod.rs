@@ -6,9 +6,11 @@
 //! - [`latent`]: latent completion with the ground-truth pose;
 //! - [`recon`]: end-to-end reconstruction (refinement and occlusion ablations);
 //! - [`asdf`]: the A-SDF-style baseline under its protocol;
+//! - [`floor`]: the mesher's floor (the ground truth's SDF meshed at our settings);
 //! - [`summary`]: every category's committed reports in one table.
 
 pub mod asdf;
+pub mod floor;
 pub mod latent;
 pub mod pose;
 pub mod recon;
@@ -47,6 +49,10 @@ pub enum EvalCommand {
     /// (`<models>/<category>/eval/{vae,pose,recon}.json`), with the paper's published numbers
     /// beside ours; evaluates nothing.
     Summary(summary::SummaryArgs),
+    /// The mesher's floor: the ground truth's own SDF meshed at the config's meshing settings and
+    /// compared with the true surface (CD-w/s/m), with the meshes' topology (watertight parts,
+    /// open and non-manifold edges, bodies) and the field queries they cost; evaluates no model.
+    Floor(floor::FloorArgs),
 }
 
 /// Runs an evaluation command.
@@ -58,6 +64,7 @@ pub fn run(cmd: EvalCommand) -> Result<()> {
         EvalCommand::Recon(a) => recon::run(a),
         EvalCommand::Asdf(a) => asdf::run(a),
         EvalCommand::Summary(a) => summary::run(a),
+        EvalCommand::Floor(a) => floor::run(a),
     }
 }
 

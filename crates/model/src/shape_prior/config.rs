@@ -4,6 +4,7 @@
 //! [`crate::training::run_config::RunConfig`].
 
 use crate::training::device::DeviceChoice;
+use kinediff_geom::isosurface::Extractor;
 use serde::{Deserialize, Serialize};
 
 /// Network sizes of the KA-VAE (PointNet Phi, Theta_enc, Psi, Theta_dec, Omega).
@@ -141,11 +142,28 @@ pub struct MeshConfig {
     /// it bounds every part in each cell, and a part that cannot be the nearest is not decoded
     /// there (the mesh is unchanged while the bound holds); 0 decodes every part everywhere.
     pub lipschitz: f32,
+    /// How the lattice becomes triangles (`marching_tetrahedra`: watertight and manifold;
+    /// `surface_nets`: lighter, non-manifold at walls thinner than a cell).
+    pub extractor: Extractor,
+    /// Mesh every part from its own SDF into one closed mesh and keep its largest body (the
+    /// object mesh of the metrics is then the parts' faces outside every other part); `false`
+    /// meshes the object's SDF once and splits its faces by part (open part meshes).
+    pub closed_parts: bool,
 }
 
 impl Default for MeshConfig {
     fn default() -> Self {
-        Self { coarse: 32, levels: 2, bound: 1.05, clip_radius: 1.0, chunk: 16384, min_component: 0.02, lipschitz: 2.0 }
+        Self {
+            coarse: 32,
+            levels: 2,
+            bound: 1.05,
+            clip_radius: 1.0,
+            chunk: 16384,
+            min_component: 0.02,
+            lipschitz: 2.0,
+            extractor: Extractor::MarchingTetrahedra,
+            closed_parts: true,
+        }
     }
 }
 

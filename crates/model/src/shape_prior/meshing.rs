@@ -9,9 +9,10 @@ use crate::shape_prior::config::MeshConfig;
 use crate::error::{ModelError, Result};
 use glam::Vec3;
 use kinediff_geom::TriMesh;
-use kinediff_geom::isosurface::extract_isosurface_adaptive;
+use kinediff_geom::isosurface::extract_isosurface_adaptive_with;
 use rayon::prelude::*;
 use std::cell::RefCell;
+use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
 /// A field of per-part signed distances in the normalised canonical frame.
@@ -75,7 +76,7 @@ impl CoarseBounds {
 }
 
 /// What meshing one shape cost.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct MeshStats {
     /// Seconds spent in the field (decoder) for the lattice and the vertex labels.
     pub decode_s: f64,
@@ -88,6 +89,9 @@ pub struct MeshStats {
     pub part_evaluations: usize,
     /// Nodes per side of the fine lattice.
     pub fine_nodes: u32,
+    /// Per part, the dilation (in fine cells) its closed mesh was taken at (empty when the
+    /// object was meshed once).
+    pub dilation_cells: Vec<f32>,
 }
 
 /// A decoded shape as meshes in canonical metres.
@@ -108,47 +112,180 @@ pub struct PartMeshes {
 /// Meshes `field` on `cfg`'s lattice and scales the result by `scale` (metres per normalised unit).
 pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
     cfg.validate().map_err(ModelError::Invalid)?;
-    let k = field.n_parts();
-    if k == 0 {
+    if field.n_parts() == 0 {
         return Err(ModelError::Invalid("meshing: the field has no part".into()));
     }
+    if cfg.closed_parts { mesh_closed_parts(field, cfg, scale) } else { mesh_object_split(field, cfg, scale) }
+}
+
+/// Every part's SDF at `pts` on all cores (one Burn flex call uses about one core), row-major
+/// `[N, K]`, or part `one`'s alone `[N]`.
+fn decode_dense(field: &dyn PartField, cfg: &MeshConfig, pts: &[Vec3], one: Option<usize>) -> Result<Vec<f32>> {
+    let width = if one.is_some() { 1 } else { field.n_parts() };
+    let mut out = Vec::with_capacity(pts.len() * width);
+    if pts.is_empty() {
+        return Ok(out);
+    }
+    let size = cfg.chunk.min(pts.len().div_ceil(rayon::current_num_threads()).max(256));
+    let results: Vec<Result<Vec<f32>>> = pts
+        .par_chunks(size)
+        .map(|c| match one {
+            Some(part) => field.part_sdf_one(c, part),
+            None => field.part_sdf(c),
+        })
+        .collect();
+    for (chunk, res) in pts.chunks(size).zip(results) {
+        let v = res?;
+        if v.len() != chunk.len() * width {
+            return Err(ModelError::Invalid(format!(
+                "meshing: the field returned {} values for {} points x {width} parts",
+                v.len(),
+                chunk.len()
+            )));
+        }
+        out.extend(v);
+    }
+    Ok(out)
+}
+
+/// Each part meshed from its own SDF (within the clip ball) into a closed mesh, its largest body
+/// kept; the object mesh holds the part faces that lie outside every other part.
+fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
+    let k = field.n_parts();
     let start = Instant::now();
     let decode_time = RefCell::new(Duration::ZERO);
     let failure: RefCell<Option<ModelError>> = RefCell::new(None);
-    // Every part's SDF at `pts` on all cores (one Burn flex call uses about one core), row-major
-    // [N, K]; `one`: only that part, [N].
-    let dense = |pts: &[Vec3], one: Option<usize>| -> Vec<f32> {
-        let width = if one.is_some() { 1 } else { k };
-        let mut out = Vec::with_capacity(pts.len() * width);
-        if pts.is_empty() {
-            return out;
-        }
-        let size = cfg.chunk.min(pts.len().div_ceil(rayon::current_num_threads()).max(256));
-        let results: Vec<Result<Vec<f32>>> = pts
-            .par_chunks(size)
-            .map(|c| match one {
-                Some(part) => field.part_sdf_one(c, part),
-                None => field.part_sdf(c),
-            })
-            .collect();
-        for (chunk, res) in pts.chunks(size).zip(results) {
-            match res {
-                Ok(v) if v.len() == chunk.len() * width => out.extend(v),
-                Ok(v) => {
-                    failure.borrow_mut().get_or_insert(ModelError::Invalid(format!(
-                        "meshing: the field returned {} values for {} points x {width} parts",
-                        v.len(),
-                        chunk.len()
-                    )));
-                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
-                }
-                Err(e) => {
-                    failure.borrow_mut().get_or_insert(e);
-                    out.extend(std::iter::repeat_n(1.0, chunk.len() * width));
-                }
+    let evaluations = RefCell::new(0usize);
+    let b = Vec3::splat(cfg.bound);
+    let mut parts = Vec::with_capacity(k);
+    let mut evaluated = 0;
+    let mut fine_nodes = 0;
+    let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
+    let mut dilations = Vec::with_capacity(k);
+    for part in 0..k {
+        // Decoded values by position, so that meshing the part again at another level decodes
+        // only the nodes it did not decode before.
+        let cache: RefCell<HashMap<[u32; 3], f32>> = RefCell::new(HashMap::new());
+        let clipped = |pts: &[Vec3]| -> Vec<f32> {
+            let todo: Vec<Vec3> = {
+                let c = cache.borrow();
+                pts.iter().filter(|p| !c.contains_key(&p.to_array().map(f32::to_bits))).copied().collect()
+            };
+            let t = Instant::now();
+            *evaluations.borrow_mut() += todo.len();
+            let v = decode_dense(field, cfg, &todo, Some(part)).unwrap_or_else(|e| {
+                failure.borrow_mut().get_or_insert(e);
+                vec![1.0; todo.len()]
+            });
+            *decode_time.borrow_mut() += t.elapsed();
+            let mut c = cache.borrow_mut();
+            for (p, s) in todo.iter().zip(v) {
+                c.insert(p.to_array().map(f32::to_bits), s.max(p.length() - cfg.clip_radius));
+            }
+            pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
+        };
+        // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
+        // (half a cell, then a cell) until one body holds most of its surface.
+        let mut chosen = None;
+        for dilation in DILATIONS {
+            let tau = dilation * cell;
+            let f = |pts: &[Vec3]| clipped(pts).into_iter().map(|v| v - tau).collect::<Vec<f32>>();
+            let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &f, -b, b, cfg.coarse, cfg.levels)
+                .map_err(|e| ModelError::Invalid(format!("meshing part {part}: {e}")))?;
+            if let Some(e) = failure.borrow_mut().take() {
+                return Err(e);
+            }
+            evaluated += iso.evaluated;
+            fine_nodes = iso.fine_dims[0];
+            let (body, share) = largest_body(&mesh);
+            chosen = Some((body, dilation));
+            if share >= ONE_BODY_SHARE {
+                break;
             }
         }
-        out
+        let (body, dilation) = chosen.unwrap_or_default();
+        parts.push(body);
+        dilations.push(dilation);
+    }
+    // The faces of each part that lie inside another part are internal: left out of the
+    // object mesh (which the metrics and previews sample), kept in the closed part meshes. Only
+    // vertices within another part's bounding box are decoded for it.
+    let mut inside_other: Vec<Vec<bool>> = parts.iter().map(|m| vec![false; m.vertices.len()]).collect();
+    for j in 0..k {
+        let Some((lo, hi)) = parts[j].bounds() else { continue };
+        let (lo, hi) = (lo - Vec3::splat(cell), hi + Vec3::splat(cell));
+        for (label, m) in parts.iter().enumerate().filter(|(l, _)| *l != j) {
+            let near: Vec<usize> =
+                (0..m.vertices.len()).filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all()).collect();
+            let pts: Vec<Vec3> = near.iter().map(|&v| m.vertices[v]).collect();
+            let t = Instant::now();
+            let sdf = decode_dense(field, cfg, &pts, Some(j))?;
+            *decode_time.borrow_mut() += t.elapsed();
+            *evaluations.borrow_mut() += pts.len();
+            for (&v, s) in near.iter().zip(sdf) {
+                inside_other[label][v] |= s < -0.25 * cell;
+            }
+        }
+    }
+    let mut object = TriMesh::default();
+    let (mut vertex_labels, mut face_labels) = (Vec::new(), Vec::new());
+    for (label, m) in parts.iter().enumerate() {
+        let inside = &inside_other[label];
+        let kept = m.select_faces(|i| !m.faces[i].iter().all(|&v| inside[v as usize]));
+        vertex_labels.extend(std::iter::repeat_n(label as u32, kept.vertices.len()));
+        face_labels.extend(std::iter::repeat_n(label as u32, kept.faces.len()));
+        object.append(&kept);
+    }
+    for v in object.vertices.iter_mut().chain(parts.iter_mut().flat_map(|p| p.vertices.iter_mut())) {
+        *v *= scale;
+    }
+    let decode_s = decode_time.into_inner().as_secs_f64();
+    let part_evaluations = evaluations.into_inner();
+    let stats = MeshStats {
+        decode_s,
+        extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
+        evaluated,
+        part_evaluations,
+        fine_nodes,
+        dilation_cells: dilations,
+    };
+    Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
+}
+
+/// Dilations (in fine cells) a part is meshed at, in turn, until one body holds most of it.
+const DILATIONS: [f32; 3] = [0.0, 0.5, 1.0];
+/// The share of a part's surface area its largest body must hold.
+const ONE_BODY_SHARE: f64 = 0.9;
+
+/// The largest connected piece of `mesh` (by area), its unused vertices dropped, and the share
+/// of the area it holds (0 for an empty mesh, which a dilation may fill).
+fn largest_body(mesh: &TriMesh) -> (TriMesh, f64) {
+    let (comp, n) = mesh.face_components();
+    if n <= 1 {
+        return (mesh.select_faces(|_| true), if mesh.faces.is_empty() { 0.0 } else { 1.0 });
+    }
+    let mut area = vec![0.0f64; n];
+    for (i, &c) in comp.iter().enumerate() {
+        area[c as usize] += mesh.face_area(i) as f64;
+    }
+    let best = (0..n).max_by(|&a, &b| area[a].total_cmp(&area[b])).unwrap_or(0);
+    let total: f64 = area.iter().sum();
+    (mesh.select_faces(|i| comp[i] == best as u32), if total > 0.0 { area[best] / total } else { 1.0 })
+}
+
+/// The object's SDF meshed once, its vertices labelled by the nearest part and its faces split
+/// into (open) part meshes.
+fn mesh_object_split(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
+    let k = field.n_parts();
+    let start = Instant::now();
+    let decode_time = RefCell::new(Duration::ZERO);
+    let failure: RefCell<Option<ModelError>> = RefCell::new(None);
+    // A failure is kept (the mesh is then thrown away) so that the extractor's callback can go on.
+    let dense = |pts: &[Vec3], one: Option<usize>| -> Vec<f32> {
+        decode_dense(field, cfg, pts, one).unwrap_or_else(|e| {
+            failure.borrow_mut().get_or_insert(e);
+            vec![1.0; pts.len() * if one.is_some() { 1 } else { k }]
+        })
     };
     let part_evals = RefCell::new(0usize);
     let t = Instant::now();
@@ -207,7 +344,7 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
             .collect()
     };
     let b = Vec3::splat(cfg.bound);
-    let (mesh, iso) = extract_isosurface_adaptive(&object_sdf, -b, b, cfg.coarse, cfg.levels)
+    let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &object_sdf, -b, b, cfg.coarse, cfg.levels)
         .map_err(|e| ModelError::Invalid(format!("meshing: {e}")))?;
     let vertex_sdf = eval(&mesh.vertices);
     if let Some(e) = failure.into_inner() {
@@ -237,6 +374,7 @@ pub fn mesh_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result
         evaluated: iso.evaluated + object.vertices.len(),
         part_evaluations: part_evals.into_inner(),
         fine_nodes: iso.fine_dims[0],
+        dilation_cells: Vec::new(),
     };
     Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
 }
@@ -255,6 +393,7 @@ fn majority([a, b, c]: [u32; 3]) -> u32 {
 mod tests {
     use super::*;
     use kinediff_geom::chamfer::chamfer_both;
+    use kinediff_geom::isosurface::Extractor;
     use kinediff_geom::sampling::sample_surface;
     use rand::SeedableRng;
 
@@ -278,10 +417,16 @@ mod tests {
         }
     }
 
+    /// The object meshed once and split by part, with surface nets (the meshing before closed
+    /// parts).
+    fn split_config() -> MeshConfig {
+        MeshConfig { closed_parts: false, extractor: Extractor::SurfaceNets, ..MeshConfig::default() }
+    }
+
     #[test]
     fn an_analytic_sphere_meshes_closed_close_to_the_true_sphere_and_splits_by_part() {
         let scale = 0.5;
-        let m = mesh_parts(&SplitSphere, &MeshConfig::default(), scale).unwrap();
+        let m = mesh_parts(&SplitSphere, &split_config(), scale).unwrap();
         assert!(m.object.is_closed(), "the object mesh must be closed");
         assert!(m.object.signed_volume() > 0.0, "faces must wind outward");
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
@@ -318,9 +463,9 @@ mod tests {
 
     #[test]
     fn skipping_parts_that_cannot_be_nearest_leaves_the_mesh_unchanged() {
-        let dense = MeshConfig { lipschitz: 0.0, ..MeshConfig::default() };
+        let dense = MeshConfig { lipschitz: 0.0, ..split_config() };
         let a = mesh_parts(&SplitSphere, &dense, 1.0).unwrap();
-        let b = mesh_parts(&SplitSphere, &MeshConfig::default(), 1.0).unwrap();
+        let b = mesh_parts(&SplitSphere, &split_config(), 1.0).unwrap();
         assert_eq!(a.object.vertices, b.object.vertices);
         assert_eq!(a.object.faces, b.object.faces);
         assert_eq!(a.vertex_labels, b.vertex_labels);
@@ -331,6 +476,52 @@ mod tests {
             b.stats.part_evaluations,
             a.stats.part_evaluations
         );
+    }
+
+    #[test]
+    fn closed_parts_are_watertight_single_bodies_and_the_object_is_their_outside() {
+        use kinediff_geom::mesh_topology::Topology;
+        let scale = 0.5;
+        let m = mesh_parts(&SplitSphere, &MeshConfig::default(), scale).unwrap();
+        for (k, part) in m.parts.iter().enumerate() {
+            let t = Topology::of(part);
+            assert!(t.is_watertight() && t.bodies == 1, "part {k}: {t:?}");
+            assert!(part.signed_volume() > 0.0, "part {k} must wind outward");
+        }
+        // The object keeps each part's faces outside the other part: the sphere's two halves,
+        // not the caps inside it.
+        let inner = m.object.vertices.iter().filter(|v| v.length() < 0.6 * scale - 0.02).count();
+        assert!(inner * 100 < m.object.vertices.len(), "{inner} of {} object vertices lie inside", m.object.vertices.len());
+        let area = m.object.area();
+        let want = 4.0 * std::f32::consts::PI * (0.6 * scale).powi(2);
+        assert!((area - want).abs() < 0.03 * want, "object area {area} against the sphere's {want}");
+        assert_eq!(m.stats.dilation_cells, [0.0, 0.0]);
+    }
+
+    /// A plate 0.4 fine cells thick, between lattice nodes: at its own level it falls apart, so
+    /// the mesher takes it dilated.
+    struct ThinPlate;
+
+    impl PartField for ThinPlate {
+        fn n_parts(&self) -> usize {
+            1
+        }
+        fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
+            let cell = 2.0 * 1.05 / 128.0;
+            Ok(points.iter().map(|p| (p.y - 0.3 * cell).abs().max(p.x.abs().max(p.z.abs()) - 0.4) - 0.2 * cell).collect())
+        }
+    }
+
+    #[test]
+    fn a_plate_thinner_than_a_cell_is_kept_in_one_watertight_body() {
+        use kinediff_geom::mesh_topology::Topology;
+        let m = mesh_parts(&ThinPlate, &MeshConfig::default(), 1.0).unwrap();
+        let t = Topology::of(&m.parts[0]);
+        assert!(t.is_watertight() && t.bodies == 1, "{t:?}");
+        // Both faces of a 0.8 x 0.8 plate.
+        let area = m.parts[0].area();
+        assert!((area - 1.28).abs() < 0.15, "plate area {area}");
+        assert!(m.stats.dilation_cells[0] > 0.0, "the plate should have needed a dilation");
     }
 
     struct Failing;
