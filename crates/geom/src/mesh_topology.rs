@@ -74,6 +74,43 @@ impl Topology {
     }
 }
 
+/// Means of the topology counts over many part meshes (what every evaluation reports).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct TopologySummary {
+    /// Meshes counted.
+    pub meshes: usize,
+    /// Share of them that are watertight ([`Topology::is_watertight`]).
+    pub watertight: f64,
+    /// Mean open edges per mesh.
+    pub open_edges: f64,
+    /// Mean non-manifold edges per mesh.
+    pub non_manifold_edges: f64,
+    /// Mean bodies per mesh.
+    pub bodies: f64,
+}
+
+impl TopologySummary {
+    /// Summarises `meshes` (all zero when there are none).
+    pub fn of<'a>(meshes: impl IntoIterator<Item = &'a Topology>) -> Self {
+        let mut s = TopologySummary::default();
+        for t in meshes {
+            s.meshes += 1;
+            s.watertight += f64::from(u8::from(t.is_watertight()));
+            s.open_edges += t.open_edges as f64;
+            s.non_manifold_edges += t.non_manifold_edges as f64;
+            s.bodies += t.bodies as f64;
+        }
+        if s.meshes > 0 {
+            let n = s.meshes as f64;
+            s.watertight /= n;
+            s.open_edges /= n;
+            s.non_manifold_edges /= n;
+            s.bodies /= n;
+        }
+        s
+    }
+}
+
 fn find(p: &mut [u32], mut x: u32) -> u32 {
     while p[x as usize] != x {
         p[x as usize] = p[p[x as usize] as usize];
@@ -123,5 +160,18 @@ mod tests {
         let mut touching = cube(Vec3::ZERO);
         touching.append(&cube(Vec3::new(1.0, 1.0, 0.0)));
         assert!(Topology::of(&touching).non_manifold_edges >= 1);
+    }
+
+    #[test]
+    fn a_summary_averages_over_meshes() {
+        let closed = Topology::of(&cube(Vec3::ZERO));
+        let mut holed = cube(Vec3::ZERO);
+        holed.faces.pop();
+        let s = TopologySummary::of([&closed, &Topology::of(&holed)]);
+        assert_eq!(s.meshes, 2);
+        assert_eq!(s.watertight, 0.5);
+        assert_eq!(s.open_edges, 1.5);
+        assert_eq!(s.bodies, 1.0);
+        assert_eq!(TopologySummary::of([]), TopologySummary::default());
     }
 }

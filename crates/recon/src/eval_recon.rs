@@ -12,6 +12,7 @@ use crate::pipeline::{Estimate, ModeLog, ReconConfig, StageTimes, mesh_estimate,
 use glam::Vec3;
 use kinediff_data::dataset::{Manifest, Progress, derive_seed};
 use kinediff_geom::JointKind;
+use kinediff_geom::mesh_topology::{Topology, TopologySummary};
 use kinediff_geom::part_chamfer::{LabelledPoints, part_chamfer};
 use kinediff_geom::transform::geodesic_angle;
 use kinediff_model::eval::metrics::Stat;
@@ -68,6 +69,23 @@ pub struct ViewRecon {
     /// The pose modes reconstructed (`ReconConfig::pose_modes`) and their objectives.
     #[serde(default)]
     pub modes: Vec<ModeLog>,
+    /// Topology of each part mesh of the final estimate.
+    #[serde(default)]
+    pub part_topology: Vec<Topology>,
+    /// Part-SDF queries the final estimate's meshing cost.
+    #[serde(default)]
+    pub mesh_queries: usize,
+}
+
+/// The meshes of the final estimates: their topology and what they cost.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ReconMeshSummary {
+    /// Topology of the part meshes.
+    pub parts: TopologySummary,
+    /// Mean part-SDF queries per mesh.
+    pub queries: f64,
+    /// Part-SDF queries of a dense 256^3 lattice, for comparison.
+    pub dense_256_queries: u64,
 }
 
 /// Mean figures over views at one round count (or in one bucket).
@@ -114,6 +132,9 @@ pub struct EvalReconReport {
     pub by_visibility: Vec<ReconRow>,
     /// Mean stage times (ms).
     pub times: StageTimes,
+    /// Topology and queries of the final meshes (absent from reports older than it).
+    #[serde(default)]
+    pub mesh: ReconMeshSummary,
     /// Peak resident memory of the evaluating process during this evaluation (MB; an upper
     /// bound for one reconstruction, the models and the dataset included). The peak is reset
     /// when the evaluation starts, so earlier work of the same process (the bench's trainings)
@@ -153,7 +174,7 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         let mut rounds = Vec::with_capacity(rec.best_after.len());
         // Each distinct estimate is meshed once; the final estimate is the last one meshed, so
         // its meshing time is the one kept.
-        let mut mesh_ms = 0.0;
+        let mut last = MeshCheck::default();
         for (r, est) in rec.best_after.iter().enumerate() {
             // Rounds that kept the previous estimate have its errors.
             if r > 0 && est == &rec.best_after[r - 1] {
@@ -162,12 +183,20 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
                 rounds.push(prev);
                 continue;
             }
-            let (e, ms) = errors(models, est, s, &truth, &kinds, r, opts.mesh_samples, cfg.seed)?;
+            let (e, check) = errors(models, est, s, &truth, &kinds, r, opts.mesh_samples, cfg.seed)?;
             rounds.push(e);
-            mesh_ms = ms;
+            last = check;
         }
-        rec.times.mesh_ms = mesh_ms;
-        per_view.push(ViewRecon { id: s.id.clone(), visible_ratio: s.visible_ratio, rounds, times: rec.times, modes: rec.modes });
+        rec.times.mesh_ms = last.ms;
+        per_view.push(ViewRecon {
+            id: s.id.clone(),
+            visible_ratio: s.visible_ratio,
+            rounds,
+            times: rec.times,
+            modes: rec.modes,
+            part_topology: last.parts,
+            mesh_queries: last.queries,
+        });
         progress.tick();
     }
     let rounds = opts.recon.rounds;
@@ -196,6 +225,11 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         refine_ms: avg(&|t| t.refine_ms),
         mesh_ms: avg(&|t| t.mesh_ms),
     };
+    let mesh = ReconMeshSummary {
+        parts: TopologySummary::of(per_view.iter().flat_map(|v| &v.part_topology)),
+        queries: mean(per_view.iter().map(|v| v.mesh_queries as f64)).unwrap_or(0.0),
+        dense_256_queries: 256u64.pow(3) * models.vae.part_names().len() as u64,
+    };
     Ok(EvalReconReport {
         category: data.category.clone(),
         models: models.dir.clone(),
@@ -205,9 +239,18 @@ pub fn eval_recon(models: &ModelSet, opts: &EvalReconOptions, progress: &dyn Pro
         by_round,
         by_visibility,
         times,
+        mesh,
         peak_rss_mb: kinediff_model::training::peak_memory::peak_rss_mb(),
         per_view,
     })
+}
+
+/// The final meshing of one view: its time, part topology and queries.
+#[derive(Default)]
+struct MeshCheck {
+    ms: f64,
+    parts: Vec<Topology>,
+    queries: usize,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -220,10 +263,14 @@ fn errors(
     round: usize,
     samples: usize,
     seed: u64,
-) -> Result<(RoundErrors, f64)> {
+) -> Result<(RoundErrors, MeshCheck)> {
     let t = std::time::Instant::now();
     let mesh = mesh_estimate(&models.vae, est)?;
-    let mesh_ms = t.elapsed().as_secs_f64() * 1e3;
+    let check = MeshCheck {
+        ms: t.elapsed().as_secs_f64() * 1e3,
+        parts: mesh.canonical.parts.iter().map(Topology::of).collect(),
+        queries: mesh.canonical.stats.part_evaluations,
+    };
     let (pts, labels) = labelled_samples(&mesh.canonical, samples, seed)?;
     let (cd_w, cd_s, cd_m) = if pts.is_empty() {
         (None, None, None)
@@ -250,13 +297,18 @@ fn errors(
             if *kind == JointKind::Revolute { d.to_degrees() } else { d }
         })
         .collect();
-    Ok((RoundErrors { round, cd_w, cd_s, cd_m, rotation_deg, translation_m, joint_state, objective: est.objective }, mesh_ms))
+    Ok((
+        RoundErrors { round, cd_w, cd_s, cd_m, rotation_deg, translation_m, joint_state, objective: est.objective },
+        check,
+    ))
 }
 
 fn row(label: String, rows: &[&RoundErrors], kinds: &[JointKind]) -> ReconRow {
     let joint = |want: JointKind| {
-        let v: Vec<f32> =
-            rows.iter().flat_map(|r| r.joint_state.iter().zip(kinds).filter(|(_, k)| **k == want).map(|(v, _)| *v)).collect();
+        let v: Vec<f32> = rows
+            .iter()
+            .flat_map(|r| r.joint_state.iter().zip(kinds).filter(|(_, k)| **k == want).map(|(v, _)| *v))
+            .collect();
         Stat::of(&v)
     };
     ReconRow {

@@ -31,8 +31,9 @@ pub struct FloorArgs {
     /// Seed of the mesh sampling.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Thicken shells thinner than twice this many finest cells before meshing (the SDF becomes
-    /// `min(s, |s| - tau)`), as a KA-VAE trained on thickened targets would decode them.
+    /// Offset every surface outward by this many finest cells before meshing (the SDF becomes
+    /// `min(s, |s| - tau)`, so no shell is thinner than twice that), as a KA-VAE trained on
+    /// thickened targets would decode them.
     #[arg(long, default_value_t = 0.0)]
     thicken_cells: f32,
     /// Print the figures as one JSON object on stdout.
@@ -47,7 +48,8 @@ pub struct FloorArgs {
 
 /// Runs `kinediff eval floor`.
 pub fn run(a: FloorArgs) -> Result<()> {
-    let path = a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
+    let path =
+        a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
     let config = RunConfig::load(&path).with_context(|| format!("reading {}", path.display()))?;
     let mesh = a.mesh.over(&config.mesh);
     let finest_cell = 2.0 * mesh.bound / (mesh.fine_nodes() - 1) as f32;
@@ -61,7 +63,8 @@ pub fn run(a: FloorArgs) -> Result<()> {
         seed: a.seed,
     };
     let bar = Bar::new("meshing the ground truth");
-    let report = eval_floor(&opts, &bar).with_context(|| format!("meshing the ground truth of {}", a.data.display()))?;
+    let report =
+        eval_floor(&opts, &bar).with_context(|| format!("meshing the ground truth of {}", a.data.display()))?;
     drop(bar);
     if let Some(path) = &a.report {
         kinediff_data::files::write_json(path, &report)?;
@@ -84,13 +87,7 @@ pub fn run(a: FloorArgs) -> Result<()> {
         report.finest_cell
     );
     println!("  CD-w {}  CD-s {}  CD-m {}", cd(&s.cd_w), cd(&s.cd_s), cd(&s.cd_m));
-    println!(
-        "  part meshes: {:.0} % watertight; per part {:.1} open edges, {:.1} non-manifold edges, {:.2} bodies",
-        s.watertight_parts * 100.0,
-        s.open_edges,
-        s.non_manifold_edges,
-        s.bodies
-    );
+    println!("  part meshes: {}", crate::eval::topology_line(&s.parts));
     println!(
         "  field queries per shape {:.0} (a dense 256^3 lattice: {}), {:.0} ms a shape",
         s.part_evaluations, report.dense_256_evaluations, s.mesh_ms

@@ -73,6 +73,17 @@ pub fn cd(c: &Option<Cd>) -> String {
     c.map(|c| format!("{:.3} / {:.3}", c.l1, c.l2)).unwrap_or_else(|| "-".into())
 }
 
+/// Part-mesh topology as one line: the watertight share and the counts per part.
+pub fn topology_line(t: &kinediff_geom::mesh_topology::TopologySummary) -> String {
+    format!(
+        "{:.0} % watertight; per part {:.1} open edges, {:.1} non-manifold edges, {:.2} bodies",
+        t.watertight * 100.0,
+        t.open_edges,
+        t.non_manifold_edges,
+        t.bodies
+    )
+}
+
 /// A figure with its unit, "-" where there is none.
 pub fn opt(v: Option<f64>, unit: &str) -> String {
     v.map(|v| format!("{v:.3} {unit}")).unwrap_or_else(|| "-".into())

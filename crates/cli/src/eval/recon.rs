@@ -52,7 +52,8 @@ pub struct ReconArgs {
 /// Runs `kinediff eval recon`.
 pub fn run(a: ReconArgs) -> Result<()> {
     use kinediff_recon::eval_recon::{EvalReconOptions, ReconRow, eval_recon};
-    let manifest = kinediff_data::dataset::Manifest::load(&a.data).with_context(|| format!("reading {}", a.data.display()))?;
+    let manifest =
+        kinediff_data::dataset::Manifest::load(&a.data).with_context(|| format!("reading {}", a.data.display()))?;
     let mut models = crate::reconstruct_cmd::load_models(&manifest.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
     let mut recon = kinediff_recon::ReconConfig::for_models(&models);
@@ -107,7 +108,11 @@ pub fn run(a: ReconArgs) -> Result<()> {
     report.by_visibility.iter().for_each(line);
     if a.pose_modes > 1 {
         let tried = report.per_view.iter().filter(|v| v.modes.len() > 1).count();
-        let kept = report.per_view.iter().filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds, a.mode_switch_ratio) > 0).count();
+        let kept = report
+            .per_view
+            .iter()
+            .filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds, a.mode_switch_ratio) > 0)
+            .count();
         println!("pose modes: {tried} of {} views had a further mode to try; {kept} kept one", report.per_view.len());
     }
     let t = &report.times;
@@ -119,9 +124,13 @@ pub fn run(a: ReconArgs) -> Result<()> {
         t.refine_ms,
         t.mesh_ms
     );
+    println!("part meshes: {}", crate::eval::topology_line(&report.mesh.parts));
+    println!(
+        "field queries per mesh: {:.0} (a dense 256^3 lattice: {})",
+        report.mesh.queries, report.mesh.dense_256_queries
+    );
     if let Some(path) = &a.report {
         println!("report: {}", path.display());
     }
     Ok(())
 }
-

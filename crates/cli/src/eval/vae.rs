@@ -110,7 +110,10 @@ pub fn run(a: VaeArgs) -> Result<()> {
     );
     if report.fit.iterations > 0 {
         let f = &report.fit;
-        println!("latent fitted to the input cloud: {} Adam steps, lr {}, pull {}, {} points (in the encode time)", f.iterations, f.lr, f.pull, f.points);
+        println!(
+            "latent fitted to the input cloud: {} Adam steps, lr {}, pull {}, {} points (in the encode time)",
+            f.iterations, f.lr, f.pull, f.points
+        );
     }
     print_task("reconstruction", &report.reconstruction);
     print_per_instance(&report.shapes, Task::Reconstruction);
@@ -136,7 +139,8 @@ fn print_per_instance(shapes: &[ShapeEval], task: Task) {
             by.entry(s.instance).or_default().push(c.l2);
         }
     }
-    let rows: Vec<String> = by.iter().map(|(i, v)| format!("i{i:04} {:.3}", v.iter().sum::<f64>() / v.len() as f64)).collect();
+    let rows: Vec<String> =
+        by.iter().map(|(i, v)| format!("i{i:04} {:.3}", v.iter().sum::<f64>() / v.len() as f64)).collect();
     if !rows.is_empty() {
         println!("  CD-w L2 per instance: {}", rows.join(", "));
     }
@@ -171,5 +175,5 @@ fn print_task(name: &str, s: &TaskSummary) {
         opt(s.joint_position_error_m, "m")
     );
     println!("  time per shape: encode {:.1} ms, decode {:.0} ms, mesh {:.0} ms", s.encode_ms, s.decode_ms, s.mesh_ms);
+    println!("  part meshes: {}", crate::eval::topology_line(&s.parts));
 }
-

@@ -11,7 +11,7 @@ use crate::shape_prior::meshing::{PartField, mesh_parts};
 use glam::Vec3;
 use kinediff_data::dataset::{Manifest, Progress, Split, build_objects, derive_seed};
 use kinediff_data::object::ObjectState;
-use kinediff_geom::mesh_topology::Topology;
+use kinediff_geom::mesh_topology::{Topology, TopologySummary};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -22,8 +22,8 @@ pub struct GroundTruthField<'a> {
     pub state: ObjectState<'a>,
     /// The category scale `s_cat` (metres per normalised unit).
     pub scale: f32,
-    /// Shells thinner than twice this (normalised units) are thickened to it: each part's SDF
-    /// becomes `min(s, |s| - tau)` (0: the exact SDF).
+    /// Every surface is offset outward by this (normalised units): each part's SDF becomes
+    /// `min(s, |s| - tau)`, so a shell thinner than a cell still has an inside (0: the exact SDF).
     pub thicken: f32,
 }
 
@@ -99,14 +99,8 @@ pub struct FloorSummary {
     pub cd_s: Option<Cd>,
     /// Mean CD-m.
     pub cd_m: Option<Cd>,
-    /// Share of part meshes that are watertight (trimesh's definition).
-    pub watertight_parts: f64,
-    /// Mean open edges per part mesh.
-    pub open_edges: f64,
-    /// Mean non-manifold edges per part mesh.
-    pub non_manifold_edges: f64,
-    /// Mean bodies per part mesh.
-    pub bodies: f64,
+    /// Topology of the part meshes.
+    pub parts: TopologySummary,
     /// Mean part-SDF evaluations per shape.
     pub part_evaluations: f64,
     /// Mean meshing time per shape (ms).
@@ -154,10 +148,15 @@ pub fn eval_floor(opts: &FloorOptions, progress: &dyn Progress) -> Result<FloorR
     let mut shapes = Vec::with_capacity(jobs);
     for inst in instances {
         let (_, object) = objects.get(inst.id).ok_or_else(|| {
-            ModelError::Invalid(format!("{}: instance {} is not among the config's objects", opts.data.display(), inst.id))
+            ModelError::Invalid(format!(
+                "{}: instance {} is not among the config's objects",
+                opts.data.display(),
+                inst.id
+            ))
         })?;
         for st in &inst.states {
-            let field = GroundTruthField { state: object.at_state(&st.q)?, scale: manifest.scale, thicken: opts.thicken };
+            let field =
+                GroundTruthField { state: object.at_state(&st.q)?, scale: manifest.scale, thicken: opts.thicken };
             let t = Instant::now();
             let meshes = mesh_parts(&field, &opts.mesh, manifest.scale)?;
             let mesh_s = t.elapsed().as_secs_f64();
@@ -178,17 +177,12 @@ pub fn eval_floor(opts: &FloorOptions, progress: &dyn Progress) -> Result<FloorR
             progress.tick();
         }
     }
-    let parts: Vec<&Topology> = shapes.iter().flat_map(|s| &s.parts).collect();
-    let per_part = |f: fn(&Topology) -> f64| mean(parts.iter().map(|t| f(t))).unwrap_or(0.0);
     let summary = FloorSummary {
         shapes: shapes.len(),
         cd_w: mean_cd(shapes.iter().filter_map(|s| s.cd_w.as_ref())),
         cd_s: mean_cd(shapes.iter().filter_map(|s| s.cd_s.as_ref())),
         cd_m: mean_cd(shapes.iter().filter_map(|s| s.cd_m.as_ref())),
-        watertight_parts: per_part(|t| f64::from(u8::from(t.is_watertight()))),
-        open_edges: per_part(|t| t.open_edges as f64),
-        non_manifold_edges: per_part(|t| t.non_manifold_edges as f64),
-        bodies: per_part(|t| t.bodies as f64),
+        parts: TopologySummary::of(shapes.iter().flat_map(|s| &s.parts)),
         part_evaluations: mean(shapes.iter().map(|s| s.part_evaluations as f64)).unwrap_or(0.0),
         mesh_ms: mean(shapes.iter().map(|s| s.mesh_s * 1e3)).unwrap_or(0.0),
     };

@@ -22,6 +22,7 @@ use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{InstanceEntry, Manifest, Progress, Split, StateEntry, derive_seed};
 use kinediff_data::files::read_json;
 use kinediff_geom::joint_error::{direction_angle_error_deg, line_distance};
+use kinediff_geom::mesh_topology::{Topology, TopologySummary};
 use kinediff_geom::{JointKind, KinematicTree};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -128,6 +129,9 @@ pub struct ShapeEval {
     pub mesh_s: f64,
     /// Faces of the object mesh.
     pub faces: usize,
+    /// Topology of each part mesh.
+    #[serde(default)]
+    pub part_topology: Vec<Topology>,
 }
 
 /// Means over the shapes of one task.
@@ -171,6 +175,9 @@ pub struct TaskSummary {
     pub decode_ms: f64,
     /// Mean iso-surfacing time per shape (ms).
     pub mesh_ms: f64,
+    /// Topology of the part meshes (absent from reports older than it).
+    #[serde(default)]
+    pub parts: TopologySummary,
 }
 
 /// The whole evaluation.
@@ -350,6 +357,7 @@ fn eval_shape(
         decode_s: meshes.stats.decode_s,
         mesh_s: meshes.stats.extract_s,
         faces: meshes.object.faces.len(),
+        part_topology: meshes.parts.iter().map(Topology::of).collect(),
     })
 }
 
@@ -415,5 +423,6 @@ fn summarise(shapes: &[&ShapeEval], vae: &TrainedVae) -> TaskSummary {
         encode_ms: mean(shapes.iter().map(|s| s.encode_s * 1e3)).unwrap_or(0.0),
         decode_ms: mean(shapes.iter().map(|s| s.decode_s * 1e3)).unwrap_or(0.0),
         mesh_ms: mean(shapes.iter().map(|s| s.mesh_s * 1e3)).unwrap_or(0.0),
+        parts: TopologySummary::of(shapes.iter().flat_map(|s| &s.part_topology)),
     }
 }
