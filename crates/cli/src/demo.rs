@@ -5,7 +5,7 @@
 //! PNG in millimetres) and reconstructs it with the pretrained laptop models committed in
 //! `models/laptop`, comparing the result with the truth it was rendered from.
 
-use crate::reconstruct_cmd::{Outputs, load_models};
+use crate::reconstruct_cmd::load_models;
 use anyhow::{Context, Result};
 use clap::Args;
 use kinediff_data::Category;
@@ -14,6 +14,7 @@ use kinediff_data::surface::sample_surface;
 use kinediff_data::view::{ViewConfig, render_view};
 use kinediff_geom::transform::geodesic_angle;
 use kinediff_recon::ReconConfig;
+use kinediff_recon::outputs::Outputs;
 use kinediff_recon::observation::{PinholeParams, read_observation};
 use rand::SeedableRng;
 use serde::Serialize;
@@ -72,7 +73,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
     let cfg = ReconConfig::for_models(&models);
     let out = Outputs::compute(&models, &points, &cfg)?;
     let recon = args.out.join("reconstruction");
-    crate::generate_cmd::write_atomically(&recon, true, |tmp| out.write(&models, &args, &points, &source, &[], &cfg, 0.0, tmp))?;
+    crate::generate_cmd::write_atomically(&recon, true, |tmp| Ok(out.write(&models, &args, &points, &source, &[], &cfg, 0.0, tmp)?))?;
 
     let best = out.rec.best();
     let rot = geodesic_angle(&best.base.rot, &view.viewpoint.base_pose.rot).to_degrees();

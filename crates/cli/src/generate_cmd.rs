@@ -19,7 +19,7 @@ use clap::Args;
 use glam::Vec3;
 use kinediff_data::camera::Intrinsics;
 use kinediff_data::cloud_io::read_point_cloud;
-use kinediff_data::files::{encode_png, write_json};
+use kinediff_data::files::{encode_png, file_stem, write_json};
 use kinediff_data::preview::{framing, hstack, part_color, part_rgba, three_quarter_parts};
 use kinediff_geom::articulated_glb::articulated_glb_nodes;
 use kinediff_geom::mesh_io::{write_glb, write_ply};
@@ -251,11 +251,6 @@ pub(crate) fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
         bail!("--joints: no joint state given");
     }
     Ok(states)
-}
-
-/// A part name usable as a file stem.
-pub(crate) fn file_stem(name: &str) -> String {
-    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
 }
 
 fn sibling(path: &Path, tag: &str) -> PathBuf {

@@ -109,6 +109,11 @@ pub fn npz_array<T: ReadableElement + WritableElement>(
     npz.by_name(name).map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
 }
 
+/// A part name usable as a file stem (anything but ASCII letters, digits, `-` and `_` becomes `_`).
+pub fn file_stem(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect()
+}
+
 /// Writes depth (metres, 0 = none) as a 16-bit PNG in millimetres, the usual sensor format.
 pub fn write_depth_png(path: &Path, depth: &[f32], width: u32, height: u32) -> Result<()> {
     let mm: Vec<u16> = depth.iter().map(|d| (d * 1000.0).round().clamp(0.0, u16::MAX as f32) as u16).collect();
@@ -130,7 +135,12 @@ pub fn read_depth_png(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
         }
     };
     let (w, h) = img.dimensions();
-    Ok((img.into_raw().into_iter().map(|mm| mm as f32 / 1000.0).collect(), w, h))
+    Ok((img.into_raw().into_iter().map(depth_mm_to_m).collect(), w, h))
+}
+
+/// A 16-bit depth sample in millimetres as metres (0 stays 0: no measurement).
+pub fn depth_mm_to_m(mm: u16) -> f32 {
+    mm as f32 / 1000.0
 }
 
 /// Encodes any image as PNG, atomically.

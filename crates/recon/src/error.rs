@@ -26,6 +26,14 @@ pub enum ReconError {
         /// What is wrong with it.
         msg: String,
     },
+    /// No model folder was given and the category has no committed models at the default place.
+    #[error("no pretrained models for '{category}' at {}", dir.display())]
+    NoModels {
+        /// The category asked for.
+        category: String,
+        /// Where they were looked for.
+        dir: PathBuf,
+    },
     /// The models do not fit together or the request does not fit them.
     #[error("{0}")]
     Invalid(String),

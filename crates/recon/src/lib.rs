@@ -7,12 +7,14 @@
 //! - [`pipeline`]: pose -> canonicalise -> latent -> decode, then refinement rounds;
 //! - [`refine`]: the joint-centric pose step;
 //! - [`urdf_export`]: the digital twin;
+//! - [`outputs`]: the files of a reconstruction (what `kinediff reconstruct --out` writes);
 //! - [`eval_recon`]: the refinement and occlusion ablations.
 
 pub mod error;
 pub mod eval_recon;
 pub mod model_set;
 pub mod observation;
+pub mod outputs;
 pub mod pipeline;
 pub mod refine;
 pub mod urdf_export;

@@ -75,6 +75,18 @@ impl ModelSet {
         Ok(Self { pose, vae, latent, dir })
     }
 
+    /// The models of `category`: those in `dir`, else the committed ones ([`default_models_dir`],
+    /// [`ReconError::NoModels`] where there are none); refuses a set of another category.
+    pub fn for_category(category: &str, dir: Option<&Path>) -> Result<Self> {
+        let path = dir.map(Path::to_path_buf).unwrap_or_else(|| default_models_dir(category));
+        if dir.is_none() && !path.is_dir() {
+            return Err(ReconError::NoModels { category: category.to_string(), dir: path });
+        }
+        let set = Self::load(&path)?;
+        set.check_category(category)?;
+        Ok(set)
+    }
+
     /// The category of the set.
     pub fn category(&self) -> &str {
         self.vae.category()

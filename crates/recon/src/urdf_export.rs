@@ -89,14 +89,19 @@ pub fn write_urdf(dir: &Path, name: &str, part_names: &[String], rest: &[TriMesh
         let _ = writeln!(x, r#"  </joint>"#);
     }
     let _ = writeln!(x, "</robot>");
-    let path = dir.join(format!("{}.urdf", link_name(name)));
+    let path = urdf_path(dir, name);
     std::fs::write(&path, x).map_err(|e| ReconError::io(&path, e))?;
     Ok(path)
 }
 
 /// A name usable as a URDF link name and a file stem.
+/// Where [`write_urdf`] puts the URDF of the object `name` in `dir`.
+pub fn urdf_path(dir: &Path, name: &str) -> std::path::PathBuf {
+    dir.join(format!("{}.urdf", link_name(name)))
+}
+
 fn link_name(name: &str) -> String {
-    let s: String = name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
+    let s = kinediff_data::files::file_stem(name);
     if s.is_empty() { "part".into() } else { s }
 }
 
