@@ -19,11 +19,17 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 
 def _bar(category: str) -> Callable[[int, int], None]:
-    """A one-line progress display on stderr."""
+    """Progress on stderr: one line redrawn on a terminal, a line per tenth of the jobs in a log."""
+    tty = sys.stderr.isatty()
+    shown = [-1]
 
     def show(done: int, total: int) -> None:
-        end = "\n" if done >= total else ""
-        sys.stderr.write(f"\rgenerating {category}: {done}/{total} (instance, state) jobs{end}")
+        tenth = done * 10 // max(total, 1)
+        if not tty and tenth == shown[0]:
+            return
+        shown[0] = tenth
+        line = f"generating {category}: {done}/{total} (instance, state) jobs"
+        sys.stderr.write(f"\r{line}" + ("\n" if done >= total else "") if tty else line + "\n")
         sys.stderr.flush()
 
     return show
