@@ -2,8 +2,8 @@
 
     python python/benchmarks/overhead.py --cli target/release/kinediff --views 16 --out overhead.json
 
-Generates (once) a small laptop dataset, then per view, alternating the two so that load on
-the machine falls on both alike: the CLI (`kinediff reconstruct --input VIEW.npz --out DIR`,
+Generates (once) a small laptop dataset, then per view, the two in alternating order so that
+load on the machine falls on both alike: the CLI (`kinediff reconstruct --input VIEW.npz --out DIR`,
 its result.json's times_ms.reconstruction: pose, latent, refinement and meshing) and
 `Reconstructor.reconstruct(points)` timed around the call from Python (array conversion, GIL
 release and return included). The overhead is the Python wall time over the CLI's own figure.
@@ -44,20 +44,32 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for k, view in enumerate(views):
             points = kinediff.data.load_view(view)["points"]
-            out = Path(tmp) / f"cli{k}"
-            t = time.perf_counter()
-            subprocess.run([a.cli, "reconstruct", "--category", a.category, "--input", str(view), "--out", str(out)],
-                           check=True, capture_output=True)
-            cli_job = (time.perf_counter() - t) * 1e3
-            cli_ms = json.loads((out / "result.json").read_text())["times_ms"]["reconstruction"]
+            def run_cli():
+                out = Path(tmp) / f"cli{k}"
+                t = time.perf_counter()
+                cmd = [a.cli, "reconstruct", "--category", a.category, "--input", str(view), "--out", str(out)]
+                subprocess.run(cmd, check=True, capture_output=True)
+                job = (time.perf_counter() - t) * 1e3
+                return json.loads((out / "result.json").read_text())["times_ms"]["reconstruction"], job
 
-            t = time.perf_counter()
-            r = rec.reconstruct(points)
-            py_ms = (time.perf_counter() - t) * 1e3
-            r.save(Path(tmp) / f"py{k}")
-            py_job = (time.perf_counter() - t) * 1e3
-            rows.append({"view": view.stem, "points": len(points), "cli_ms": cli_ms, "python_ms": py_ms,
-                         "python_inner_ms": r.times_ms["reconstruction"], "cli_job_ms": cli_job, "python_job_ms": py_job})
+            def run_python():
+                t = time.perf_counter()
+                r = rec.reconstruct(points)
+                ms = (time.perf_counter() - t) * 1e3
+                r.save(Path(tmp) / f"py{k}")
+                return r, ms, (time.perf_counter() - t) * 1e3
+
+            # Alternate which runs first, so neither always meets the other's cache and load.
+            if k % 2 == 0:
+                cli_ms, cli_job = run_cli()
+                r, py_ms, py_job = run_python()
+            else:
+                r, py_ms, py_job = run_python()
+                cli_ms, cli_job = run_cli()
+            rows.append({
+                "view": view.stem, "points": len(points), "cli_ms": cli_ms, "python_ms": py_ms,
+                "python_inner_ms": r.times_ms["reconstruction"], "cli_job_ms": cli_job, "python_job_ms": py_job,
+            })
             print(f"{view.stem}: CLI {cli_ms:7.0f} ms, Python {py_ms:7.0f} ms ({py_ms / cli_ms - 1:+.1%})", flush=True)
 
     mean = lambda key: statistics.fmean(r[key] for r in rows)  # noqa: E731

@@ -3,11 +3,12 @@
 
 use crate::errors::input;
 use glam::Vec3;
-use kinediff_geom::{Pose, TriMesh};
+use kinediff_geom::{JointKind, Pose, TriMesh};
 use numpy::ndarray::{Array2, Array3};
 use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2, PyArray3, PyUntypedArray};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// `obj` as a NumPy array (lists and other array-likes are converted as `numpy.asarray` does).
 pub fn as_ndarray<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Bound<'py, PyUntypedArray>> {
@@ -137,6 +138,32 @@ pub fn vec3<'py>(py: Python<'py>, v: Vec3) -> Bound<'py, PyArray1<f64>> {
 /// Points as an `(N, 3)` float32 array.
 pub fn points_array<'py>(py: Python<'py>, pts: &[Vec3]) -> Bound<'py, PyArray2<f32>> {
     Array2::from_shape_fn((pts.len(), 3), |(i, c)| pts[i][c]).into_pyarray(py)
+}
+
+/// One joint as a dict: name, type ("revolute" / "prismatic"), parent, child, axis, origin,
+/// state, limits (camera frame: the caller's values).
+#[allow(clippy::too_many_arguments)]
+pub fn joint_dict<'py>(
+    py: Python<'py>,
+    name: &str,
+    kind: JointKind,
+    parent: impl IntoPyObject<'py>,
+    child: impl IntoPyObject<'py>,
+    axis: Vec3,
+    origin: Vec3,
+    state: f32,
+    limits: [f32; 2],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("name", name)?;
+    d.set_item("type", match kind { JointKind::Revolute => "revolute", JointKind::Prismatic => "prismatic" })?;
+    d.set_item("parent", parent)?;
+    d.set_item("child", child)?;
+    d.set_item("axis", vec3(py, axis))?;
+    d.set_item("origin", vec3(py, origin))?;
+    d.set_item("state", state as f64)?;
+    d.set_item("limits", vec_f64(py, &limits))?;
+    Ok(d)
 }
 
 /// A mesh as `(vertices (V, 3) float32, faces (F, 3) int32)`.

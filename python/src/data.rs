@@ -1,7 +1,7 @@
 //! `kinediff.data` and `kinediff.categories()`: synthetic datasets generated as by
 //! `kinediff data generate`, and a dataset's views and samples read back as dicts of arrays.
 
-use crate::arrays::{pose_array, poses_array, vec3, vec_f64};
+use crate::arrays::{joint_dict, pose_array, poses_array, vec_f64};
 use crate::errors::{Kind, data_err, input};
 use kinediff_data::dataset::{Existing, GenerateConfig, Progress, StateEntry, ViewMeta, generate as generate_dataset};
 use kinediff_data::files::{open_npz, read_depth_png, read_json};
@@ -158,19 +158,18 @@ fn must_exist(path: &Path) -> PyResult<()> {
     if path.is_file() { Ok(()) } else { Err(Kind::NotFound.err(format!("{}: no such file", path.display()))) }
 }
 
-fn with_ext(stem: &Path, ext: &str) -> PathBuf {
-    PathBuf::from(format!("{}{ext}", stem.display()))
+/// The files `stem + ext` for every `ext`, all of which must exist.
+fn files_of<const N: usize>(stem: &Path, exts: [&str; N]) -> PyResult<[PathBuf; N]> {
+    let files = exts.map(|ext| PathBuf::from(format!("{}{ext}", stem.display())));
+    files.iter().try_for_each(|f| must_exist(f))?;
+    Ok(files)
 }
 
 /// One dataset view as a dict of arrays (the native half of kinediff.data.load_view).
 #[pyfunction]
 pub fn load_view<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let stem = stem_of(&path, &[".depth.png", ".label.png", ".npz", ".json"]);
-    let (npz, meta, depth_png, label_png) =
-        (with_ext(&stem, ".npz"), with_ext(&stem, ".json"), with_ext(&stem, ".depth.png"), with_ext(&stem, ".label.png"));
-    for p in [&npz, &meta, &depth_png, &label_png] {
-        must_exist(p)?;
-    }
+    let [npz, meta, depth_png, label_png] = files_of(&stem, [".npz", ".json", ".depth.png", ".label.png"])?;
     let m: ViewMeta = read_json(&meta).map_err(data_err)?;
     let d = PyDict::new(py);
     d.set_item("id", &m.id)?;
@@ -189,16 +188,7 @@ pub fn load_view<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyD
     d.set_item("part_poses", poses_array(py, &m.part_poses))?;
     let joints = PyList::empty(py);
     for j in &m.joints {
-        let jd = PyDict::new(py);
-        jd.set_item("name", &j.name)?;
-        jd.set_item("type", match j.kind { kinediff_geom::JointKind::Revolute => "revolute", _ => "prismatic" })?;
-        jd.set_item("parent", j.parent)?;
-        jd.set_item("child", j.child)?;
-        jd.set_item("axis", vec3(py, j.axis))?;
-        jd.set_item("origin", vec3(py, j.origin))?;
-        jd.set_item("state", j.state as f64)?;
-        jd.set_item("limits", vec_f64(py, &j.limits))?;
-        joints.append(jd)?;
+        joints.append(joint_dict(py, &j.name, j.kind, j.parent, j.child, j.axis, j.origin, j.state, j.limits)?)?;
     }
     d.set_item("joints", joints)?;
     d.set_item("joint_states", vec_f64(py, &m.joints.iter().map(|j| j.state).collect::<Vec<_>>()))?;
@@ -216,10 +206,7 @@ pub fn load_view<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyD
 #[pyfunction]
 pub fn load_sample<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let stem = stem_of(&path, &[".surface.npz", ".sdf.npz", ".state.json"]);
-    let (surface, sdf, state) = (with_ext(&stem, ".surface.npz"), with_ext(&stem, ".sdf.npz"), with_ext(&stem, ".state.json"));
-    for p in [&surface, &sdf, &state] {
-        must_exist(p)?;
-    }
+    let [surface, sdf, state] = files_of(&stem, [".surface.npz", ".sdf.npz", ".state.json"])?;
     let st: StateEntry = read_json(&state).map_err(data_err)?;
     let d = PyDict::new(py);
     d.set_item("id", stem.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default())?;
@@ -238,10 +225,12 @@ pub fn read_image<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, Py
     must_exist(&path)?;
     let img = image::open(&path).map_err(|e| data_err(DataError::format(&path, format!("unreadable image: {e}"))))?;
     let (w, h) = (img.width() as usize, img.height() as usize);
+    use image::DynamicImage::{ImageLuma8, ImageLuma16, ImageRgba8};
+    let array = |v, dims: &[usize]| numpy::PyArray1::from_vec(py, v).reshape(dims).map(|a| a.into_any());
     Ok(match img {
-        image::DynamicImage::ImageLuma16(i) => numpy::PyArray1::from_vec(py, i.into_raw()).reshape([h, w])?.into_any(),
-        image::DynamicImage::ImageLuma8(i) => numpy::PyArray1::from_vec(py, i.into_raw()).reshape([h, w])?.into_any(),
-        image::DynamicImage::ImageRgba8(i) => numpy::PyArray1::from_vec(py, i.into_raw()).reshape([h, w, 4])?.into_any(),
-        other => numpy::PyArray1::from_vec(py, other.into_rgb8().into_raw()).reshape([h, w, 3])?.into_any(),
+        ImageLuma16(i) => numpy::PyArray1::from_vec(py, i.into_raw()).reshape([h, w])?.into_any(),
+        ImageLuma8(i) => array(i.into_raw(), &[h, w])?,
+        ImageRgba8(i) => array(i.into_raw(), &[h, w, 4])?,
+        other => array(other.into_rgb8().into_raw(), &[h, w, 3])?,
     })
 }

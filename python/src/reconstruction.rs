@@ -1,10 +1,10 @@
 //! `kinediff.Reconstruction`: the result of one reconstruction, as arrays, meshes and the files
 //! of `kinediff reconstruct --out`.
 
-use crate::arrays::{self, mesh_arrays, pose_array, poses_array, vec3, vec_f64};
+use crate::arrays::{self, joint_dict, mesh_arrays, pose_array, poses_array, vec_f64};
 use crate::errors::{Kind, input, recon_err};
 use glam::Vec3;
-use kinediff_geom::{JointKind, TriMesh};
+use kinediff_geom::TriMesh;
 use kinediff_recon::observation::Source;
 use kinediff_recon::outputs::Outputs;
 use kinediff_recon::{ModelSet, ReconConfig};
@@ -26,20 +26,17 @@ use std::sync::Arc;
 /// Made by Reconstructor.reconstruct(); immutable, and safe to share between threads.
 #[pyclass(frozen, module = "kinediff")]
 pub struct Reconstruction {
-    models: Arc<ModelSet>,
-    out: Outputs,
-    points: Vec<Vec3>,
-    source: Source,
-    cfg: ReconConfig,
-    load_ms: f64,
+    pub(crate) models: Arc<ModelSet>,
+    pub(crate) out: Outputs,
+    /// The observed points, camera frame.
+    pub(crate) points: Vec<Vec3>,
+    pub(crate) source: Source,
+    pub(crate) cfg: ReconConfig,
+    /// The Reconstructor's model loading time, reported in times_ms and config.json.
+    pub(crate) load_ms: f64,
 }
 
 impl Reconstruction {
-    /// A reconstruction of `points` (from `source`) by `models` with `cfg`.
-    pub fn new(models: Arc<ModelSet>, out: Outputs, points: Vec<Vec3>, source: Source, cfg: ReconConfig, load_ms: f64) -> Self {
-        Self { models, out, points, source, cfg, load_ms }
-    }
-
     fn meshes_at<'py>(&self, py: Python<'py>, q: &[f32]) -> PyResult<Bound<'py, PyList>> {
         let best = self.out.rec.best();
         let parts: Vec<TriMesh> = self.out.mesh.camera_parts(best, q).map_err(recon_err)?;
@@ -106,16 +103,8 @@ impl Reconstruction {
         let cam = best.joints_in_camera();
         let list = PyList::empty(py);
         for (j, (jt, c)) in best.joints.joints.iter().zip(&cam).enumerate() {
-            let d = PyDict::new(py);
-            d.set_item("name", &jt.name)?;
-            d.set_item("type", match jt.kind { JointKind::Revolute => "revolute", JointKind::Prismatic => "prismatic" })?;
-            d.set_item("parent", &names[jt.parent])?;
-            d.set_item("child", &names[jt.child])?;
-            d.set_item("axis", vec3(py, c.axis))?;
-            d.set_item("origin", vec3(py, c.origin))?;
-            d.set_item("state", best.q[j] as f64)?;
-            d.set_item("limits", vec_f64(py, &jt.limits))?;
-            list.append(d)?;
+            let (parent, child) = (&names[jt.parent], &names[jt.child]);
+            list.append(joint_dict(py, &jt.name, jt.kind, parent, child, c.axis, c.origin, best.q[j], jt.limits)?)?;
         }
         Ok(list)
     }
@@ -227,7 +216,10 @@ impl Reconstruction {
             Some(s) => {
                 let arr = arrays::as_ndarray(s, "joint_states")?;
                 if arr.ndim() == 2 {
-                    arr.try_iter()?.enumerate().map(|(i, r)| arrays::joint_states(&r?, n, &format!("joint_states[{i}]"))).collect::<PyResult<_>>()?
+                    let row = |(i, r): (usize, PyResult<Bound<'_, PyAny>>)| {
+                        arrays::joint_states(&r?, n, &format!("joint_states[{i}]"))
+                    };
+                    arr.try_iter()?.enumerate().map(row).collect::<PyResult<_>>()?
                 } else {
                     vec![arrays::joint_states(arr.as_any(), n, "joint_states")?]
                 }
@@ -240,7 +232,8 @@ impl Reconstruction {
         let args = self.settings(&states);
         py.detach(|| -> kinediff_recon::Result<()> {
             std::fs::create_dir_all(&dir).map_err(|e| kinediff_recon::ReconError::io(&dir, e))?;
-            let res = self.out.write(&self.models, &args, &self.points, &self.source, &states, &self.cfg, self.load_ms, &dir);
+            let (models, points, source) = (&self.models, &self.points, &self.source);
+            let res = self.out.write(models, &args, points, source, &states, &self.cfg, self.load_ms, &dir);
             if res.is_err() {
                 // Only what this call wrote: the folder was absent or empty.
                 let _ = std::fs::remove_dir_all(&dir);

@@ -41,7 +41,8 @@ pub struct Reconstructor {
 }
 
 fn setting(v: i128, name: &str, min: i128) -> PyResult<u64> {
-    u64::try_from(v).ok().filter(|_| v >= min).ok_or_else(|| input(format!("{name} must be an integer of at least {min}, not {v}")))
+    let bad = || input(format!("{name} must be an integer of at least {min}, not {v}"));
+    u64::try_from(v).ok().filter(|_| v >= min).ok_or_else(bad)
 }
 
 #[pymethods]
@@ -56,7 +57,9 @@ impl Reconstructor {
         pose_modes: i128,
         seed: i128,
     ) -> PyResult<Self> {
-        let (rounds, pose_modes, seed) = (setting(rounds, "rounds", 0)?, setting(pose_modes, "pose_modes", 1)?, setting(seed, "seed", 0)?);
+        let rounds = setting(rounds, "rounds", 0)?;
+        let pose_modes = setting(pose_modes, "pose_modes", 1)?;
+        let seed = setting(seed, "seed", 0)?;
         if models.is_none() {
             kinediff_data::Category::parse(category).map_err(crate::errors::data_err)?;
         }
@@ -110,7 +113,7 @@ impl Reconstructor {
         };
         let (models, cfg) = (self.models.clone(), self.cfg.clone());
         let out = py.detach(|| Outputs::compute(&models, &pts, &cfg)).map_err(recon_err)?;
-        Ok(Reconstruction::new(models, out, pts, source, cfg, self.load_ms))
+        Ok(Reconstruction { models, out, points: pts, source, cfg, load_ms: self.load_ms })
     }
 
     /// The category of the models.
@@ -189,7 +192,8 @@ fn pinhole(obj: &Bound<'_, PyAny>, w: u32, h: u32) -> PyResult<Intrinsics> {
         s => return Err(input(format!("intrinsics must be (fx, fy, cx, cy) or a 3x3 matrix K, not shape {s:?}"))),
     };
     let intr = Intrinsics { fx: fx as f32, fy: fy as f32, cx: cx as f32, cy: cy as f32, width: w, height: h };
-    intr.validate().map_err(|_| input(format!("intrinsics: fx and fy must be positive, cx and cy finite (got {fx}, {fy}, {cx}, {cy})")))?;
+    let bad = |_| input(format!("intrinsics: fx and fy must be positive, cx and cy finite ({fx}, {fy}, {cx}, {cy})"));
+    intr.validate().map_err(bad)?;
     Ok(intr)
 }
 

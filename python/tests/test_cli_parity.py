@@ -51,7 +51,8 @@ def test_a_cloud_gives_the_cli_pose_joints_and_files(cli, view_paths, tmp_path):
     got = json.loads((tmp_path / "py/result.json").read_text())
     assert got.keys() == want.keys()
     for g, w in zip(got["parts"], want["parts"]):
-        assert (g["name"], g["mesh"], g["faces"], g["observed_points"]) == (w["name"], w["mesh"], w["faces"], w["observed_points"])
+        for key in ("name", "mesh", "faces", "observed_points"):
+            assert g[key] == w[key], (key, g[key], w[key])
     assert got["files"] == want["files"]
 
 

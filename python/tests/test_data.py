@@ -9,7 +9,8 @@ import kinediff
 
 
 def test_categories_are_the_eight_procedural_ones():
-    assert kinediff.categories() == ["laptop", "eyeglasses", "dishwasher", "scissors", "drawer", "box", "stapler", "cutter"]
+    want = ["laptop", "eyeglasses", "dishwasher", "scissors", "drawer", "box", "stapler", "cutter"]
+    assert kinediff.categories() == want
 
 
 def test_generated_views_and_samples_load_as_arrays(dataset):
@@ -65,4 +66,5 @@ def test_help_explains_units_and_frames():
     for word in ("(N, 3)", "uint16 millimetres", "fx, fy, cx, cy", "mask"):
         assert word in rdoc, word
     assert "radians" in kinediff.Reconstruction.__doc__
-    assert str(inspect.signature(kinediff.Reconstructor.reconstruct)) == "(self, /, points=None, *, depth=None, intrinsics=None, mask=None)"
+    signature = "(self, /, points=None, *, depth=None, intrinsics=None, mask=None)"
+    assert str(inspect.signature(kinediff.Reconstructor.reconstruct)) == signature
