@@ -1,6 +1,7 @@
 """One Reconstructor serves several threads, and releases the GIL while it works."""
 
 import threading
+import time
 
 import numpy as np
 
@@ -9,7 +10,9 @@ import kinediff
 
 def test_two_threads_with_one_reconstructor_give_the_sequential_results(reconstructor, view_paths):
     clouds = [kinediff.data.load_view(p)["points"] for p in view_paths[:2]]
+    t = time.perf_counter()
     alone = [reconstructor.reconstruct(c) for c in clouds]
+    one = (time.perf_counter() - t) / len(clouds)
     results = [None, None]
     errors = []
 
@@ -22,14 +25,17 @@ def test_two_threads_with_one_reconstructor_give_the_sequential_results(reconstr
     threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
     for t in threads:
         t.start()
-    # The main thread keeps running Python while both reconstruct: the GIL is released.
-    spins = 0
+    # The main thread keeps running Python while both reconstruct. Were the GIL held during a
+    # reconstruction, the main thread would stall for at least one reconstruction's time.
+    last = time.perf_counter()
+    longest = 0.0
     while any(t.is_alive() for t in threads):
-        spins += 1
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
     for t in threads:
         t.join()
     assert not errors, errors
-    assert spins > 1000, f"the main thread ran {spins} times while two reconstructions ran"
+    assert longest < 0.5 * one, f"the main thread stalled {longest:.3f} s; one reconstruction takes {one:.3f} s"
     for got, want in zip(results, alone):
         np.testing.assert_array_equal(got.base_pose, want.base_pose)
         np.testing.assert_array_equal(got.joint_states, want.joint_states)
