@@ -156,7 +156,13 @@ pub fn joint_dict<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("name", name)?;
-    d.set_item("type", match kind { JointKind::Revolute => "revolute", JointKind::Prismatic => "prismatic" })?;
+    d.set_item(
+        "type",
+        match kind {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+        },
+    )?;
     d.set_item("parent", parent)?;
     d.set_item("child", child)?;
     d.set_item("axis", vec3(py, axis))?;

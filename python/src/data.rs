@@ -132,9 +132,8 @@ fn npz_into(d: &Bound<'_, PyDict>, path: &Path, prefix: &str) -> PyResult<()> {
                 a.into_pyarray(py).into_any()
             }
             Err(_) => {
-                let a: ArrayD<u8> = npz
-                    .by_name(key)
-                    .map_err(|e| data_err(DataError::format(path, format!("array '{key}': {e}"))))?;
+                let a: ArrayD<u8> =
+                    npz.by_name(key).map_err(|e| data_err(DataError::format(path, format!("array '{key}': {e}"))))?;
                 a.into_pyarray(py).into_any()
             }
         };
