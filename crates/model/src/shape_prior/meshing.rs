@@ -185,7 +185,11 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
             pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
         };
         // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
-        // (half a cell, then a cell) until one body holds most of its surface.
+        // (half a cell, then a cell) until one body holds most of its surface. A part that no
+        // dilation joins (pieces far apart, as a learned SDF may decode the rims of a frame) is
+        // kept undilated with every body above `min_component` of its largest, as the split
+        // object keeps its pieces: dropping them would lose real surface.
+        let mut undilated = None;
         let mut chosen = None;
         for dilation in DILATIONS {
             let tau = dilation * cell;
@@ -198,12 +202,14 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
             evaluated += iso.evaluated;
             fine_nodes = iso.fine_dims[0];
             let (body, share) = largest_body(&mesh);
-            chosen = Some((body, dilation));
             if share >= ONE_BODY_SHARE {
+                chosen = Some((body, dilation));
                 break;
             }
+            undilated.get_or_insert(mesh);
         }
-        let (body, dilation) = chosen.unwrap_or_default();
+        let (body, dilation) =
+            chosen.unwrap_or_else(|| (large_bodies(&undilated.unwrap_or_default(), cfg.min_component), 0.0));
         parts.push(body);
         dilations.push(dilation);
     }
@@ -257,20 +263,32 @@ const DILATIONS: [f32; 3] = [0.0, 0.5, 1.0];
 /// The share of a part's surface area its largest body must hold.
 const ONE_BODY_SHARE: f64 = 0.9;
 
-/// The largest connected piece of `mesh` (by area), its unused vertices dropped, and the share
-/// of the area it holds (0 for an empty mesh, which a dilation may fill).
-fn largest_body(mesh: &TriMesh) -> (TriMesh, f64) {
+/// The connected pieces of `mesh`: each face's piece, and each piece's area.
+fn body_areas(mesh: &TriMesh) -> (Vec<u32>, Vec<f64>) {
     let (comp, n) = mesh.face_components();
-    if n <= 1 {
-        return (mesh.select_faces(|_| true), if mesh.faces.is_empty() { 0.0 } else { 1.0 });
-    }
     let mut area = vec![0.0f64; n];
     for (i, &c) in comp.iter().enumerate() {
         area[c as usize] += mesh.face_area(i) as f64;
     }
-    let best = (0..n).max_by(|&a, &b| area[a].total_cmp(&area[b])).unwrap_or(0);
+    (comp, area)
+}
+
+/// The largest connected piece of `mesh` (by area), its unused vertices dropped, and the share
+/// of the area it holds (0 for an empty mesh, which a dilation may fill).
+fn largest_body(mesh: &TriMesh) -> (TriMesh, f64) {
+    let (comp, area) = body_areas(mesh);
+    let Some(best) = (0..area.len()).max_by(|&a, &b| area[a].total_cmp(&area[b])) else {
+        return (TriMesh::default(), 0.0);
+    };
     let total: f64 = area.iter().sum();
     (mesh.select_faces(|i| comp[i] == best as u32), if total > 0.0 { area[best] / total } else { 1.0 })
+}
+
+/// The pieces of `mesh` whose area is at least `min_share` of its largest piece's.
+fn large_bodies(mesh: &TriMesh, min_share: f32) -> TriMesh {
+    let (comp, area) = body_areas(mesh);
+    let largest = area.iter().copied().fold(0.0f64, f64::max);
+    mesh.select_faces(|i| area[comp[i] as usize] >= min_share as f64 * largest)
 }
 
 /// The object's SDF meshed once, its vertices labelled by the nearest part and its faces split
@@ -522,6 +540,33 @@ mod tests {
         let area = m.parts[0].area();
         assert!((area - 1.28).abs() < 0.15, "plate area {area}");
         assert!(m.stats.dilation_cells[0] > 0.0, "the plate should have needed a dilation");
+    }
+
+    /// Two balls far apart in one part: no dilation joins them.
+    struct TwoBalls;
+
+    impl PartField for TwoBalls {
+        fn n_parts(&self) -> usize {
+            1
+        }
+        fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
+            let (a, b) = (Vec3::new(-0.5, 0.0, 0.0), Vec3::new(0.5, 0.0, 0.0));
+            Ok(points.iter().map(|p| ((*p - a).length() - 0.2).min((*p - b).length() - 0.15)).collect())
+        }
+    }
+
+    #[test]
+    fn a_part_in_pieces_no_dilation_joins_keeps_every_sizeable_piece_undilated() {
+        use kinediff_geom::mesh_topology::Topology;
+        let m = mesh_parts(&TwoBalls, &MeshConfig::default(), 1.0).unwrap();
+        let t = Topology::of(&m.parts[0]);
+        assert!(t.is_watertight() && t.bodies == 2, "{t:?}");
+        assert_eq!(m.stats.dilation_cells, [0.0]);
+        let want = 4.0 * std::f32::consts::PI * (0.2f32.powi(2) + 0.15f32.powi(2));
+        assert!((m.parts[0].area() - want).abs() < 0.03 * want, "area {} against {want}", m.parts[0].area());
+        // Pieces below min_component of the largest are still dropped.
+        let cfg = MeshConfig { min_component: 0.9, ..MeshConfig::default() };
+        assert_eq!(Topology::of(&mesh_parts(&TwoBalls, &cfg, 1.0).unwrap().parts[0]).bodies, 1);
     }
 
     struct Failing;
