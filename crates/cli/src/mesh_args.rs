@@ -20,14 +20,15 @@ pub struct MeshArgs {
     /// config's `mesh.lipschitz`; 0 decodes every part everywhere).
     #[arg(long)]
     pub mesh_lipschitz: Option<f32>,
-    /// How the lattice becomes triangles (default: the run config's `mesh.extractor`,
-    /// marching tetrahedra: watertight and manifold).
+    /// How the lattice becomes triangles (default: the run config's `mesh.extractor`, surface
+    /// nets; marching tetrahedra with --mesh-closed-parts).
     #[arg(long, value_enum)]
     pub mesh_extractor: Option<ExtractorArg>,
-    /// Mesh the object once and split its faces by part (open part meshes) instead of meshing
-    /// every part into its own closed mesh.
+    /// Mesh every part from its own SDF into its own closed, watertight mesh (by marching
+    /// tetrahedra unless --mesh-extractor says otherwise) instead of meshing the object once
+    /// and splitting its faces by part.
     #[arg(long)]
-    pub mesh_split_parts: bool,
+    pub mesh_closed_parts: bool,
 }
 
 /// `--mesh-extractor` values.
@@ -60,14 +61,15 @@ impl MeshArgs {
         if let Some(l) = self.mesh_lipschitz {
             cfg.lipschitz = l;
         }
+        if self.mesh_closed_parts {
+            cfg.closed_parts = true;
+            cfg.extractor = Extractor::MarchingTetrahedra;
+        }
         if let Some(e) = self.mesh_extractor {
             cfg.extractor = match e {
                 ExtractorArg::SurfaceNets => Extractor::SurfaceNets,
                 ExtractorArg::MarchingTetrahedra => Extractor::MarchingTetrahedra,
             };
-        }
-        if self.mesh_split_parts {
-            cfg.closed_parts = false;
         }
         cfg
     }

@@ -30,7 +30,7 @@ fn floor(data: &std::path::Path, mesh: MeshConfig, thicken: f32) -> kinediff_mod
 #[test]
 fn the_ground_truth_meshes_into_watertight_single_body_parts_close_to_the_true_surface() {
     let data = dataset();
-    let closed = floor(data.path(), MeshConfig::default(), 0.0);
+    let closed = floor(data.path(), MeshConfig::closed(), 0.0);
     let s = &closed.summary;
     assert_eq!(s.shapes, 1);
     assert_eq!(s.parts.meshes, 2, "one mesh per laptop part");
@@ -38,7 +38,7 @@ fn the_ground_truth_meshes_into_watertight_single_body_parts_close_to_the_true_s
     assert_eq!(s.parts.bodies, 1.0, "{s:?}");
     assert!(s.part_evaluations > 0.0 && (s.part_evaluations as u64) < closed.dense_256_evaluations / 50);
 
-    let split = floor(data.path(), MeshConfig { closed_parts: false, ..MeshConfig::default() }, 0.0);
+    let split = floor(data.path(), MeshConfig::default(), 0.0);
     assert!(split.summary.parts.open_edges > 0.0, "split part meshes are open where the parts meet");
     // At these sample counts sampling alone gives a CD-w L2 x1000 near 0.7; a surface off by a
     // whole fine cell adds about 0.5. The closed parts stay as close as the split object.
@@ -49,10 +49,10 @@ fn the_ground_truth_meshes_into_watertight_single_body_parts_close_to_the_true_s
 #[test]
 fn thickening_the_shells_moves_the_surface_outward() {
     let data = dataset();
-    let exact = floor(data.path(), MeshConfig::default(), 0.0).summary.cd_w.unwrap().l2;
+    let exact = floor(data.path(), MeshConfig::closed(), 0.0).summary.cd_w.unwrap().l2;
     // Two fine cells of thickening: every wall stands out by that much.
     let cell = 2.0 * MeshConfig::default().bound / (MeshConfig::default().fine_nodes() - 1) as f32;
-    let thick = floor(data.path(), MeshConfig::default(), 2.0 * cell).summary.cd_w.unwrap().l2;
+    let thick = floor(data.path(), MeshConfig::closed(), 2.0 * cell).summary.cd_w.unwrap().l2;
     assert!(thick > exact * 2.0, "thickened {thick} against exact {exact}");
 }
 

@@ -142,12 +142,12 @@ pub struct MeshConfig {
     /// it bounds every part in each cell, and a part that cannot be the nearest is not decoded
     /// there (the mesh is unchanged while the bound holds); 0 decodes every part everywhere.
     pub lipschitz: f32,
-    /// How the lattice becomes triangles (`marching_tetrahedra`: watertight and manifold;
-    /// `surface_nets`: lighter, non-manifold at walls thinner than a cell).
+    /// How the lattice becomes triangles (`surface_nets`, the default: lighter, non-manifold at
+    /// walls thinner than a cell; `marching_tetrahedra`: watertight and manifold).
     pub extractor: Extractor,
-    /// Mesh every part from its own SDF into one closed mesh and keep its largest body (the
-    /// object mesh of the metrics is then the parts' faces outside every other part); `false`
-    /// meshes the object's SDF once and splits its faces by part (open part meshes).
+    /// Mesh every part from its own SDF into its own closed mesh (the object mesh of the metrics
+    /// is then the parts' faces outside every other part); `false`, the default, meshes the
+    /// object's SDF once and splits its faces by part (open part meshes).
     pub closed_parts: bool,
 }
 
@@ -161,9 +161,18 @@ impl Default for MeshConfig {
             chunk: 16384,
             min_component: 0.02,
             lipschitz: 2.0,
-            extractor: Extractor::MarchingTetrahedra,
-            closed_parts: true,
+            extractor: Extractor::SurfaceNets,
+            closed_parts: false,
         }
+    }
+}
+
+impl MeshConfig {
+    /// Closed part meshes: every part meshed by marching tetrahedra from its own SDF into its
+    /// own watertight mesh (what a simulator wants; not the default, see docs/ka-vae.md
+    /// "Meshing" for what it costs the eyeglasses).
+    pub fn closed() -> Self {
+        Self { extractor: Extractor::MarchingTetrahedra, closed_parts: true, ..Self::default() }
     }
 }
 

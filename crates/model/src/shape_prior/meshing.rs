@@ -185,10 +185,10 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
             pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
         };
         // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
-        // (half a cell, then a cell) until one body holds most of its surface. A part that no
-        // dilation joins (pieces far apart, as a learned SDF may decode the rims of a frame) is
-        // kept undilated with every body above `min_component` of its largest, as the split
-        // object keeps its pieces: dropping them would lose real surface.
+        // (half a cell, then a cell) until one body holds most of its surface; a part that no
+        // dilation joins (pieces far apart) is kept undilated. Either way every body above
+        // `min_component` of the largest is kept, as the split object keeps its pieces:
+        // dropping them would lose real surface.
         let mut undilated = None;
         let mut chosen = None;
         for dilation in DILATIONS {
@@ -201,15 +201,26 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
             }
             evaluated += iso.evaluated;
             fine_nodes = iso.fine_dims[0];
-            let (body, share) = largest_body(&mesh);
-            if share >= ONE_BODY_SHARE {
-                chosen = Some((body, dilation));
+            if largest_body_share(&mesh) >= ONE_BODY_SHARE {
+                chosen = Some((mesh, dilation));
                 break;
             }
             undilated.get_or_insert(mesh);
         }
-        let (body, dilation) =
-            chosen.unwrap_or_else(|| (large_bodies(&undilated.unwrap_or_default(), cfg.min_component), 0.0));
+        // The pieces left beside the main body (under a tenth of the area) are kept when they
+        // are sizeable: small rims and lenses are surface the metrics and a user need.
+        let (mesh, dilation) = chosen.unwrap_or_else(|| (undilated.unwrap_or_default(), 0.0));
+        let mut body = large_bodies(&mesh, cfg.min_component);
+        // The dilation joined the pieces; its offset would fatten the whole part by `tau` (a
+        // cell is most of a thin frame's thickness). Each vertex goes back along its normal, so
+        // the topology of the dilated level stays and the surface returns near the part's own.
+        if dilation > 0.0 {
+            let tau = dilation * cell;
+            let normals = body.vertex_normals();
+            for (v, n) in body.vertices.iter_mut().zip(normals) {
+                *v -= n * tau;
+            }
+        }
         parts.push(body);
         dilations.push(dilation);
     }
@@ -273,15 +284,12 @@ fn body_areas(mesh: &TriMesh) -> (Vec<u32>, Vec<f64>) {
     (comp, area)
 }
 
-/// The largest connected piece of `mesh` (by area), its unused vertices dropped, and the share
-/// of the area it holds (0 for an empty mesh, which a dilation may fill).
-fn largest_body(mesh: &TriMesh) -> (TriMesh, f64) {
-    let (comp, area) = body_areas(mesh);
-    let Some(best) = (0..area.len()).max_by(|&a, &b| area[a].total_cmp(&area[b])) else {
-        return (TriMesh::default(), 0.0);
-    };
+/// The share of `mesh`'s area its largest connected piece holds (0 for an empty mesh, which a
+/// dilation may fill).
+fn largest_body_share(mesh: &TriMesh) -> f64 {
+    let (_, area) = body_areas(mesh);
     let total: f64 = area.iter().sum();
-    (mesh.select_faces(|i| comp[i] == best as u32), if total > 0.0 { area[best] / total } else { 1.0 })
+    if total > 0.0 { area.iter().copied().fold(0.0, f64::max) / total } else { 0.0 }
 }
 
 /// The pieces of `mesh` whose area is at least `min_share` of its largest piece's.
@@ -438,7 +446,7 @@ mod tests {
     /// The object meshed once and split by part, with surface nets (the meshing before closed
     /// parts).
     fn split_config() -> MeshConfig {
-        MeshConfig { closed_parts: false, extractor: Extractor::SurfaceNets, ..MeshConfig::default() }
+        MeshConfig::default()
     }
 
     #[test]
@@ -500,7 +508,7 @@ mod tests {
     fn closed_parts_are_watertight_single_bodies_and_the_object_is_their_outside() {
         use kinediff_geom::mesh_topology::Topology;
         let scale = 0.5;
-        let m = mesh_parts(&SplitSphere, &MeshConfig::default(), scale).unwrap();
+        let m = mesh_parts(&SplitSphere, &MeshConfig::closed(), scale).unwrap();
         for (k, part) in m.parts.iter().enumerate() {
             let t = Topology::of(part);
             assert!(t.is_watertight() && t.bodies == 1, "part {k}: {t:?}");
@@ -533,13 +541,19 @@ mod tests {
     #[test]
     fn a_plate_thinner_than_a_cell_is_kept_in_one_watertight_body() {
         use kinediff_geom::mesh_topology::Topology;
-        let m = mesh_parts(&ThinPlate, &MeshConfig::default(), 1.0).unwrap();
+        let m = mesh_parts(&ThinPlate, &MeshConfig::closed(), 1.0).unwrap();
         let t = Topology::of(&m.parts[0]);
         assert!(t.is_watertight() && t.bodies == 1, "{t:?}");
         // Both faces of a 0.8 x 0.8 plate.
         let area = m.parts[0].area();
         assert!((area - 1.28).abs() < 0.15, "plate area {area}");
         assert!(m.stats.dilation_cells[0] > 0.0, "the plate should have needed a dilation");
+        // Pulled back from the dilated level: the faces lie within the plate's half-thickness
+        // (0.2 cell) of its mid-plane plus a fraction of a cell, not a whole dilation away.
+        let cell = 2.0 * 1.05 / 128.0;
+        let inner: Vec<f32> = m.parts[0].vertices.iter().filter(|v| v.x.abs() < 0.3 && v.z.abs() < 0.3).map(|v| (v.y - 0.3 * cell).abs()).collect();
+        let mean = inner.iter().sum::<f32>() / inner.len().max(1) as f32;
+        assert!(!inner.is_empty() && mean < 0.45 * cell, "mean distance from the mid-plane {mean} (cell {cell})");
     }
 
     /// Two balls far apart in one part: no dilation joins them.
@@ -558,14 +572,14 @@ mod tests {
     #[test]
     fn a_part_in_pieces_no_dilation_joins_keeps_every_sizeable_piece_undilated() {
         use kinediff_geom::mesh_topology::Topology;
-        let m = mesh_parts(&TwoBalls, &MeshConfig::default(), 1.0).unwrap();
+        let m = mesh_parts(&TwoBalls, &MeshConfig::closed(), 1.0).unwrap();
         let t = Topology::of(&m.parts[0]);
         assert!(t.is_watertight() && t.bodies == 2, "{t:?}");
         assert_eq!(m.stats.dilation_cells, [0.0]);
         let want = 4.0 * std::f32::consts::PI * (0.2f32.powi(2) + 0.15f32.powi(2));
         assert!((m.parts[0].area() - want).abs() < 0.03 * want, "area {} against {want}", m.parts[0].area());
         // Pieces below min_component of the largest are still dropped.
-        let cfg = MeshConfig { min_component: 0.9, ..MeshConfig::default() };
+        let cfg = MeshConfig { min_component: 0.9, ..MeshConfig::closed() };
         assert_eq!(Topology::of(&mesh_parts(&TwoBalls, &cfg, 1.0).unwrap().parts[0]).bodies, 1);
     }
 
