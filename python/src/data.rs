@@ -119,23 +119,20 @@ pub fn generate<'py>(
     py.import("json")?.call_method1("loads", (text,))
 }
 
-/// Every array of an NPZ archive (float32 or uint8) into `d`, under `prefix + name`.
+/// Every array of an NPZ archive into `d`, under `prefix + name`: floats as float32, the rest as
+/// uint8 (labels).
 fn npz_into(d: &Bound<'_, PyDict>, path: &Path, prefix: &str) -> PyResult<()> {
     let py = d.py();
     let mut npz = open_npz(path).map_err(data_err)?;
-    let names = npz.names().map_err(|e| data_err(DataError::format(path, format!("not an NPZ archive: {e}"))))?;
-    for name in names {
-        let key = name.trim_end_matches(".npy");
-        let value = match npz.by_name::<_, numpy::ndarray::IxDyn>(key) {
-            Ok(a) => {
-                let a: ArrayD<f32> = a;
-                a.into_pyarray(py).into_any()
-            }
-            Err(_) => {
-                let a: ArrayD<u8> =
-                    npz.by_name(key).map_err(|e| data_err(DataError::format(path, format!("array '{key}': {e}"))))?;
-                a.into_pyarray(py).into_any()
-            }
+    for key in npz.names() {
+        let a = npz.array(&key).map_err(data_err)?;
+        let fail = |e: String| data_err(DataError::format(path, format!("array '{key}': {e}")));
+        let shape = numpy::ndarray::IxDyn(&a.shape);
+        let value = if a.dtype.kind == 'f' {
+            ArrayD::from_shape_vec(shape, a.to_f32()).map_err(|e| fail(e.to_string()))?.into_pyarray(py).into_any()
+        } else {
+            let bytes = a.to_u8().map_err(fail)?;
+            ArrayD::from_shape_vec(shape, bytes).map_err(|e| fail(e.to_string()))?.into_pyarray(py).into_any()
         };
         d.set_item(format!("{prefix}{key}"), value)?;
     }
