@@ -243,7 +243,9 @@ impl Reconstruction {
             }
             res
         })
-        .map_err(recon_err)
+        .map_err(recon_err)?;
+        // The CLI's owner marker, so that `kinediff reconstruct --force` may later replace it.
+        kinediff_data::output_folder::OwnerMarker::seal(&dir, "reconstruct").map_err(crate::errors::data_err)
     }
 
     /// result.json's content as a dict (what save() writes; its times_ms.write is 0 and
