@@ -1,14 +1,17 @@
 //! Geometry core of kinediff: rigid transforms, 6D rotations, joints and kinematic chains,
 //! analytic primitives, triangle meshes and their I/O, surface sampling, ray casting, mesh SDF,
-//! iso-surfacing and nearest-neighbour Chamfer distances.
+//! iso-surfacing, nearest-neighbour Chamfer distances, and what a simulator twin needs (convex
+//! decomposition, mass properties, simplification).
 
 pub mod articulated_glb;
 pub mod chamfer;
+pub mod convex_decomposition;
 pub mod error;
 pub mod isosurface;
 pub mod joint;
 pub mod joint_error;
 pub mod marching_tetrahedra;
+pub mod mass_properties;
 pub mod mesh;
 pub mod mesh_io;
 pub mod mesh_sdf;
@@ -19,6 +22,7 @@ pub mod primitive;
 pub mod raycast;
 pub mod rotation6d;
 pub mod sampling;
+pub mod simplify;
 pub mod transform;
 
 pub use error::GeomError;

@@ -508,6 +508,50 @@ pub struct GlbNode {
     pub local: Pose,
 }
 
+/// A keyframed animation of some nodes of a GLB: linear interpolation between keyframes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlbAnimation {
+    /// The animation's name, as viewers list it.
+    pub name: String,
+    /// Keyframe times in seconds, strictly increasing.
+    pub times: Vec<f32>,
+    /// The animated nodes, each with one transform per keyframe.
+    pub tracks: Vec<GlbTrack>,
+}
+
+/// One node's local transform at every keyframe of a [`GlbAnimation`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlbTrack {
+    /// Index of the node (the part) in the written slice.
+    pub node: usize,
+    /// Unit rotation quaternions, neighbours in the same hemisphere so interpolation takes the
+    /// short way.
+    pub rotations: Vec<Quat>,
+    /// Translations, metres.
+    pub translations: Vec<Vec3>,
+}
+
+fn check_glb_animations(animations: &[GlbAnimation], n_nodes: usize) -> Result<(), GeomError> {
+    for a in animations {
+        let bad = |msg: String| Err(GeomError::Invalid(format!("GLB animation '{}': {msg}", a.name)));
+        if a.times.is_empty() || a.times.iter().any(|t| !t.is_finite()) || a.times.windows(2).any(|w| w[1] <= w[0]) {
+            return bad("keyframe times must be finite and strictly increasing".into());
+        }
+        for t in &a.tracks {
+            if t.node >= n_nodes {
+                return bad(format!("node {} out of range ({n_nodes} nodes)", t.node));
+            }
+            if t.rotations.len() != a.times.len() || t.translations.len() != a.times.len() {
+                return bad(format!("node {}: {} rotations and {} translations for {} keyframes", t.node, t.rotations.len(), t.translations.len(), a.times.len()));
+            }
+            if t.rotations.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-3) || t.translations.iter().any(|v| !v.is_finite()) {
+                return bad(format!("node {}: a rotation is not a unit quaternion or a translation is not finite", t.node));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// A rotation matrix as a unit quaternion; fails when `m` is not a rotation.
 fn rotation_quat(m: &Mat3, part: &str) -> Result<Quat, GeomError> {
     let err = (m.transpose() * *m - Mat3::IDENTITY).to_cols_array().iter().fold(0.0f32, |a, b| a.max(b.abs()));
@@ -563,12 +607,19 @@ fn pad_to_4(buf: &mut Vec<u8>, byte: u8) {
 /// Writes the parts as one binary glTF 2.0 file: a node per part (TRS from `local`), linked by
 /// `parent`, each with a mesh (POSITION with min/max, NORMAL, u32 indices) and a PBR material.
 pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomError> {
+    write_animated_glb(path, parts, &[])
+}
+
+/// Writes `parts` as [`write_glb`] does, with `animations`: keyframed node transforms that any
+/// glTF viewer plays.
+pub fn write_animated_glb(path: impl AsRef<Path>, parts: &[GlbNode], animations: &[GlbAnimation]) -> Result<(), GeomError> {
     use gltf_json as json;
     use json::validation::Checked::Valid;
     use json::validation::USize64;
 
     let path = path.as_ref();
     check_glb_parts(parts)?;
+    check_glb_animations(animations, parts.len())?;
     let mut root = json::Root {
         asset: json::Asset { generator: Some("kinediff".into()), ..Default::default() },
         ..Default::default()
@@ -576,7 +627,7 @@ pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomEr
     let mut bin: Vec<u8> = Vec::new();
     let buffer = json::Index::<json::Buffer>::new(0);
     // Every block is a multiple of 4 bytes (f32 and u32 data), so views stay 4-byte aligned.
-    let view = |root: &mut json::Root, bin: &mut Vec<u8>, bytes: &[u8], target: json::buffer::Target| {
+    let view = |root: &mut json::Root, bin: &mut Vec<u8>, bytes: &[u8], target: Option<json::buffer::Target>| {
         let offset = bin.len();
         bin.extend_from_slice(bytes);
         root.push(json::buffer::View {
@@ -585,7 +636,7 @@ pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomEr
             byte_offset: Some(USize64::from(offset)),
             byte_stride: None,
             name: None,
-            target: Some(Valid(target)),
+            target: target.map(Valid),
             extensions: Default::default(),
             extras: Default::default(),
         })
@@ -629,9 +680,9 @@ pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomEr
                 .flat_map(f32::to_le_bytes)
                 .collect();
             let idx: Vec<u8> = m.faces.iter().flatten().flat_map(|i| i.to_le_bytes()).collect();
-            let pv = view(&mut root, &mut bin, &pos, json::buffer::Target::ArrayBuffer);
-            let nv = view(&mut root, &mut bin, &nrm, json::buffer::Target::ArrayBuffer);
-            let iv = view(&mut root, &mut bin, &idx, json::buffer::Target::ElementArrayBuffer);
+            let pv = view(&mut root, &mut bin, &pos, Some(json::buffer::Target::ArrayBuffer));
+            let nv = view(&mut root, &mut bin, &nrm, Some(json::buffer::Target::ArrayBuffer));
+            let iv = view(&mut root, &mut bin, &idx, Some(json::buffer::Target::ElementArrayBuffer));
             use json::accessor::{ComponentType as C, Type as T};
             let pa = accessor(&mut root, pv, m.vertices.len(), C::F32, T::Vec3, m.bounds());
             let na = accessor(&mut root, nv, m.vertices.len(), C::F32, T::Vec3, None);
@@ -689,6 +740,63 @@ pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomEr
     }
     let roots = (0..parts.len()).filter(|&i| parts[i].parent.is_none()).map(|i| json::Index::new(i as u32)).collect();
     root.nodes = nodes;
+    for anim in animations {
+        use json::accessor::{ComponentType as C, Type as T};
+        let bytes = |v: &mut dyn Iterator<Item = f32>| v.flat_map(f32::to_le_bytes).collect::<Vec<u8>>();
+        let tv = view(&mut root, &mut bin, &bytes(&mut anim.times.iter().copied()), None);
+        let input = root.push(json::Accessor {
+            buffer_view: Some(tv),
+            byte_offset: Some(USize64(0)),
+            count: USize64::from(anim.times.len()),
+            component_type: Valid(json::accessor::GenericComponentType(C::F32)),
+            type_: Valid(T::Scalar),
+            // glTF requires the bounds of an animation's input.
+            min: Some(json::Value::from(vec![anim.times[0]])),
+            max: Some(json::Value::from(vec![anim.times[anim.times.len() - 1]])),
+            name: None,
+            normalized: false,
+            sparse: None,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+        let mut channels = Vec::new();
+        let mut samplers = Vec::new();
+        for track in &anim.tracks {
+            let mut add = |root: &mut json::Root, bin: &mut Vec<u8>, data: Vec<u8>, ty: T, path: json::animation::Property| {
+                let ov = view(root, bin, &data, None);
+                let output = accessor(root, ov, anim.times.len(), C::F32, ty, None);
+                samplers.push(json::animation::Sampler {
+                    input,
+                    interpolation: Valid(json::animation::Interpolation::Linear),
+                    output,
+                    extensions: Default::default(),
+                    extras: Default::default(),
+                });
+                channels.push(json::animation::Channel {
+                    sampler: json::Index::new(samplers.len() as u32 - 1),
+                    target: json::animation::Target {
+                        node: json::Index::new(track.node as u32),
+                        path: Valid(path),
+                        extensions: Default::default(),
+                        extras: Default::default(),
+                    },
+                    extensions: Default::default(),
+                    extras: Default::default(),
+                });
+            };
+            let r = bytes(&mut track.rotations.iter().flat_map(|q| q.to_array()));
+            add(&mut root, &mut bin, r, T::Vec4, json::animation::Property::Rotation);
+            let t = bytes(&mut track.translations.iter().flat_map(|v| v.to_array()));
+            add(&mut root, &mut bin, t, T::Vec3, json::animation::Property::Translation);
+        }
+        root.animations.push(json::Animation {
+            name: Some(anim.name.clone()),
+            channels,
+            samplers,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+    }
     if !parts.is_empty() {
         // A scene must list at least one node; with no parts the file simply has no scene.
         let scene = root.push(json::Scene {
@@ -973,6 +1081,57 @@ mod tests {
             let mat = prim.material();
             assert_eq!(mat.pbr_metallic_roughness().base_color_factor(), part.color);
         }
+    }
+
+    /// An animation written and read back with the gltf crate: its times, both channels of its
+    /// node, their keyframes; bad animations are refused.
+    #[test]
+    fn glb_animation_round_trip() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("anim.glb");
+        let node = |name: &str, parent| GlbNode { name: name.into(), mesh: cube(), color: [0.5; 4], parent, local: Pose::IDENTITY };
+        let parts = vec![node("base", None), node("lid", Some(0))];
+        let rotations: Vec<Quat> = (0..3).map(|i| Quat::from_rotation_x(0.5 * i as f32)).collect();
+        let translations = vec![Vec3::ZERO, Vec3::Y * 0.1, Vec3::Y * 0.2];
+        let anim = GlbAnimation {
+            name: "hinge".into(),
+            times: vec![0.0, 1.0, 2.0],
+            tracks: vec![GlbTrack { node: 1, rotations: rotations.clone(), translations: translations.clone() }],
+        };
+        write_animated_glb(&path, &parts, std::slice::from_ref(&anim)).unwrap();
+        let (doc, buffers, _) = gltf::import(&path).unwrap();
+        let a = doc.animations().next().unwrap();
+        assert_eq!((a.name(), doc.animations().count()), (Some("hinge"), 1));
+        let mut paths = Vec::new();
+        for ch in a.channels() {
+            assert_eq!(ch.target().node().index(), 1);
+            let reader = ch.reader(|b| Some(&buffers[b.index()]));
+            assert_eq!(reader.read_inputs().unwrap().collect::<Vec<_>>(), anim.times);
+            match reader.read_outputs().unwrap() {
+                gltf::animation::util::ReadOutputs::Rotations(r) => {
+                    let r: Vec<Quat> = r.into_f32().map(Quat::from_array).collect();
+                    assert_eq!(r, rotations);
+                    paths.push("rotation");
+                }
+                gltf::animation::util::ReadOutputs::Translations(t) => {
+                    assert_eq!(t.map(Vec3::from_array).collect::<Vec<_>>(), translations);
+                    paths.push("translation");
+                }
+                _ => panic!("unexpected channel"),
+            }
+        }
+        paths.sort();
+        assert_eq!(paths, ["rotation", "translation"]);
+
+        let bad = |f: &dyn Fn(&mut GlbAnimation)| {
+            let mut a = anim.clone();
+            f(&mut a);
+            write_animated_glb(dir.path().join("bad.glb"), &parts, &[a]).unwrap_err().to_string()
+        };
+        assert!(bad(&|a| a.times[2] = 0.5).contains("increasing"));
+        assert!(bad(&|a| a.tracks[0].node = 2).contains("out of range"));
+        assert!(bad(&|a| { a.tracks[0].translations.pop(); }).contains("keyframes"));
+        assert!(bad(&|a| a.tracks[0].rotations[0] = Quat::from_xyzw(0.0, 0.0, 0.0, 2.0)).contains("unit"));
     }
 
     #[test]
