@@ -233,7 +233,7 @@ impl Reconstruction {
         py.detach(|| -> kinediff_recon::Result<()> {
             std::fs::create_dir_all(&dir).map_err(|e| kinediff_recon::ReconError::io(&dir, e))?;
             let (models, points, source) = (&self.models, &self.points, &self.source);
-            let res = self.out.write(models, &args, points, source, &states, &self.cfg, self.load_ms, &dir);
+            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &kinediff_recon::twin::TwinConfig::default(), self.load_ms, &dir);
             if res.is_err() {
                 // Only what this call wrote: the folder was absent or empty.
                 let _ = std::fs::remove_dir_all(&dir);
@@ -254,7 +254,7 @@ impl Reconstruction {
         let v = py
             .detach(|| -> kinediff_recon::Result<serde_json::Value> {
                 let labels = self.out.observed_labels(&self.models, &self.points)?;
-                let urdf = kinediff_recon::urdf_export::urdf_path(Path::new("urdf"), self.models.category());
+                let urdf = kinediff_recon::twin::urdf::urdf_path(Path::new("urdf"), self.models.category());
                 self.out.result_json(&self.models, &labels, &urdf, Path::new(""), &[], self.load_ms, 0.0)
             })
             .map_err(recon_err)?;

@@ -106,7 +106,7 @@ fn write_demo(args: &DemoArgs, models: &kinediff_recon::ModelSet, dir: &Path) ->
     let out = Outputs::compute(models, &points, &cfg)?;
     let recon = dir.join("reconstruction");
     std::fs::create_dir_all(&recon)?;
-    out.write(models, args, &points, &source, &[], &cfg, 0.0, &recon)?;
+    out.write(models, args, &points, &source, &[], &cfg, &kinediff_recon::twin::TwinConfig::default(), 0.0, &recon)?;
 
     let best = out.rec.best();
     let rot = geodesic_angle(&best.base.rot, &view.viewpoint.base_pose.rot).to_degrees();

@@ -13,6 +13,7 @@ mod progress;
 mod reconstruct_canonical_cmd;
 mod reconstruct_cmd;
 mod train_cmd;
+mod twin_args;
 
 use clap::{Parser, Subcommand};
 

@@ -85,6 +85,8 @@ pub struct ReconstructArgs {
     #[command(flatten)]
     #[serde(skip)]
     pub mesh: crate::mesh_args::MeshArgs,
+    #[command(flatten)]
+    pub twin: crate::twin_args::TwinArgs,
 }
 
 /// `--mode-switch-ratio`: a share in (0, 1].
@@ -137,8 +139,12 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
         SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(models.latent.config().sample.strided_steps).max(1)),
     };
     let out = Outputs::compute(&models, &points, &cfg).context("reconstructing")?;
-    let write = |tmp: &Path| Ok(out.write(&models, &a, &points, &source, &states, &cfg, load_ms, tmp)?);
+    let twin = a.twin.config();
+    twin.validate()?;
+    let t_write = Instant::now();
+    let write = |tmp: &Path| Ok(out.write(&models, &a, &points, &source, &states, &cfg, &twin, load_ms, tmp)?);
     write_atomically(&a.out, a.force, "reconstruct", write)?;
+    let write_ms = t_write.elapsed().as_secs_f64() * 1e3;
     let best = out.rec.best();
     println!(
         "reconstructed a {} from {} points in {:.0} ms (pose {:.0}, latent {:.0}, refinement {:.0}, meshing {:.0})",
@@ -164,7 +170,21 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     println!("result: {}", a.out.join("result.json").display());
     println!("preview: {}", a.out.join("preview.png").display());
     println!("meshes: {} (camera frame), {} (kinematic tree)", a.out.join("parts").display(), a.out.join("object.glb").display());
-    println!("URDF: {}", a.out.join("urdf").join(format!("{}.urdf", models.category())).display());
+    let urdf = kinediff_recon::twin::urdf::urdf_path(&a.out.join("urdf"), models.category());
+    println!("URDF: {} ({}), outputs written in {write_ms:.0} ms", urdf.display(), twin_line(&a.out.join("result.json")));
     Ok(())
+}
+
+/// "lid 0.41 kg, 6 pieces; ..." from a written result.json's `twin` (empty if unreadable).
+fn twin_line(result: &Path) -> String {
+    let Some(v) = std::fs::read(result).ok().and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok()) else {
+        return String::new();
+    };
+    let links = v["twin"]["links"].as_array().cloned().unwrap_or_default();
+    links
+        .iter()
+        .map(|l| format!("{} {:.3} kg, {} collision pieces", l["part"].as_str().unwrap_or("?"), l["mass_kg"].as_f64().unwrap_or(0.0), l["collision_pieces"]))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 

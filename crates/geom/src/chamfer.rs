@@ -26,8 +26,8 @@ fn check_points(pts: &[Vec3], what: &str) -> Result<(), GeomError> {
     Ok(())
 }
 
-/// For every point of `from`, the Euclidean distance to its nearest point of `to`.
-pub fn nearest_distances(from: &[Vec3], to: &[Vec3]) -> Result<Vec<f32>, GeomError> {
+/// For every point of `from`, the index of its nearest point of `to`.
+pub fn nearest_indices(from: &[Vec3], to: &[Vec3]) -> Result<Vec<usize>, GeomError> {
     check_points(from, "query")?;
     check_points(to, "target")?;
     let entries: Vec<[f32; 3]> = to.iter().map(|p| p.to_array()).collect();
@@ -35,9 +35,14 @@ pub fn nearest_distances(from: &[Vec3], to: &[Vec3]) -> Result<Vec<f32>, GeomErr
         .map_err(|e| GeomError::Invalid(format!("Chamfer: building the k-d tree failed: {e}")))?;
     let queries: Vec<[f32; 3]> = from.iter().map(|p| p.to_array()).collect();
     let nearest = tree.query_batch(&queries).nearest_one::<SquaredEuclidean<f32>>().execute();
-    // Recompute the distance from the found item so the value does not carry the tree's f32
-    // squared-distance rounding.
-    Ok(from.iter().zip(nearest).map(|(p, n)| p.distance(to[n.item as usize])).collect())
+    Ok(nearest.into_iter().map(|n| n.item as usize).collect())
+}
+
+/// For every point of `from`, the Euclidean distance to its nearest point of `to`.
+pub fn nearest_distances(from: &[Vec3], to: &[Vec3]) -> Result<Vec<f32>, GeomError> {
+    // Recomputed from the found item so the value does not carry the tree's f32 squared-distance
+    // rounding.
+    Ok(from.iter().zip(nearest_indices(from, to)?).map(|(p, n)| p.distance(to[n])).collect())
 }
 
 /// Mean distance and mean squared distance from `from` to `to`, accumulated in f64.

@@ -73,16 +73,21 @@ pub fn convex_pieces(mesh: &TriMesh, cfg: &ConvexDecompositionConfig) -> Result<
             pieces.push(piece);
         }
     }
-    // V-HACD bounds its split depth, not its piece count (up to twice the next power of two).
-    merge_down_to(&mut pieces, cfg.max_pieces as usize);
+    // V-HACD bounds its split depth, not its piece count (up to twice the next power of two),
+    // and splits walls a few voxels thick that are convex already.
+    merge_pieces(&mut pieces, cfg.max_pieces as usize, MERGE_TOLERANCE);
     Ok(pieces)
 }
 
+/// Two pieces whose joint hull adds less than this share of their volumes become one.
+const MERGE_TOLERANCE: f32 = 0.05;
+
 /// Merges pieces pairwise into their joint convex hull, always the pair whose hull adds the least
-/// volume, until at most `max` remain.
-fn merge_down_to(pieces: &mut Vec<TriMesh>, max: usize) {
+/// volume relative to theirs, while more than `max` remain or the hull adds less than `tolerance` of the pair's
+/// volume.
+fn merge_pieces(pieces: &mut Vec<TriMesh>, max: usize, tolerance: f32) {
     let n = pieces.len();
-    if n <= max {
+    if n <= 1 {
         return;
     }
     let volume: Vec<f32> = pieces.iter().map(TriMesh::signed_volume).collect();
@@ -91,7 +96,8 @@ fn merge_down_to(pieces: &mut Vec<TriMesh>, max: usize) {
     let mut cost: Vec<Vec<Option<(TriMesh, f32)>>> = vec![vec![None; n]; n];
     let pair = |a: &(TriMesh, f32), b: &(TriMesh, f32)| -> Option<(TriMesh, f32)> {
         let hull = hull_of(a.0.vertices.iter().chain(&b.0.vertices).copied().collect())?;
-        let added = hull.signed_volume() - a.1 - b.1;
+        // Relative to the pair, so small pieces merge as readily as large ones.
+        let added = (hull.signed_volume() - a.1 - b.1) / (a.1 + b.1);
         Some((hull, added))
     };
     for i in 0..n {
@@ -100,7 +106,7 @@ fn merge_down_to(pieces: &mut Vec<TriMesh>, max: usize) {
         }
     }
     let mut left = n;
-    while left > max {
+    while left > 1 {
         let mut best: Option<(usize, usize, f32)> = None;
         for (i, row) in cost.iter().enumerate() {
             for (j, c) in row.iter().enumerate() {
@@ -113,7 +119,10 @@ fn merge_down_to(pieces: &mut Vec<TriMesh>, max: usize) {
                 }
             }
         }
-        let Some((i, j, _)) = best else { break };
+        let Some((i, j, added)) = best else { break };
+        if left <= max && added >= tolerance {
+            break;
+        }
         let (hull, _) = cost[i][j].take().unwrap();
         let v = hull.signed_volume();
         alive[i] = Some((hull, v));

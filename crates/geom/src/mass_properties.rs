@@ -1,8 +1,11 @@
-//! Mass, centre of mass and inertia tensor of a solid bounded by closed triangle meshes (parry3d's
-//! mass properties): the `<inertial>` of a simulator twin's link.
+//! Mass, centre of mass and inertia tensor of a solid: exactly for closed triangle meshes
+//! (parry3d's mass properties), by voxels classified inside or out for a mesh with holes. The
+//! `<inertial>` of a simulator twin's link.
 
 use crate::error::GeomError;
 use crate::mesh::TriMesh;
+use crate::mesh_sdf::{MeshSdf, SignMode};
+use glam::DVec3;
 use glam::{Mat3, Vec3};
 use parry3d::mass_properties::MassProperties;
 use serde::Serialize;
@@ -48,6 +51,56 @@ pub fn solid_mass(pieces: &[TriMesh], density: f32) -> Result<RigidBodyMass, Geo
     })
 }
 
+/// The mass properties of the solid `mesh` bounds, by the centres of about `max_voxels` cubes
+/// over its bounding box, each inside when its signed distance (pseudo-normal sign, right away
+/// from the holes of an open mesh) is negative. For meshes that are not closed; a closed one is
+/// exact with [`solid_mass`].
+pub fn voxel_mass(mesh: &TriMesh, density: f32, max_voxels: usize) -> Result<RigidBodyMass, GeomError> {
+    if !(density.is_finite() && density > 0.0) {
+        return Err(GeomError::Invalid(format!("mass properties: density {density} kg/m³ is not positive")));
+    }
+    let Some((lo, hi)) = mesh.bounds() else {
+        return Err(GeomError::Invalid("mass properties: the mesh is empty".into()));
+    };
+    let size = (hi - lo).max(Vec3::splat(1e-6));
+    // Cubes of equal side sized to the budget, at least 8 across the longest side.
+    let h = ((size.x * size.y * size.z) / max_voxels.max(1) as f32).cbrt().min(size.max_element() / 8.0);
+    let n = (size / h).ceil().max(Vec3::ONE).as_uvec3();
+    let sdf = MeshSdf::with_sign_mode(mesh, SignMode::PseudoNormal)?;
+    let centre = |i: u32, j: u32, k: u32| lo + (Vec3::new(i as f32, j as f32, k as f32) + 0.5) * h;
+    let (mut count, mut first, mut second) = (0usize, DVec3::ZERO, glam::DMat3::ZERO);
+    for k in 0..n.z {
+        for j in 0..n.y {
+            for i in 0..n.x {
+                let c = centre(i, j, k);
+                if sdf.signed_distance(c) < 0.0 {
+                    let r = c.as_dvec3();
+                    count += 1;
+                    first += r;
+                    second += glam::DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+                }
+            }
+        }
+    }
+    if count == 0 {
+        return Err(GeomError::Invalid("mass properties: no voxel lies inside the mesh".into()));
+    }
+    let cell = (h as f64).powi(3);
+    let mass = density as f64 * cell * count as f64;
+    let com = first / count as f64;
+    // Second moment about the centre of mass, then I = tr(S) 1 - S, plus each cube's own h²/6.
+    let s = (second / count as f64 - glam::DMat3::from_cols(com * com.x, com * com.y, com * com.z)) * mass;
+    let trace = s.x_axis.x + s.y_axis.y + s.z_axis.z;
+    let own = mass * (h as f64).powi(2) / 6.0;
+    let inertia = glam::DMat3::from_diagonal(DVec3::splat(trace + own)) - s;
+    Ok(RigidBodyMass {
+        mass_kg: mass as f32,
+        volume_m3: (cell * count as f64) as f32,
+        center_of_mass: com.as_vec3(),
+        inertia: inertia.as_mat3(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,6 +130,16 @@ mod tests {
         assert!((two.mass_kg - m.mass_kg).abs() < 1e-4 * mass && two.center_of_mass.distance(c) < 1e-5);
         let d2 = Vec3::new(two.inertia.x_axis.x, two.inertia.y_axis.y, two.inertia.z_axis.z);
         assert!((d2 - diag).abs().max_element() < 1e-3 * i.max_element());
+
+        // The voxel estimate of the same box, closed and with a face missing: within 2 %.
+        let mut open = box_mesh(c, h);
+        for mesh in [box_mesh(c, h), { open.faces.pop(); open }] {
+            let v = voxel_mass(&mesh, 500.0, 100_000).unwrap();
+            assert!((v.mass_kg / mass - 1.0).abs() < 0.02, "{} against {mass}", v.mass_kg);
+            assert!(v.center_of_mass.distance(c) < 2e-3);
+            let dv = Vec3::new(v.inertia.x_axis.x, v.inertia.y_axis.y, v.inertia.z_axis.z);
+            assert!((dv - i).abs().max_element() < 0.05 * i.max_element(), "{dv} against {i}");
+        }
 
         assert!(solid_mass(&[], 500.0).is_err());
         assert!(solid_mass(&[box_mesh(c, h)], 0.0).is_err());

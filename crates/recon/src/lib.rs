@@ -6,7 +6,7 @@
 //! - [`observation`]: clouds and depth images into camera-frame points;
 //! - [`pipeline`]: pose -> canonicalise -> latent -> decode, then refinement rounds;
 //! - [`refine`]: the joint-centric pose step;
-//! - [`urdf_export`]: the digital twin;
+//! - [`twin`]: the simulator twin (inertials, convex collision pieces, the URDF);
 //! - [`outputs`]: the files of a reconstruction (what `kinediff reconstruct --out` writes);
 //! - [`eval_recon`]: the refinement and occlusion ablations.
 
@@ -17,7 +17,7 @@ pub mod observation;
 pub mod outputs;
 pub mod pipeline;
 pub mod refine;
-pub mod urdf_export;
+pub mod twin;
 
 pub use error::{ReconError, Result};
 pub use model_set::ModelSet;

@@ -1,24 +1,32 @@
 //! The files of one reconstruction, as `kinediff reconstruct --out` and the Python package's
 //! `Reconstruction.save` write them: `result.json`, `config.json`, one PLY per part and the
-//! observed cloud (camera frame), a GLB (kinematic tree), the URDF, `preview.png`, and the object
-//! at further joint states. One writer for every front-end, so their folders are the same.
+//! observed cloud (camera frame), a GLB (kinematic tree, one animation per joint), the URDF twin
+//! (inertials, convex collision pieces), `preview.png`, and the object at further joint states.
+//! One writer for every front-end, so their folders are the same.
 
 use crate::error::{ReconError, Result};
 use crate::model_set::ModelSet;
 use crate::observation::Source;
 use crate::pipeline::{ReconMesh, Reconstruction};
+use crate::twin::TwinConfig;
+use crate::twin::urdf::UrdfTwin;
 use crate::{ReconConfig, mesh_estimate, reconstruct};
 use glam::{Quat, Vec3};
 use kinediff_data::camera::Intrinsics;
 use kinediff_data::files::{encode_png, file_stem, write_json};
 use kinediff_data::preview::{framing, hstack, part_color, part_rgba, shaded, three_quarter_parts};
-use kinediff_geom::articulated_glb::articulated_glb_nodes;
-use kinediff_geom::mesh_io::{write_glb, write_ply, write_point_cloud_ply};
+use kinediff_geom::articulated_glb::{articulated_glb_nodes, joint_sweeps};
+use kinediff_geom::mesh_io::{write_animated_glb, write_ply, write_point_cloud_ply};
 use kinediff_geom::{JointKind, Pose, TriMesh};
 use serde::Serialize;
 use serde_json::json;
 use std::path::Path;
 use std::time::Instant;
+
+/// Observed points labelled through the decoder at most; beyond, a stride of this many is
+/// decoded and every other point takes its nearest decoded neighbour's label, so writing stays
+/// flat in the cloud's size (docs/recon.md, "Outputs").
+pub const DECODED_LABELS: usize = 20_000;
 
 /// The computed reconstruction and its mesh, before anything is written.
 pub struct Outputs {
@@ -40,8 +48,8 @@ impl Outputs {
 
     /// Writes everything into the existing folder `dir`: `result.json`, `config.json` (`a`: the
     /// front-end's arguments), `parts/*.ply` and `observed.ply` (camera frame), `object.glb`
-    /// (canonical frame, kinematic tree), `urdf/`, `preview.png`, and `articulated/state_KK/`
-    /// for each extra joint state.
+    /// (canonical frame, kinematic tree, joint sweeps), `urdf/` (the twin of `twin`),
+    /// `preview.png`, and `articulated/state_KK/` for each extra joint state.
     #[allow(clippy::too_many_arguments)]
     pub fn write(
         &self,
@@ -51,9 +59,11 @@ impl Outputs {
         source: &Source,
         states: &[Vec<f32>],
         cfg: &ReconConfig,
+        twin: &TwinConfig,
         load_ms: f64,
         dir: &Path,
     ) -> Result<()> {
+        twin.validate()?;
         let t = Instant::now();
         let best = self.rec.best();
         let names = models.vae.part_names().to_vec();
@@ -68,6 +78,7 @@ impl Outputs {
                 "vae": models.vae.info.dir,
                 "latent": models.latent.info.dir,
                 "recon": cfg,
+                "twin": twin,
                 "mesh": models.vae.mesh_config(),
                 "generator": concat!("kinediff ", env!("CARGO_PKG_VERSION")),
             }),
@@ -83,8 +94,11 @@ impl Outputs {
             write_ply(parts_dir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
         }
         let rgba: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
-        write_glb(dir.join("object.glb"), &articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?)?;
-        let urdf = crate::urdf_export::write_urdf(&dir.join("urdf"), models.category(), &names, &self.mesh.rest, &best.joints)?;
+        let nodes = articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?;
+        write_animated_glb(dir.join("object.glb"), &nodes, &joint_sweeps(&best.joints, &best.q)?)?;
+        let t_twin = Instant::now();
+        let urdf = crate::twin::urdf::write_urdf(&dir.join("urdf"), models.category(), &names, &self.mesh.rest, &rgba, &best.joints, twin)?;
+        let twin_ms = t_twin.elapsed().as_secs_f64() * 1e3;
 
         let camera = match source {
             Source::Depth(i) => *i,
@@ -112,7 +126,8 @@ impl Outputs {
                 write_ply(sdir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
             }
             let canon = self.mesh.canonical_parts(best, q)?;
-            write_glb(sdir.join("object.glb"), &articulated_glb_nodes(&canon, &names, &rgba, &best.joints, q)?)?;
+            let nodes = articulated_glb_nodes(&canon, &names, &rgba, &best.joints, q)?;
+            write_animated_glb(sdir.join("object.glb"), &nodes, &joint_sweeps(&best.joints, q)?)?;
             extra.push((q.clone(), canon));
         }
         if !extra.is_empty() {
@@ -122,16 +137,30 @@ impl Outputs {
             encode_png(&dir.join("articulated").join("sweep.png"), &image::DynamicImage::ImageRgb8(hstack(&imgs)))?;
         }
         let write_ms = t.elapsed().as_secs_f64() * 1e3;
-        let result = self.result_json(models, &labels, &urdf, dir, states, load_ms, write_ms)?;
+        let mut result = self.result_json(models, &labels, &urdf.path, dir, states, load_ms, write_ms)?;
+        result["times_ms"]["twin"] = json!(twin_ms);
+        result["twin"] = twin_json(&urdf);
         write_json(&dir.join("result.json"), &result)?;
         Ok(())
     }
 
-    /// The observed points' part labels by the decoder's segmentation head (the kept estimate).
+    /// The observed points' part labels by the decoder's segmentation head (the kept estimate):
+    /// up to [`DECODED_LABELS`] points decoded, the rest labelled as their nearest decoded one.
     pub fn observed_labels(&self, models: &ModelSet, points: &[Vec3]) -> Result<Vec<u32>> {
         let best = self.rec.best();
-        let canonical: Vec<Vec3> = points.iter().map(|p| best.base.inverse().apply(*p)).collect();
-        Ok(models.vae.field(&best.z, &best.q, &best.joints)?.sdf_and_labels(&canonical)?.1)
+        let inv = best.base.inverse();
+        let field = models.vae.field(&best.z, &best.q, &best.joints)?;
+        if points.len() <= DECODED_LABELS {
+            let canonical: Vec<Vec3> = points.iter().map(|p| inv.apply(*p)).collect();
+            return Ok(field.sdf_and_labels(&canonical)?.1);
+        }
+        // An even stride over the cloud: deterministic, and it follows the cloud's density.
+        let picks: Vec<usize> = (0..DECODED_LABELS).map(|i| i * points.len() / DECODED_LABELS).collect();
+        let decoded: Vec<Vec3> = picks.iter().map(|&i| inv.apply(points[i])).collect();
+        let labels = field.sdf_and_labels(&decoded)?.1;
+        let camera: Vec<Vec3> = picks.iter().map(|&i| points[i]).collect();
+        let nearest = kinediff_geom::chamfer::nearest_indices(points, &camera)?;
+        Ok(nearest.into_iter().map(|n| labels[n]).collect())
     }
 
     /// `result.json`'s content for a folder `dir` whose URDF is at `urdf`, with `labels` the
@@ -208,6 +237,15 @@ impl Outputs {
             },
         }))
     }
+}
+
+/// result.json's `twin`: the density and each link's mass and collision pieces.
+fn twin_json(urdf: &UrdfTwin) -> serde_json::Value {
+    json!({
+        "density_kg_m3": urdf.density_kg_m3,
+        "total_mass_kg": urdf.links.iter().map(|l| l.mass_kg).sum::<f32>(),
+        "links": urdf.links,
+    })
 }
 
 fn create_dir(dir: &Path) -> Result<()> {
