@@ -108,8 +108,9 @@ pub fn write_urdf(
     let _ = writeln!(x, r#"<?xml version="1.0"?>"#);
     let _ = writeln!(x, r#"<!-- Written by kinediff {}: a reconstructed articulated object (docs/twin.md). -->"#, env!("CARGO_PKG_VERSION"));
     let _ = writeln!(x, r#"<robot name="{}">"#, xml_escape(name));
-    // MuJoCo reads URDF too; keep the mesh paths as written instead of stripping them.
-    let _ = writeln!(x, r#"  <mujoco><compiler strippath="false" balanceinertia="true" discardvisual="true"/></mujoco>"#);
+    // MuJoCo reads URDF too: keep the mesh paths as written, and every link a body of its own
+    // (it would weld the root and base into the world body, dropping their masses).
+    let _ = writeln!(x, r#"  <mujoco><compiler strippath="false" fusestatic="false" balanceinertia="true" discardvisual="true"/></mujoco>"#);
     let _ = writeln!(x, r#"  <link name="{ROOT_LINK}">"#);
     let i = ROOT_MASS_KG * 1e-4;
     let _ = writeln!(x, r#"    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="{ROOT_MASS_KG}"/><inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/></inertial>"#);
