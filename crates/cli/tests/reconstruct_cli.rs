@@ -360,3 +360,46 @@ fn train_and_eval_asdf_give_three_rows_and_refuse_bad_inputs() {
     let e = err(&kinediff(&["train", "asdf", "--data", &d, "--config", no_asdf.to_str().unwrap(), "--out", tmp.path().join("x").to_str().unwrap()]));
     assert!(e.contains("[asdf.model]"), "{e}");
 }
+
+/// The twin settings reach the URDF: the demo's depth view reconstructed with a face budget, a
+/// density and a piece limit gives links within them, masses at that density, and a URDF that
+/// urdf-rs reads with one collision element per piece; bad settings are refused before anything
+/// is written.
+#[test]
+fn reconstruct_builds_the_twin_it_is_asked_for() {
+    let tmp = tempfile::tempdir().unwrap();
+    let demo = tmp.path().join("demo");
+    ok(&kinediff(&["demo", "--out", demo.to_str().unwrap()]));
+    let input = demo.join("input");
+    let intr = std::fs::read_to_string(input.join("intrinsics.txt")).unwrap();
+    let out = tmp.path().join("rec");
+    let (depth, mask, o) = (input.join("depth.png"), input.join("mask.png"), out.to_str().unwrap().to_string());
+    let base = ["reconstruct", "--category", "laptop", "--input", depth.to_str().unwrap(), "--mask", mask.to_str().unwrap(), "--intrinsics", intr.trim()];
+    let with = |extra: &[&str]| kinediff(&[&base[..], extra].concat());
+    let text = ok(&with(&["--max-faces", "400", "--density", "1000", "--collision-pieces", "4", "--out", &o]));
+    assert!(text.contains("collision pieces"), "{text}");
+    let r: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r["twin"]["density_kg_m3"], 1000.0);
+    let links = r["twin"]["links"].as_array().unwrap();
+    assert_eq!(links.len(), 2);
+    let robot = urdf_rs::read_file(out.join("urdf/laptop.urdf")).unwrap();
+    for l in links {
+        let (pieces, faces, mass, vol) = (l["collision_pieces"].as_u64().unwrap(), l["visual_faces"].as_u64().unwrap(), l["mass_kg"].as_f64().unwrap(), l["volume_m3"].as_f64().unwrap());
+        assert!((1..=4).contains(&pieces) && faces <= 400 && faces > 100, "{l}");
+        assert!((mass - 1000.0 * vol).abs() < 1e-3 * mass, "{l}");
+        let link = robot.links.iter().find(|k| k.name == l["link"].as_str().unwrap()).unwrap();
+        assert_eq!(link.collision.len() as u64, pieces);
+        assert!((link.inertial.mass.value - mass).abs() < 1e-4 * mass);
+    }
+    assert!(r["times_ms"]["twin"].as_f64().unwrap() > 0.0);
+    let cfg: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("config.json")).unwrap()).unwrap();
+    assert_eq!(cfg["twin"]["collision"]["max_pieces"], 4);
+
+    let fresh = tmp.path().join("refused");
+    let f = fresh.to_str().unwrap();
+    for bad in [&["--density=-1"][..], &["--density", "abc"], &["--collision-pieces", "0"], &["--max-faces", "2"], &["--collision-resolution", "4"]] {
+        let e = err(&with(&[bad, &["--out", f]].concat()));
+        assert!(e.contains(bad[0].split('=').next().unwrap()), "{bad:?}: {e}");
+        assert!(!fresh.exists(), "{bad:?} left {f}");
+    }
+}

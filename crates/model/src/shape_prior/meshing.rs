@@ -419,7 +419,6 @@ fn majority([a, b, c]: [u32; 3]) -> u32 {
 mod tests {
     use super::*;
     use kinediff_geom::chamfer::chamfer_both;
-    use kinediff_geom::isosurface::Extractor;
     use kinediff_geom::sampling::sample_surface;
     use rand::SeedableRng;
 
