@@ -203,13 +203,29 @@ impl Reconstruction {
     }
 
     /// Writes what `kinediff reconstruct --out DIR` writes: result.json, config.json,
-    /// parts/<part>.ply and observed.ply (camera frame), object.glb (kinematic tree), the URDF in
-    /// urdf/, preview.png, and with joint_states ((S, J) or (J,)) articulated/state_KK/ per state.
+    /// parts/<part>.ply and observed.ply (camera frame), object.glb (kinematic tree, one
+    /// animation per joint), the URDF twin in urdf/ (inertials, convex collision pieces;
+    /// docs/twin.md), preview.png, and with joint_states ((S, J) or (J,)) articulated/state_KK/
+    /// per state.
     ///
     /// dir: a folder that does not exist or is empty (kinediff.ExistsError, a FileExistsError,
     ///     otherwise); nothing is left behind when writing fails.
-    #[pyo3(signature = (dir, *, joint_states=None))]
-    fn save(&self, py: Python<'_>, dir: PathBuf, joint_states: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+    /// density: kg/m³ of every part in the URDF (default: the category's, docs/twin.md "Mass").
+    /// max_faces: simplify each part's URDF visual mesh to at most this many triangles.
+    /// collision_pieces: the most convex collision pieces per part (1..=256).
+    #[pyo3(signature = (dir, *, joint_states=None, density=None, max_faces=None, collision_pieces=16))]
+    fn save(
+        &self,
+        py: Python<'_>,
+        dir: PathBuf,
+        joint_states: Option<&Bound<'_, PyAny>>,
+        density: Option<f32>,
+        max_faces: Option<usize>,
+        collision_pieces: u32,
+    ) -> PyResult<()> {
+        let mut twin = kinediff_recon::twin::TwinConfig { density_kg_m3: density, max_visual_faces: max_faces, ..Default::default() };
+        twin.collision.max_pieces = collision_pieces;
+        twin.validate().map_err(|e| input(e.to_string()))?;
         let n = self.out.rec.best().q.len();
         let states: Vec<Vec<f32>> = match joint_states {
             None => Vec::new(),
@@ -233,7 +249,7 @@ impl Reconstruction {
         py.detach(|| -> kinediff_recon::Result<()> {
             std::fs::create_dir_all(&dir).map_err(|e| kinediff_recon::ReconError::io(&dir, e))?;
             let (models, points, source) = (&self.models, &self.points, &self.source);
-            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &kinediff_recon::twin::TwinConfig::default(), self.load_ms, &dir);
+            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &twin, self.load_ms, &dir);
             if res.is_err() {
                 // Only what this call wrote: the folder was absent or empty.
                 let _ = std::fs::remove_dir_all(&dir);
@@ -248,8 +264,9 @@ impl Reconstruction {
         kinediff_data::output_folder::OwnerMarker::seal(&dir, "reconstruct").map_err(crate::errors::data_err)
     }
 
-    /// result.json's content as a dict (what save() writes; its times_ms.write is 0 and
-    /// peak_rss_mb is the process's at this call; file paths are relative to the saved folder).
+    /// result.json's content as a dict (what save() writes, less `twin`, which save() computes
+    /// with the URDF; its times_ms.write is 0 and peak_rss_mb is the process's at this call; file
+    /// paths are relative to the saved folder).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let v = py
             .detach(|| -> kinediff_recon::Result<serde_json::Value> {

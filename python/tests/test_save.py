@@ -39,6 +39,9 @@ def test_saved_files_load_back_and_match_the_reconstruction(laptop, tmp_path):
     as_dict = laptop.to_dict()
     for volatile in ("times_ms", "peak_rss_mb", "files"):
         result.pop(volatile), as_dict.pop(volatile)
+    # The twin is computed with the URDF, when saving.
+    twin = result.pop("twin")
+    assert "twin" not in as_dict and 1.0 < twin["total_mass_kg"] < 4.0
     assert result == as_dict
 
     config = json.loads((out / "config.json").read_text())
@@ -64,6 +67,16 @@ def test_saved_files_load_back_and_match_the_reconstruction(laptop, tmp_path):
     assert [j.get("type") for j in robot.iter("joint") if j.get("type") != "fixed"] == ["revolute"]
     for mesh in robot.iter("mesh"):
         assert (out / "urdf" / mesh.get("filename")).is_file()
+
+    # The twin's settings reach the URDF.
+    light = tmp_path / "light"
+    laptop.save(light, density=100.0, max_faces=300, collision_pieces=2)
+    links = json.loads((light / "result.json").read_text())["twin"]["links"]
+    assert all(link["visual_faces"] <= 300 and link["collision_pieces"] <= 2 for link in links)
+    assert sum(link["mass_kg"] for link in links) < twin["total_mass_kg"] / 4
+    with pytest.raises(kinediff.InputError):
+        laptop.save(tmp_path / "bad", density=-1.0)
+    assert not (tmp_path / "bad").exists()
 
     assert (out / "preview.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (out / "articulated/sweep.png").is_file()
