@@ -13,6 +13,7 @@ mod progress;
 mod reconstruct_canonical_cmd;
 mod reconstruct_cmd;
 mod train_cmd;
+mod view_cmd;
 
 use clap::{Parser, Subcommand};
 
@@ -52,6 +53,10 @@ enum Command {
     /// complete part-segmented mesh refined by joint-centric rounds, PLY / GLB / URDF exports and
     /// a preview; `--joints` re-articulates the result.
     Reconstruct(reconstruct_cmd::ReconstructArgs),
+    /// Writes OUT/viewer.html for a reconstruction folder OUT: one self-contained page (three.js
+    /// inlined, opens from file://) with the parts in their preview colours, the observed points,
+    /// the joint axes and a slider per joint that moves its part within the limits.
+    View(view_cmd::ViewArgs),
 }
 
 fn main() {
@@ -72,6 +77,7 @@ fn main() {
         Command::Generate(args) => generate_cmd::run(args),
         Command::ReconstructCanonical(args) => reconstruct_canonical_cmd::run(args),
         Command::Reconstruct(args) => reconstruct_cmd::run(args),
+        Command::View(args) => view_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

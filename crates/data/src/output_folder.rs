@@ -54,6 +54,72 @@ impl OwnerMarker {
         let files = list_files(dir)?.into_iter().filter(|f| f != MARKER).collect();
         Self::new(command, true, files).write(dir)
     }
+
+    /// Adds `rel` (relative to the marker's folder, `/`-separated) to the files kinediff wrote,
+    /// keeping the list sorted; false when it was listed already.
+    pub fn add_file(&mut self, rel: &str) -> bool {
+        match self.files.binary_search_by(|f| f.as_str().cmp(rel)) {
+            Ok(_) => false,
+            Err(i) => {
+                self.files.insert(i, rel.to_string());
+                true
+            }
+        }
+    }
+}
+
+/// The folder that owns `file`: the nearest folder at or above it holding a marker, when that
+/// marker lists `file` (so kinediff wrote it), with the marker and `file`'s path relative to it.
+/// `None` for a file kinediff's nearest marker does not list or with no marker above it.
+pub fn owner_of(file: &Path) -> Result<Option<(PathBuf, OwnerMarker, String)>> {
+    let abs = absolute_file(file)?;
+    let mut dir = abs.parent();
+    while let Some(d) = dir {
+        if d.join(MARKER).is_file() {
+            // An unreadable marker owns nothing: the folder is then treated as a user's.
+            let Ok(Some(marker)) = OwnerMarker::read(d) else { return Ok(None) };
+            let rel = relative(&abs, d);
+            return Ok(marker.files.iter().any(|f| *f == rel).then_some((d.to_path_buf(), marker, rel)));
+        }
+        dir = d.parent();
+    }
+    Ok(None)
+}
+
+/// Records `added`, a file written into a sealed output after the fact (`kinediff view`'s page
+/// beside a reconstruction), in the marker of the folder owning `sealed` (a file that marker
+/// lists), so that `--force` may still replace that folder. Does nothing when no kinediff folder
+/// owns `sealed` or `added` lies outside the owner; returns the owner folder it updated.
+/// Call it before writing `added`: a marker listing a file that is not there refuses nothing.
+pub fn record_added_file(sealed: &Path, added: &Path) -> Result<Option<PathBuf>> {
+    let Some((dir, mut marker, _)) = owner_of(sealed)? else { return Ok(None) };
+    let added = absolute_file(added)?;
+    if !added.starts_with(&dir) {
+        return Ok(None);
+    }
+    if marker.add_file(&relative(&added, &dir)) {
+        marker.write(&dir)?;
+    }
+    Ok(Some(dir))
+}
+
+/// `file` with its folder made canonical (the file itself need not exist yet).
+fn absolute_file(file: &Path) -> Result<PathBuf> {
+    let parent = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = file.file_name().ok_or_else(|| DataError::Invalid(format!("{} names no file", file.display())))?;
+    Ok(std::fs::canonicalize(parent).map_err(|e| DataError::io(parent, e))?.join(name))
+}
+
+/// `path` below `dir`, `/`-separated.
+fn relative(path: &Path, dir: &Path) -> String {
+    let rel = path.strip_prefix(dir).unwrap_or(path);
+    rel.components()
+        .filter_map(|c| match c {
+            Component::Normal(s) => Some(s.to_string_lossy().into_owned()),
+            _ => None,
+        })
+        .collect::<Vec<_>>()
+        .join("/")
 }
 
 /// What is at an output path that may be written.
@@ -353,6 +419,35 @@ mod tests {
         std::fs::write(p.join("mine"), b"x").unwrap();
         assert!(err(write_folder(&out, true, "test", ok_write)).contains("in the way"));
         assert!(p.join("mine").is_file());
+    }
+
+    /// A file added to a sealed output (a viewer page) is recorded in the owner's marker, nested
+    /// or not, so --force still replaces the folder; a folder kinediff did not write is left be.
+    #[test]
+    fn a_file_added_after_sealing_is_recorded_in_the_owners_marker() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("demo");
+        write_folder(&out, false, "test", |d| {
+            std::fs::create_dir_all(d.join("rec")).map_err(|e| DataError::io(d, e))?;
+            std::fs::write(d.join("rec/result.json"), b"{}").map_err(|e| DataError::io(d, e))
+        })
+        .unwrap();
+        let (sealed, page) = (out.join("rec/result.json"), out.join("rec/viewer.html"));
+        assert_eq!(record_added_file(&sealed, &page).unwrap().as_deref(), Some(std::fs::canonicalize(&out).unwrap().as_path()));
+        std::fs::write(&page, b"<html>").unwrap();
+        let marker = OwnerMarker::read(&out).unwrap().unwrap();
+        assert_eq!(marker.files, vec!["rec/result.json", "rec/viewer.html"]);
+        // Twice: listed once.
+        record_added_file(&sealed, &page).unwrap();
+        assert_eq!(OwnerMarker::read(&out).unwrap().unwrap(), marker);
+        write_folder(&out, true, "test", ok_write).unwrap();
+        // A page written outside the owner, or beside files no marker lists: nothing recorded.
+        assert_eq!(record_added_file(&out.join("result.json"), &tmp.path().join("page.html")).unwrap(), None);
+        let user = tmp.path().join("user");
+        std::fs::create_dir_all(&user).unwrap();
+        std::fs::write(user.join("result.json"), b"{}").unwrap();
+        assert_eq!(record_added_file(&user.join("result.json"), &user.join("viewer.html")).unwrap(), None);
+        assert!(!user.join(MARKER).exists());
     }
 
     #[test]
