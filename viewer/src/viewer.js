@@ -132,12 +132,30 @@ async function main() {
 
   // Joints: the child's local matrix follows the slider; the axis hangs on the parent.
   const joints = data.joints.map((j) => ({ ...j, value: j.state, node: parts.get(j.child), parentNode: parts.get(j.parent) }));
-  const axes = new THREE.Group();
   for (const j of joints) {
     if (!j.node || !j.parentNode) throw new Error(`joint '${j.name}' links parts that object.glb lacks`);
     j.node.matrixAutoUpdate = false;
     j.node.matrix.copy(jointMatrix(j, j.value));
-    j.node.matrixWorldNeedsUpdate = true;
+  }
+
+  // The object's extent over each joint's range, for the framing below (before the axes are
+  // added: they reach past it).
+  const box = new THREE.Box3();
+  const expand = () => {
+    scene.updateMatrixWorld(true);
+    box.expandByObject(gltf.scene);
+  };
+  expand();
+  for (const j of joints) {
+    for (const t of j.limits) {
+      j.node.matrix.copy(jointMatrix(j, t));
+      expand();
+    }
+    j.node.matrix.copy(jointMatrix(j, j.value));
+  }
+  scene.updateMatrixWorld(true);
+
+  for (const j of joints) {
     // The child at rest, in its parent's frame: where to draw the axis and how long.
     const rest = new THREE.Box3();
     for (const m of ownMeshes(j.node, partNodes)) {
@@ -166,8 +184,6 @@ async function main() {
   }
 
   // Start from the depth camera's line of sight through the object, framed on it.
-  scene.updateMatrixWorld(true);
-  const box = new THREE.Box3().setFromObject(base);
   const sphere = box.isEmpty() ? new THREE.Sphere(new THREE.Vector3(0, 0, 1), 0.3) : box.getBoundingSphere(new THREE.Sphere());
   const sight = sphere.center.lengthSq() > 1e-12 ? sphere.center.clone().normalize() : new THREE.Vector3(0, 0, 1);
   camera.up.set(0, -1, 0);
@@ -182,7 +198,7 @@ async function main() {
     camera.aspect = w / h;
     const half = THREE.MathUtils.degToRad(FOV_DEG) / 2;
     const fit = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
-    const dist = (1.15 * sphere.radius) / Math.sin(fit);
+    const dist = sphere.radius / Math.sin(fit);
     camera.position.copy(sphere.center).addScaledVector(sight, -dist);
     camera.near = dist / 100;
     camera.far = dist * 100;
