@@ -58,6 +58,8 @@ pub enum ViewError {
     Exists(PathBuf),
     /// The page's path is a folder or a link.
     NotAFile(PathBuf),
+    /// The folder the page would go into does not exist.
+    NoFolderFor(PathBuf),
 }
 
 impl fmt::Display for ViewError {
@@ -72,6 +74,7 @@ impl fmt::Display for ViewError {
             Self::Bad { path, why } => write!(f, "{}: {why}", path.display()),
             Self::Exists(p) => write!(f, "{} exists; pass --force to replace it", p.display()),
             Self::NotAFile(p) => write!(f, "{}: is a folder or a symbolic link; name a file for the page (--out FILE)", p.display()),
+            Self::NoFolderFor(p) => write!(f, "{}: its folder does not exist (kinediff view creates no folder)", p.display()),
         }
     }
 }
@@ -128,6 +131,9 @@ pub struct Scene {
 pub fn run(a: ViewArgs) -> Result<()> {
     let page_path = a.out.clone().unwrap_or_else(|| a.dir.join("viewer.html"));
     // Refuse before reading: nothing to do when the page may not be written.
+    if !a.dir.is_dir() {
+        return Err(ViewError::NotAFolder(a.dir).into());
+    }
     check_page_path(&page_path, a.force)?;
     let scene = read_scene(&a.dir)?;
     let page = render_page(&scene)?;
@@ -139,10 +145,14 @@ pub fn run(a: ViewArgs) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a page path that is a folder or a link, or exists without `force`.
+/// Refuses a page path that is a folder or a link, exists without `force`, or whose folder is
+/// missing.
 fn check_page_path(path: &Path, force: bool) -> Result<(), ViewError> {
     match std::fs::symlink_metadata(path) {
-        Err(_) => Ok(()),
+        Err(_) => {
+            let parent = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+            if parent.is_dir() { Ok(()) } else { Err(ViewError::NoFolderFor(path.to_path_buf())) }
+        }
         Ok(m) if m.is_file() => if force { Ok(()) } else { Err(ViewError::Exists(path.to_path_buf())) },
         Ok(_) => Err(ViewError::NotAFile(path.to_path_buf())),
     }

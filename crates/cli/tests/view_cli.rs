@@ -99,6 +99,10 @@ fn view_writes_a_self_contained_page_and_refuses_what_is_not_a_reconstruction() 
     assert!(!page_path.exists(), "the demo replaced its folder, page included");
 
     // Refusals name the folder or file at fault and write no page.
+    let e = err(&kinediff(&["view", r, "--out", tmp.path().join("no/such/page.html").to_str().unwrap()]));
+    assert!(e.contains("its folder does not exist"), "{e}");
+    let e = err(&kinediff(&["view", r, "--out", tmp.path().to_str().unwrap()]));
+    assert!(e.contains("is a folder"), "{e}");
     let e = err(&kinediff(&["view", demo.to_str().unwrap()]));
     assert!(e.contains("not a reconstruction folder") && e.contains("result.json"), "{e}");
     let e = err(&kinediff(&["view", rec.join("result.json").to_str().unwrap()]));

@@ -79,7 +79,7 @@ pub fn owner_of(file: &Path) -> Result<Option<(PathBuf, OwnerMarker, String)>> {
             // An unreadable marker owns nothing: the folder is then treated as a user's.
             let Ok(Some(marker)) = OwnerMarker::read(d) else { return Ok(None) };
             let rel = relative(&abs, d);
-            return Ok(marker.files.iter().any(|f| *f == rel).then_some((d.to_path_buf(), marker, rel)));
+            return Ok(marker.files.contains(&rel).then_some((d.to_path_buf(), marker, rel)));
         }
         dir = d.parent();
     }
