@@ -191,11 +191,15 @@ async function main() {
   controls.target.copy(sphere.center);
 
   const render = () => renderer.render(scene, camera);
-  const frame = () => {
+  const resize = () => {
     const w = Math.max(1, view.clientWidth);
     const h = Math.max(1, view.clientHeight);
     renderer.setSize(w, h);
     camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  };
+  const frame = () => {
+    resize();
     const half = THREE.MathUtils.degToRad(FOV_DEG) / 2;
     const fit = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
     const dist = sphere.radius / Math.sin(fit);
@@ -207,9 +211,9 @@ async function main() {
   };
   frame();
   controls.addEventListener('change', render);
-  // Re-frame when the page changes size: the view starts over from the depth camera.
+  // A resize keeps the view where the user left it.
   new ResizeObserver(() => {
-    frame();
+    resize();
     render();
   }).observe(view);
 

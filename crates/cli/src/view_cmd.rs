@@ -65,7 +65,11 @@ pub enum ViewError {
 impl fmt::Display for ViewError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NotAFolder(p) => write!(f, "{}: not a folder (kinediff view reads the folder kinediff reconstruct --out wrote)", p.display()),
+            Self::NotAFolder(p) => write!(
+                f,
+                "{}: not a folder (kinediff view reads the folder kinediff reconstruct --out wrote)",
+                p.display()
+            ),
             Self::Missing { dir, file } => write!(
                 f,
                 "{}: not a reconstruction folder: it has no {file} (kinediff reconstruct --out writes result.json, object.glb and observed.ply)",
@@ -73,8 +77,12 @@ impl fmt::Display for ViewError {
             ),
             Self::Bad { path, why } => write!(f, "{}: {why}", path.display()),
             Self::Exists(p) => write!(f, "{} exists; pass --force to replace it", p.display()),
-            Self::NotAFile(p) => write!(f, "{}: is a folder or a symbolic link; name a file for the page (--out FILE)", p.display()),
-            Self::NoFolderFor(p) => write!(f, "{}: its folder does not exist (kinediff view creates no folder)", p.display()),
+            Self::NotAFile(p) => {
+                write!(f, "{}: is a folder or a symbolic link; name a file for the page (--out FILE)", p.display())
+            }
+            Self::NoFolderFor(p) => {
+                write!(f, "{}: its folder does not exist (kinediff view creates no folder)", p.display())
+            }
         }
     }
 }
@@ -153,7 +161,13 @@ fn check_page_path(path: &Path, force: bool) -> Result<(), ViewError> {
             let parent = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
             if parent.is_dir() { Ok(()) } else { Err(ViewError::NoFolderFor(path.to_path_buf())) }
         }
-        Ok(m) if m.is_file() => if force { Ok(()) } else { Err(ViewError::Exists(path.to_path_buf())) },
+        Ok(m) if m.is_file() => {
+            if force {
+                Ok(())
+            } else {
+                Err(ViewError::Exists(path.to_path_buf()))
+            }
+        }
         Ok(_) => Err(ViewError::NotAFile(path.to_path_buf())),
     }
 }
@@ -183,17 +197,30 @@ pub fn read_scene(dir: &Path) -> Result<Scene, ViewError> {
     for (i, j) in result.joints.iter().enumerate() {
         let at = |field: &str, why: String| bad(&result_path, format!("joints[{i}].{field}: {why}"));
         let index = |field: &str, name: &str| {
-            names.iter().position(|n| *n == name).ok_or_else(|| at(field, format!("'{name}' is not one of the parts {names:?}")))
+            names
+                .iter()
+                .position(|n| *n == name)
+                .ok_or_else(|| at(field, format!("'{name}' is not one of the parts {names:?}")))
         };
         let (parent, child) = (index("parent", &j.parent)?, index("child", &j.child)?);
-        let axis = Vec3::from(j.axis_canonical).try_normalize().ok_or_else(|| at("axis_canonical", "zero or not finite".into()))?;
+        let axis = Vec3::from(j.axis_canonical)
+            .try_normalize()
+            .ok_or_else(|| at("axis_canonical", "zero or not finite".into()))?;
         if !Vec3::from(j.origin_canonical).is_finite() {
             return Err(at("origin_canonical", "not finite".into()));
         }
         if !(j.limits[0].is_finite() && j.limits[1].is_finite() && j.limits[0] <= j.limits[1]) {
             return Err(at("limits", format!("{:?} is not a finite range", j.limits)));
         }
-        let joint = Joint { name: j.name.clone(), kind: j.kind, parent, child, axis, origin: j.origin_canonical.into(), limits: j.limits };
+        let joint = Joint {
+            name: j.name.clone(),
+            kind: j.kind,
+            parent,
+            child,
+            axis,
+            origin: j.origin_canonical.into(),
+            limits: j.limits,
+        };
         if !joint.within_limits(j.state) {
             return Err(at("state", format!("{} is outside the limits {:?}", j.state, j.limits)));
         }
@@ -206,9 +233,13 @@ pub fn read_scene(dir: &Path) -> Result<Scene, ViewError> {
     let glb = std::fs::read(&glb_path).map_err(|e| bad(&glb_path, e.to_string()))?;
     check_glb(&glb, &names, &result.joints, &joints).map_err(|why| bad(&glb_path, why))?;
     let (points, labels) = read_ply_points(&observed_path).map_err(|e| bad(&observed_path, e.to_string()))?;
-    let labels = labels.ok_or_else(|| bad(&observed_path, "has no vertex property 'label' (the part of each point)"))?;
+    let labels =
+        labels.ok_or_else(|| bad(&observed_path, "has no vertex property 'label' (the part of each point)"))?;
     if let Some((i, l)) = labels.iter().enumerate().find(|(_, l)| **l as usize >= names.len()) {
-        return Err(bad(&observed_path, format!("vertex {i} has label {l}, but result.json has {} parts", names.len())));
+        return Err(bad(
+            &observed_path,
+            format!("vertex {i} has label {l}, but result.json has {} parts", names.len()),
+        ));
     }
     if let Some(i) = points.iter().position(|p| !p.is_finite()) {
         return Err(bad(&observed_path, format!("vertex {i} is not finite")));
@@ -285,7 +316,9 @@ fn check_glb(glb: &[u8], names: &[&str], spec: &[JointJson], joints: &[Joint]) -
     if u32_at(8).map(|n| n as usize) != Some(glb.len()) {
         return Err(format!("the header's length {:?} is not the file's {} bytes", u32_at(8), glb.len()));
     }
-    let (Some(len), Some(kind)) = (u32_at(12), u32_at(16)) else { return Err("truncated before its JSON chunk".into()) };
+    let (Some(len), Some(kind)) = (u32_at(12), u32_at(16)) else {
+        return Err("truncated before its JSON chunk".into());
+    };
     if kind != 0x4E4F534A {
         return Err("its first chunk is not JSON".into());
     }
@@ -298,7 +331,9 @@ fn check_glb(glb: &[u8], names: &[&str], spec: &[JointJson], joints: &[Joint]) -
         index.push(node_of(n).ok_or_else(|| format!("has no node named '{n}' (a part of result.json)"))?);
     }
     let parent_of = |i: usize| {
-        nodes.iter().position(|n| n["children"].as_array().is_some_and(|c| c.iter().any(|c| c.as_u64() == Some(i as u64))))
+        nodes
+            .iter()
+            .position(|n| n["children"].as_array().is_some_and(|c| c.iter().any(|c| c.as_u64() == Some(i as u64))))
     };
     for (j, jt) in spec.iter().zip(joints) {
         let child = index[jt.child];
@@ -306,11 +341,14 @@ fn check_glb(glb: &[u8], names: &[&str], spec: &[JointJson], joints: &[Joint]) -
             return Err(format!("node '{}' is not a child of node '{}' (joint '{}')", j.child, j.parent, j.name));
         }
         let (q, t) = (&nodes[child]["rotation"], &nodes[child]["translation"]);
-        let num = |v: &serde_json::Value, k: usize, default: f32| v.get(k).and_then(|x| x.as_f64()).map_or(default, |x| x as f32);
+        let num = |v: &serde_json::Value, k: usize, default: f32| {
+            v.get(k).and_then(|x| x.as_f64()).map_or(default, |x| x as f32)
+        };
         let rot = Quat::from_xyzw(num(q, 0, 0.0), num(q, 1, 0.0), num(q, 2, 0.0), num(q, 3, 1.0));
         let trans = Vec3::new(num(t, 0, 0.0), num(t, 1, 0.0), num(t, 2, 0.0));
         let want = jt.transform(j.state);
-        let rot_err = (Mat3::from_quat(rot.normalize()) - want.rot).to_cols_array().iter().fold(0.0f32, |a, b| a.max(b.abs()));
+        let rot_err =
+            (Mat3::from_quat(rot.normalize()) - want.rot).to_cols_array().iter().fold(0.0f32, |a, b| a.max(b.abs()));
         if nodes[child].get("matrix").is_some() || rot_err > 1e-3 || trans.distance(want.trans) > 1e-4 {
             return Err(format!(
                 "node '{}' is not placed at joint '{}''s state {} (the page moves parts by result.json's joints)",
@@ -335,7 +373,8 @@ fn base64(bytes: &[u8]) -> String {
     const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
     for c in bytes.chunks(3) {
-        let n = (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
+        let n =
+            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
         for k in 0..4 {
             out.push(if k <= c.len() { ABC[(n >> (18 - 6 * k)) as usize & 63] as char } else { '=' });
         }
@@ -349,7 +388,15 @@ mod tests {
 
     #[test]
     fn base64_matches_rfc_4648() {
-        for (raw, enc) in [("", ""), ("f", "Zg=="), ("fo", "Zm8="), ("foo", "Zm9v"), ("foob", "Zm9vYg=="), ("fooba", "Zm9vYmE="), ("foobar", "Zm9vYmFy")] {
+        for (raw, enc) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
             assert_eq!(base64(raw.as_bytes()), enc);
         }
         assert_eq!(base64(&[0xfb, 0xff]), "+/8=");

@@ -63,7 +63,8 @@ fn view_writes_a_self_contained_page_and_refuses_what_is_not_a_reconstruction() 
 
     // The page carries result.json's joints, object.glb byte for byte and the observed points.
     let data = page_data(&page);
-    let result: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(rec.join("result.json")).unwrap()).unwrap();
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(rec.join("result.json")).unwrap()).unwrap();
     let (joints, want) = (data["joints"].as_array().unwrap(), result["joints"].as_array().unwrap());
     assert_eq!(joints.len(), want.len());
     for (j, w) in joints.iter().zip(want) {
