@@ -19,7 +19,7 @@ pub struct TwinArgs {
     pub collision_pieces: u32,
     /// Voxels along a part's longest side in its convex decomposition (finer: tighter pieces,
     /// slower export).
-    #[arg(long, default_value_t = 48, value_parser = clap::value_parser!(u32).range(8..=256))]
+    #[arg(long, default_value_t = 32, value_parser = clap::value_parser!(u32).range(8..=256))]
     pub collision_resolution: u32,
 }
 

@@ -22,7 +22,7 @@ impl Default for ConvexDecompositionConfig {
     fn default() -> Self {
         // Resolution 48 keeps a laptop's 1 cm lid at about 3 voxels while the decomposition of a
         // part stays within a few hundred milliseconds (docs/twin.md, "Collision").
-        Self { resolution: 48, max_pieces: 16, concavity: 0.01 }
+        Self { resolution: 32, max_pieces: 16, concavity: 0.01 }
     }
 }
 

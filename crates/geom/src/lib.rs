@@ -9,6 +9,7 @@ pub mod convex_decomposition;
 pub mod error;
 pub mod isosurface;
 pub mod joint;
+pub mod label_grid;
 pub mod joint_error;
 pub mod marching_tetrahedra;
 pub mod mass_properties;

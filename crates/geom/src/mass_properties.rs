@@ -69,16 +69,23 @@ pub fn voxel_mass(mesh: &TriMesh, density: f32, max_voxels: usize) -> Result<Rig
     let sdf = MeshSdf::with_sign_mode(mesh, SignMode::PseudoNormal)?;
     let centre = |i: u32, j: u32, k: u32| lo + (Vec3::new(i as f32, j as f32, k as f32) + 0.5) * h;
     let (mut count, mut first, mut second) = (0usize, DVec3::ZERO, glam::DMat3::ZERO);
-    for k in 0..n.z {
-        for j in 0..n.y {
-            for i in 0..n.x {
-                let c = centre(i, j, k);
-                if sdf.signed_distance(c) < 0.0 {
-                    let r = c.as_dvec3();
-                    count += 1;
-                    first += r;
-                    second += glam::DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+    for j in 0..n.y {
+        for i in 0..n.x {
+            // Along a column, the centres closer than |d| to one with signed distance d share its
+            // sign: one query classifies them all (sphere tracing), most of a bulky part at once.
+            let mut k = 0;
+            while k < n.z {
+                let d = sdf.signed_distance(centre(i, j, k));
+                let run = ((d.abs() / h) as u32).max(1).min(n.z - k);
+                if d < 0.0 {
+                    for kk in k..k + run {
+                        let r = centre(i, j, kk).as_dvec3();
+                        count += 1;
+                        first += r;
+                        second += glam::DMat3::from_cols(r * r.x, r * r.y, r * r.z);
+                    }
                 }
+                k += run;
             }
         }
     }

@@ -191,11 +191,9 @@ fn scalar_def(name: &str, t: ScalarType) -> PropertyDef {
 }
 
 /// The `vertex` element definition and payload for the writers.
-fn vertex_element(
-    points: &[Vec3],
-    colors: Option<&[[u8; 3]]>,
-    labels: Option<&[u32]>,
-) -> Result<(ElementDef, Vec<PlyOut>), GeomError> {
+/// Refuses colours or labels of another length than the points, a label an int cannot hold, or
+/// a point that is not finite.
+fn check_vertex_data(points: &[Vec3], colors: Option<&[[u8; 3]]>, labels: Option<&[u32]>) -> Result<(), GeomError> {
     if let Some(c) = colors
         && c.len() != points.len()
     {
@@ -212,6 +210,15 @@ fn vertex_element(
     if let Some(i) = points.iter().position(|p| !p.is_finite()) {
         return Err(GeomError::Invalid(format!("PLY: vertex {i} is not finite ({})", points[i])));
     }
+    Ok(())
+}
+
+fn vertex_element(
+    points: &[Vec3],
+    colors: Option<&[[u8; 3]]>,
+    labels: Option<&[u32]>,
+) -> Result<(ElementDef, Vec<PlyOut>), GeomError> {
+    check_vertex_data(points, colors, labels)?;
     let mut def = ElementDef::new("vertex".to_string());
     for a in ["x", "y", "z"] {
         def.properties.add(scalar_def(a, ScalarType::Float));
@@ -265,15 +272,42 @@ pub fn write_ply(path: impl AsRef<Path>, mesh: &TriMesh, colors: Option<&[[u8; 3
 }
 
 /// Writes a point cloud as binary little-endian PLY, with optional colours and an int `label`
-/// property per point.
+/// property per point (the layout [`write_ply`]'s vertices have, written directly: a depth
+/// camera's millions of points take tens of milliseconds, not the element writer's seconds).
 pub fn write_point_cloud_ply(
     path: impl AsRef<Path>,
     points: &[Vec3],
     colors: Option<&[[u8; 3]]>,
     labels: Option<&[u32]>,
 ) -> Result<(), GeomError> {
-    let vertex = vertex_element(points, colors, labels)?;
-    write_ply_elements(path.as_ref(), vec![vertex])
+    // The same checks as every PLY vertex element.
+    check_vertex_data(points, colors, labels)?;
+    let mut header = format!("ply\nformat binary_little_endian 1.0\ncomment written by kinediff\nelement vertex {}\n", points.len());
+    header.push_str("property float x\nproperty float y\nproperty float z\n");
+    if colors.is_some() {
+        header.push_str("property uchar red\nproperty uchar green\nproperty uchar blue\n");
+    }
+    if labels.is_some() {
+        header.push_str("property int label\n");
+    }
+    header.push_str("end_header\n");
+    let stride = 12 + if colors.is_some() { 3 } else { 0 } + if labels.is_some() { 4 } else { 0 };
+    let mut body = Vec::with_capacity(points.len() * stride);
+    for (i, p) in points.iter().enumerate() {
+        for c in p.to_array() {
+            body.extend_from_slice(&c.to_le_bytes());
+        }
+        if let Some(c) = colors {
+            body.extend_from_slice(&c[i]);
+        }
+        if let Some(l) = labels {
+            body.extend_from_slice(&(l[i] as i32).to_le_bytes());
+        }
+    }
+    write_atomic(path.as_ref(), |w| {
+        w.write_all(header.as_bytes())?;
+        w.write_all(&body)
+    })
 }
 
 /// Parses a PLY file (ascii or binary) into the crate's element representation.
@@ -884,6 +918,15 @@ mod tests {
         // A point cloud is not a mesh.
         let err = read_ply(&path).unwrap_err().to_string();
         assert!(err.contains("p.ply") && err.contains("'face'"), "{err}");
+        // Byte for byte what the element writer makes of the same vertices.
+        let colours: Vec<[u8; 3]> = (0..50).map(|i| [i as u8, 2, 250]).collect();
+        for (c, l) in [(Some(&colours[..]), Some(&labels[..])), (None, None)] {
+            write_point_cloud_ply(&path, &pts, c, l).unwrap();
+            let other = dir.path().join("q.ply");
+            write_ply_elements(&other, vec![vertex_element(&pts, c, l).unwrap()]).unwrap();
+            assert_eq!(std::fs::read(&path).unwrap(), std::fs::read(&other).unwrap());
+        }
+        assert!(write_point_cloud_ply(&path, &pts, Some(&colours[..3]), None).is_err());
     }
 
     #[test]

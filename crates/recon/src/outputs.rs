@@ -23,10 +23,13 @@ use serde_json::json;
 use std::path::Path;
 use std::time::Instant;
 
-/// Observed points labelled through the decoder at most; beyond, a stride of this many is
-/// decoded and every other point takes its nearest decoded neighbour's label, so writing stays
-/// flat in the cloud's size (docs/recon.md, "Outputs").
-pub const DECODED_LABELS: usize = 20_000;
+/// Observed points labelled through the decoder at most (about 12 µs each); beyond, a stride of
+/// this many is decoded and every other point takes the label of the decoded point nearest its
+/// cell of a [`LABEL_CELLS`] grid, so writing stays flat in the cloud's size (docs/recon.md,
+/// "Outputs").
+pub const DECODED_LABELS: usize = 4096;
+/// Cells of the grid that spreads the decoded labels: a laptop's are about 7 mm.
+pub const LABEL_CELLS: usize = 100_000;
 
 /// The computed reconstruction and its mesh, before anything is written.
 pub struct Outputs {
@@ -67,7 +70,6 @@ impl Outputs {
         let t = Instant::now();
         let best = self.rec.best();
         let names = models.vae.part_names().to_vec();
-        let stems: Vec<String> = names.iter().map(|n| file_stem(n)).collect();
         write_json(
             &dir.join("config.json"),
             &json!({
@@ -83,22 +85,64 @@ impl Outputs {
                 "generator": concat!("kinediff ", env!("CARGO_PKG_VERSION")),
             }),
         )?;
-        let labels = self.observed_labels(models, points)?;
-        let colours: Vec<[u8; 3]> = labels.iter().map(|l| part_color(*l as usize)).collect();
-        write_point_cloud_ply(dir.join("observed.ply"), points, Some(&colours), Some(&labels))?;
+        let rgba: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
+        // Three jobs at once: the twin (convex decomposition, mass: CPU), the observed cloud (a
+        // depth camera's millions of points: mostly the disk) and the meshes and previews.
+        let category = models.category().to_string();
+        let (urdf_dir, rest, tree) = (dir.join("urdf"), &self.mesh.rest, &best.joints);
+        let (urdf, twin_ms, labels) = std::thread::scope(|scope| -> Result<_> {
+            let twin_job = scope.spawn(|| {
+                let t_twin = Instant::now();
+                let urdf = crate::twin::urdf::write_urdf(&urdf_dir, &category, &names, rest, &rgba, tree, twin)?;
+                Ok::<_, ReconError>((urdf, t_twin.elapsed().as_secs_f64() * 1e3))
+            });
+            let views = self.observed_labels(models, points).and_then(|labels| {
+                let colours: Vec<[u8; 3]> = labels.iter().map(|l| part_color(*l as usize)).collect();
+                std::thread::scope(|inner| {
+                    let cloud_job = inner.spawn(|| {
+                        write_point_cloud_ply(dir.join("observed.ply"), points, Some(&colours), Some(&labels))
+                    });
+                    let meshes = self.write_meshes(points, source, states, &names, &rgba, &labels, dir);
+                    cloud_job.join().map_err(|_| ReconError::Invalid("writing observed.ply panicked".into()))??;
+                    meshes
+                })?;
+                Ok(labels)
+            });
+            let (urdf, twin_ms) =
+                twin_job.join().map_err(|_| ReconError::Invalid("the URDF export panicked".into()))??;
+            Ok((urdf, twin_ms, views?))
+        })?;
+        let write_ms = t.elapsed().as_secs_f64() * 1e3;
+        let mut result = self.result_json(models, &labels, &urdf.path, dir, states, load_ms, write_ms)?;
+        result["times_ms"]["twin"] = json!(twin_ms);
+        result["twin"] = twin_json(&urdf);
+        write_json(&dir.join("result.json"), &result)?;
+        Ok(())
+    }
 
+    /// Writes `parts/*.ply` (camera frame), `object.glb` with its joint sweeps, `preview.png`
+    /// (observed points coloured by `labels`), and `articulated/` for each of `states`.
+    #[allow(clippy::too_many_arguments)]
+    fn write_meshes(
+        &self,
+        points: &[Vec3],
+        source: &Source,
+        states: &[Vec<f32>],
+        names: &[String],
+        rgba: &[[f32; 4]],
+        labels: &[u32],
+        dir: &Path,
+    ) -> Result<()> {
+        let best = self.rec.best();
+        let stems: Vec<String> = names.iter().map(|n| file_stem(n)).collect();
         let cam = self.mesh.camera_parts(best, &best.q)?;
         let parts_dir = dir.join("parts");
         create_dir(&parts_dir)?;
         for (k, m) in cam.iter().enumerate() {
             write_ply(parts_dir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
         }
-        let rgba: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
         let nodes = articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?;
         write_animated_glb(dir.join("object.glb"), &nodes, &joint_sweeps(&best.joints, &best.q)?)?;
-        let t_twin = Instant::now();
-        let urdf = crate::twin::urdf::write_urdf(&dir.join("urdf"), models.category(), &names, &self.mesh.rest, &rgba, &best.joints, twin)?;
-        let twin_ms = t_twin.elapsed().as_secs_f64() * 1e3;
 
         let camera = match source {
             Source::Depth(i) => *i,
@@ -133,19 +177,16 @@ impl Outputs {
         if !extra.is_empty() {
             let all: Vec<TriMesh> = extra.iter().flat_map(|(_, c)| c.iter().cloned()).collect();
             let f = framing(&all);
-            let imgs: Vec<_> = extra.iter().map(|(_, c)| three_quarter_parts(c, &three_quarter_intrinsics(), f)).collect();
+            let imgs: Vec<_> =
+                extra.iter().map(|(_, c)| three_quarter_parts(c, &three_quarter_intrinsics(), f)).collect();
             encode_png(&dir.join("articulated").join("sweep.png"), &image::DynamicImage::ImageRgb8(hstack(&imgs)))?;
         }
-        let write_ms = t.elapsed().as_secs_f64() * 1e3;
-        let mut result = self.result_json(models, &labels, &urdf.path, dir, states, load_ms, write_ms)?;
-        result["times_ms"]["twin"] = json!(twin_ms);
-        result["twin"] = twin_json(&urdf);
-        write_json(&dir.join("result.json"), &result)?;
         Ok(())
     }
 
     /// The observed points' part labels by the decoder's segmentation head (the kept estimate):
-    /// up to [`DECODED_LABELS`] points decoded, the rest labelled as their nearest decoded one.
+    /// up to [`DECODED_LABELS`] points decoded, the others labelled from them by a
+    /// [`LabelGrid`](kinediff_geom::label_grid::LabelGrid).
     pub fn observed_labels(&self, models: &ModelSet, points: &[Vec3]) -> Result<Vec<u32>> {
         let best = self.rec.best();
         let inv = best.base.inverse();
@@ -159,8 +200,8 @@ impl Outputs {
         let decoded: Vec<Vec3> = picks.iter().map(|&i| inv.apply(points[i])).collect();
         let labels = field.sdf_and_labels(&decoded)?.1;
         let camera: Vec<Vec3> = picks.iter().map(|&i| points[i]).collect();
-        let nearest = kinediff_geom::chamfer::nearest_indices(points, &camera)?;
-        Ok(nearest.into_iter().map(|n| labels[n]).collect())
+        let grid = kinediff_geom::label_grid::LabelGrid::new(&camera, &labels, LABEL_CELLS)?;
+        Ok(points.iter().map(|p| grid.label(*p)).collect())
     }
 
     /// `result.json`'s content for a folder `dir` whose URDF is at `urdf`, with `labels` the
@@ -285,7 +326,13 @@ fn three_quarter_intrinsics() -> Intrinsics {
 
 /// The camera-frame parts shaded (none: a blank canvas), with at most `max_points` of the
 /// observed points drawn over them in their part's colour, darkened over a mesh so both show.
-fn overlay(parts_cam: &[TriMesh], points: &[Vec3], labels: &[u32], intr: &Intrinsics, max_points: usize) -> image::RgbImage {
+fn overlay(
+    parts_cam: &[TriMesh],
+    points: &[Vec3],
+    labels: &[u32],
+    intr: &Intrinsics,
+    max_points: usize,
+) -> image::RgbImage {
     use rand::SeedableRng;
     let mut img = shaded(parts_cam, intr);
     let shade = if parts_cam.is_empty() { 1.0 } else { 0.45 };

@@ -69,7 +69,7 @@ pub enum MassSource {
 
 /// Voxels over a part's bounding box when its mass is counted in voxels: a 7 mm laptop lid is
 /// then about four voxels thick.
-pub const MASS_VOXELS: usize = 100_000;
+pub const MASS_VOXELS: usize = 50_000;
 
 /// The mass of a part that encloses no volume: light enough not to matter, not zero, which a
 /// simulator would read as fixed.
