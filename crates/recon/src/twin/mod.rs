@@ -63,6 +63,10 @@ pub enum MassSource {
     /// Voxels inside the part mesh (the mesh is open or not manifold), [`MASS_VOXELS`] of them
     /// over its bounding box.
     Voxels,
+    /// The union of its convex collision pieces: the mesh is open and its voxels claim more
+    /// than [`VOXEL_TRUST`] times what the pieces or the mesh's own signed volume enclose (a
+    /// fragmented part whose surface gives no consistent inside).
+    CollisionPieces,
     /// Neither encloses any volume (an empty or flat part): a token mass, see [`TOKEN_MASS_KG`].
     Token,
 }
@@ -70,6 +74,11 @@ pub enum MassSource {
 /// Voxels over a part's bounding box when its mass is counted in voxels: a 7 mm laptop lid is
 /// then about four voxels thick.
 pub const MASS_VOXELS: usize = 50_000;
+
+/// How far the voxel volume of an open part may exceed the larger of its collision pieces' volume
+/// and its own signed volume before the voxels are distrusted (pieces are convex hulls, so they
+/// cover a consistent solid; a part that fits in neither is a sign test gone wrong).
+pub const VOXEL_TRUST: f32 = 2.0;
 
 /// The mass of a part that encloses no volume: light enough not to matter, not zero, which a
 /// simulator would read as fixed.
@@ -100,10 +109,16 @@ fn build_part(mesh: &TriMesh, density: f32, cfg: &TwinConfig) -> Result<TwinPart
     let closed = !mesh.faces.is_empty() && Topology::of(mesh).is_watertight() && mesh.signed_volume() > 0.0;
     let (mass, mass_source) = match (closed, solid_mass(std::slice::from_ref(mesh), density)) {
         (true, Ok(m)) => (m, MassSource::ClosedPartMesh),
-        _ => match voxel_mass(mesh, density, MASS_VOXELS) {
-            Ok(m) => (m, MassSource::Voxels),
-            Err(_) => (token_mass(mesh), MassSource::Token),
-        },
+        _ => {
+            let pieces = solid_mass(&collision, density).ok();
+            let bound = pieces.map_or(0.0, |p| p.volume_m3).max(mesh.signed_volume().abs());
+            match (voxel_mass(mesh, density, MASS_VOXELS), pieces) {
+                (Ok(v), _) if v.volume_m3 <= VOXEL_TRUST * bound => (v, MassSource::Voxels),
+                (_, Some(p)) => (p, MassSource::CollisionPieces),
+                (Ok(v), None) => (v, MassSource::Voxels),
+                (Err(_), None) => (token_mass(mesh), MassSource::Token),
+            }
+        }
     };
     let visual = match cfg.max_visual_faces {
         Some(n) => simplified(mesh, n),
@@ -126,9 +141,10 @@ mod tests {
     use kinediff_geom::Primitive;
 
     /// A closed cuboid takes its mass from itself; the same cuboid with a face removed from its
-    /// voxels, within a few percent; an empty part gets the token mass.
+    /// voxels, within a few percent; two open cubes wound inside out (whose voxels claim the
+    /// space between them) from their collision pieces; an empty part gets the token mass.
     #[test]
-    fn mass_comes_from_the_closed_mesh_else_the_pieces_else_a_token() {
+    fn mass_comes_from_the_closed_mesh_else_voxels_else_the_pieces_else_a_token() {
         let cuboid = Primitive::Cuboid { half: Vec3::new(0.15, 0.01, 0.1), round: 0.0 }.mesh();
         let mut open = cuboid.clone();
         open.faces.pop();
@@ -141,6 +157,19 @@ mod tests {
         assert!((parts[1].mass.mass_kg / truth - 1.0).abs() < 0.05, "{} against {truth}", parts[1].mass.mass_kg);
         assert!(parts[1].mass.center_of_mass.length() < 0.01);
         assert_eq!((parts[2].mass_source, parts[2].mass.mass_kg), (MassSource::Token, TOKEN_MASS_KG));
+
+        let cube = |x: f32| {
+            let mut c = Primitive::Cuboid { half: Vec3::splat(0.02), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::X * x));
+            c.faces.pop();
+            c.faces.iter_mut().for_each(|f| f.swap(1, 2));
+            c
+        };
+        let mut pair = cube(-0.2);
+        pair.append(&cube(0.2));
+        let inverted = build_parts(&[pair], 800.0, &TwinConfig::default()).unwrap();
+        assert_eq!(inverted[0].mass_source, MassSource::CollisionPieces);
+        let two = 800.0 * 2.0 * 0.04f32.powi(3);
+        assert!(inverted[0].mass.mass_kg < 1.5 * two, "{} against {two}", inverted[0].mass.mass_kg);
         assert!(parts[2].collision.is_empty());
         assert!(parts.iter().all(|p| p.visual.faces.len() <= 6));
         let bad = TwinConfig { density_kg_m3: Some(-1.0), ..Default::default() };
