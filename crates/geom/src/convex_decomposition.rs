@@ -20,8 +20,9 @@ pub struct ConvexDecompositionConfig {
 
 impl Default for ConvexDecompositionConfig {
     fn default() -> Self {
-        // Resolution 48 keeps a laptop's 1 cm lid at about 3 voxels while the decomposition of a
-        // part stays within a few hundred milliseconds (docs/twin.md, "Collision").
+        // The pieces are exact hulls of the mesh's own triangles, so a coarse lattice costs
+        // little accuracy: a twin at 32 had its masses within 3 % of one at 48, in 55–75 % of the
+        // time (docs/twin.md, "Collision").
         Self { resolution: 32, max_pieces: 16, concavity: 0.01 }
     }
 }

@@ -5,10 +5,10 @@
 /// Kilograms per cubic metre of enclosed part volume, by category.
 const DENSITIES: &[(&str, f32)] = &[
     ("laptop", 800.0),
-    ("eyeglasses", 700.0),
-    ("dishwasher", 160.0),
-    ("scissors", 2500.0),
-    ("drawer", 250.0),
+    ("eyeglasses", 1300.0),
+    ("dishwasher", 400.0),
+    ("scissors", 1200.0),
+    ("drawer", 160.0),
     ("box", 150.0),
     ("stapler", 2000.0),
     ("cutter", 1500.0),

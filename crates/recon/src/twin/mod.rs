@@ -72,7 +72,7 @@ pub enum MassSource {
 }
 
 /// Voxels over a part's bounding box when its mass is counted in voxels: a 7 mm laptop lid is
-/// then about four voxels thick.
+/// then about three voxels thick.
 pub const MASS_VOXELS: usize = 50_000;
 
 /// How far the voxel volume of an open part may exceed the larger of its collision pieces' volume
