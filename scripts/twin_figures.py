@@ -10,6 +10,9 @@
 
     KINEDIFF_BIN=target/release/kinediff python3 scripts/twin_figures.py --out runs/twin
 
+3. Where pybullet, mujoco and the glTF validator (tests/twin: npm ci) are installed: whether
+   each category's URDF loads in both and its GLB validates.
+
 Needs numpy. Re-running reuses the generated data and replaces the reconstructions.
 """
 
@@ -65,6 +68,7 @@ def main():
                 else f"| | {link['part']} | {link['mass_kg']:.3f} | {link['mass_from']} | {link['volume_m3'] * 1e6:.0f} | {link['collision_pieces']} | {link['visual_faces']} | | |"
             )
 
+    clients(a.out)
     print()
     print("| points | command wall (ms) | reconstruction (ms) | write (ms) | of which twin (ms) | wall / reconstruction |")
     print("|---|---|---|---|---|---|")
@@ -80,6 +84,30 @@ def main():
         wall, r = reconstruct(kd, c, path, a.out / f"{c}-{n}")
         t = r["times_ms"]
         print(f"| {n:,} | {wall:.0f} | {t['reconstruction']:.0f} | {t['write']:.0f} | {t['twin']:.0f} | {wall / t['reconstruction']:.2f} |")
+
+
+def clients(out):
+    """One row a category: its URDF in PyBullet and MuJoCo, its GLB through the validator."""
+    try:
+        import mujoco
+        import pybullet as pb
+    except ImportError:
+        print("\n(pybullet or mujoco not installed: no client check)")
+        return
+    validator = pathlib.Path(__file__).resolve().parents[1] / "tests" / "twin" / "validate_gltf.mjs"
+    print()
+    print("| category | PyBullet joints | MuJoCo joints, mass (kg) | glTF validator errors / warnings / animations |")
+    print("|---|---|---|---|")
+    for c in CATEGORIES:
+        urdf = next((out / c / "urdf").glob("*.urdf"))
+        cid = pb.connect(pb.DIRECT)
+        body = pb.loadURDF(str(urdf), flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=cid)
+        joints = sum(pb.getJointInfo(body, j, physicsClientId=cid)[2] != pb.JOINT_FIXED for j in range(pb.getNumJoints(body, physicsClientId=cid)))
+        pb.disconnect(cid)
+        model = mujoco.MjModel.from_xml_path(str(urdf))
+        r = json.loads(subprocess.run(["node", str(validator), str(out / c / "object.glb")], check=True, capture_output=True, text=True).stdout)
+        i = r["issues"]
+        print(f"| {c} | {joints} | {model.njnt}, {model.body_mass.sum():.2f} | {i['numErrors']} / {i['numWarnings']} / {r['info'].get('animationCount', 0)} |")
 
 
 if __name__ == "__main__":
