@@ -141,7 +141,7 @@ impl Outputs {
         for (k, m) in cam.iter().enumerate() {
             write_ply(parts_dir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
         }
-        let nodes = articulated_glb_nodes(&self.mesh.canonical.parts, &names, &rgba, &best.joints, &best.q)?;
+        let nodes = articulated_glb_nodes(&self.mesh.canonical.parts, names, rgba, &best.joints, &best.q)?;
         write_animated_glb(dir.join("object.glb"), &nodes, &joint_sweeps(&best.joints, &best.q)?)?;
 
         let camera = match source {
@@ -152,8 +152,8 @@ impl Outputs {
         let canon_parts = self.mesh.canonical_parts(best, &best.q)?;
         let frame = framing(&canon_parts);
         let preview = hstack(&[
-            overlay(&[], points, &labels, &intr, 6000),
-            overlay(&cam, points, &labels, &intr, 800),
+            overlay(&[], points, labels, &intr, 6000),
+            overlay(&cam, points, labels, &intr, 800),
             three_quarter_parts(&canon_parts, &three_quarter_intrinsics(), frame),
         ]);
         encode_png(&dir.join("preview.png"), &image::DynamicImage::ImageRgb8(preview))?;
@@ -170,7 +170,7 @@ impl Outputs {
                 write_ply(sdir.join(format!("{}.ply", stems[k])), m, Some(&vec![part_color(k); m.vertices.len()]))?;
             }
             let canon = self.mesh.canonical_parts(best, q)?;
-            let nodes = articulated_glb_nodes(&canon, &names, &rgba, &best.joints, q)?;
+            let nodes = articulated_glb_nodes(&canon, names, rgba, &best.joints, q)?;
             write_animated_glb(sdir.join("object.glb"), &nodes, &joint_sweeps(&best.joints, q)?)?;
             extra.push((q.clone(), canon));
         }

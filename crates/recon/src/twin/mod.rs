@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// How the twin is built.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct TwinConfig {
     /// Density of every part, kg/m³ (`None`: the category's, [`density::category_density`]).
     pub density_kg_m3: Option<f32>,
@@ -26,12 +26,6 @@ pub struct TwinConfig {
     pub collision: ConvexDecompositionConfig,
     /// Simplify each part's visual mesh to at most this many triangles (`None`: keep it whole).
     pub max_visual_faces: Option<usize>,
-}
-
-impl Default for TwinConfig {
-    fn default() -> Self {
-        Self { density_kg_m3: None, collision: ConvexDecompositionConfig::default(), max_visual_faces: None }
-    }
 }
 
 impl TwinConfig {
