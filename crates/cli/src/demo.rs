@@ -63,6 +63,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
         depth_png.display(),
         mask_png.display()
     );
+    println!("a page with a slider per joint: kinediff view {}", recon.display());
     Ok(())
 }
 

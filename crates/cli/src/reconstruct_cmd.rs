@@ -172,6 +172,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     println!("meshes: {} (camera frame), {} (kinematic tree)", a.out.join("parts").display(), a.out.join("object.glb").display());
     let urdf = kinediff_recon::twin::urdf::urdf_path(&a.out.join("urdf"), models.category());
     println!("URDF: {} ({}), outputs written in {write_ms:.0} ms", urdf.display(), twin_line(&a.out.join("result.json")));
+    println!("a page with a slider per joint: kinediff view {}", a.out.display());
     Ok(())
 }
 

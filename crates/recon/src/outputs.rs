@@ -28,8 +28,8 @@ use std::time::Instant;
 /// cell of a [`LABEL_CELLS`] grid, so writing stays flat in the cloud's size (docs/recon.md,
 /// "Outputs").
 pub const DECODED_LABELS: usize = 4096;
-/// Cells of the grid that spreads the decoded labels: a laptop's are about 7 mm.
-pub const LABEL_CELLS: usize = 100_000;
+/// Cells of the grid that spreads the decoded labels: a laptop's are about 1 cm.
+pub const LABEL_CELLS: usize = 40_000;
 
 /// The computed reconstruction and its mesh, before anything is written.
 pub struct Outputs {
@@ -86,31 +86,27 @@ impl Outputs {
             }),
         )?;
         let rgba: Vec<[f32; 4]> = (0..names.len()).map(part_rgba).collect();
-        // Three jobs at once: the twin (convex decomposition, mass: CPU), the observed cloud (a
-        // depth camera's millions of points: mostly the disk) and the meshes and previews.
+        // The labels first, on every core (the decoder's); then three jobs at once: the twin
+        // (convex decomposition, mass: CPU), the observed cloud (a depth camera's millions of
+        // points: mostly the disk) and the meshes and previews.
+        let labels = self.observed_labels(models, points)?;
+        let colours: Vec<[u8; 3]> = labels.iter().map(|l| part_color(*l as usize)).collect();
         let category = models.category().to_string();
         let (urdf_dir, rest, tree) = (dir.join("urdf"), &self.mesh.rest, &best.joints);
-        let (urdf, twin_ms, labels) = std::thread::scope(|scope| -> Result<_> {
+        let (urdf, twin_ms) = std::thread::scope(|scope| -> Result<_> {
             let twin_job = scope.spawn(|| {
                 let t_twin = Instant::now();
                 let urdf = crate::twin::urdf::write_urdf(&urdf_dir, &category, &names, rest, &rgba, tree, twin)?;
                 Ok::<_, ReconError>((urdf, t_twin.elapsed().as_secs_f64() * 1e3))
             });
-            let views = self.observed_labels(models, points).and_then(|labels| {
-                let colours: Vec<[u8; 3]> = labels.iter().map(|l| part_color(*l as usize)).collect();
-                std::thread::scope(|inner| {
-                    let cloud_job = inner.spawn(|| {
-                        write_point_cloud_ply(dir.join("observed.ply"), points, Some(&colours), Some(&labels))
-                    });
-                    let meshes = self.write_meshes(points, source, states, &names, &rgba, &labels, dir);
-                    cloud_job.join().map_err(|_| ReconError::Invalid("writing observed.ply panicked".into()))??;
-                    meshes
-                })?;
-                Ok(labels)
-            });
-            let (urdf, twin_ms) =
-                twin_job.join().map_err(|_| ReconError::Invalid("the URDF export panicked".into()))??;
-            Ok((urdf, twin_ms, views?))
+            let cloud_job =
+                scope.spawn(|| write_point_cloud_ply(dir.join("observed.ply"), points, Some(&colours), Some(&labels)));
+            let meshes = self.write_meshes(points, source, states, &names, &rgba, &labels, dir);
+            let cloud = cloud_job.join().map_err(|_| ReconError::Invalid("writing observed.ply panicked".into()))?;
+            let twin = twin_job.join().map_err(|_| ReconError::Invalid("the URDF export panicked".into()))?;
+            meshes?;
+            cloud?;
+            twin
         })?;
         let write_ms = t.elapsed().as_secs_f64() * 1e3;
         let mut result = self.result_json(models, &labels, &urdf.path, dir, states, load_ms, write_ms)?;
