@@ -249,7 +249,7 @@ impl Reconstruction {
         py.detach(|| -> kinediff_recon::Result<()> {
             std::fs::create_dir_all(&dir).map_err(|e| kinediff_recon::ReconError::io(&dir, e))?;
             let (models, points, source) = (&self.models, &self.points, &self.source);
-            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &twin, self.load_ms, &dir);
+            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &twin, self.load_ms, &dir).map(|_| ());
             if res.is_err() {
                 // Only what this call wrote: the folder was absent or empty.
                 let _ = std::fs::remove_dir_all(&dir);

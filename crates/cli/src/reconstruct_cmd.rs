@@ -142,7 +142,11 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     let twin = a.twin.config();
     twin.validate()?;
     let t_write = Instant::now();
-    let write = |tmp: &Path| Ok(out.write(&models, &a, &points, &source, &states, &cfg, &twin, load_ms, tmp)?);
+    let mut written = None;
+    let write = |tmp: &Path| {
+        written = Some(out.write(&models, &a, &points, &source, &states, &cfg, &twin, load_ms, tmp)?);
+        Ok(())
+    };
     write_atomically(&a.out, a.force, "reconstruct", write)?;
     let write_ms = t_write.elapsed().as_secs_f64() * 1e3;
     let best = out.rec.best();
@@ -169,23 +173,25 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     println!("joints: {}", joints.join(", "));
     println!("result: {}", a.out.join("result.json").display());
     println!("preview: {}", a.out.join("preview.png").display());
-    println!("meshes: {} (camera frame), {} (kinematic tree)", a.out.join("parts").display(), a.out.join("object.glb").display());
+    println!(
+        "meshes: {} (camera frame), {} (kinematic tree)",
+        a.out.join("parts").display(),
+        a.out.join("object.glb").display()
+    );
     let urdf = kinediff_recon::twin::urdf::urdf_path(&a.out.join("urdf"), models.category());
-    println!("URDF: {} ({}), outputs written in {write_ms:.0} ms", urdf.display(), twin_line(&a.out.join("result.json")));
+    println!(
+        "URDF: {} ({}), outputs written in {write_ms:.0} ms",
+        urdf.display(),
+        written.map(|w| twin_line(&w)).unwrap_or_default()
+    );
     println!("a page with a slider per joint: kinediff view {}", a.out.display());
     Ok(())
 }
 
-/// "lid 0.41 kg, 6 pieces; ..." from a written result.json's `twin` (empty if unreadable).
-fn twin_line(result: &Path) -> String {
-    let Some(v) = std::fs::read(result).ok().and_then(|b| serde_json::from_slice::<serde_json::Value>(&b).ok()) else {
-        return String::new();
+/// "lid 0.410 kg, 6 collision pieces; ..." for the URDF twin written.
+fn twin_line(twin: &kinediff_recon::twin::urdf::UrdfTwin) -> String {
+    let link = |l: &kinediff_recon::twin::urdf::LinkSummary| {
+        format!("{} {:.3} kg, {} collision pieces", l.part, l.mass_kg, l.collision_pieces)
     };
-    let links = v["twin"]["links"].as_array().cloned().unwrap_or_default();
-    links
-        .iter()
-        .map(|l| format!("{} {:.3} kg, {} collision pieces", l["part"].as_str().unwrap_or("?"), l["mass_kg"].as_f64().unwrap_or(0.0), l["collision_pieces"]))
-        .collect::<Vec<_>>()
-        .join("; ")
+    twin.links.iter().map(link).collect::<Vec<_>>().join("; ")
 }
-

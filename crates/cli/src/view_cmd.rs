@@ -316,40 +316,27 @@ fn check_glb(glb: &[u8], names: &[&str], spec: &[JointJson], joints: &[Joint]) -
     if u32_at(8).map(|n| n as usize) != Some(glb.len()) {
         return Err(format!("the header's length {:?} is not the file's {} bytes", u32_at(8), glb.len()));
     }
-    let (Some(len), Some(kind)) = (u32_at(12), u32_at(16)) else {
-        return Err("truncated before its JSON chunk".into());
-    };
-    if kind != 0x4E4F534A {
-        return Err("its first chunk is not JSON".into());
-    }
-    let json_bytes = glb.get(20..20 + len as usize).ok_or("its JSON chunk runs past the end of the file")?;
-    let doc: serde_json::Value = serde_json::from_slice(json_bytes).map_err(|e| format!("JSON chunk: {e}"))?;
-    let nodes = doc["nodes"].as_array().ok_or("has no nodes")?;
-    let node_of = |name: &str| nodes.iter().position(|n| n["name"].as_str() == Some(name));
+    let doc = gltf::Gltf::from_slice(glb).map_err(|e| format!("not a readable binary glTF 2.0 file: {e}"))?;
+    let nodes: Vec<gltf::Node> = doc.nodes().collect();
+    let node_of = |name: &str| nodes.iter().position(|n| n.name() == Some(name));
     let mut index = Vec::with_capacity(names.len());
     for n in names {
         index.push(node_of(n).ok_or_else(|| format!("has no node named '{n}' (a part of result.json)"))?);
     }
-    let parent_of = |i: usize| {
-        nodes
-            .iter()
-            .position(|n| n["children"].as_array().is_some_and(|c| c.iter().any(|c| c.as_u64() == Some(i as u64))))
-    };
+    let parent_of = |i: usize| nodes.iter().position(|n| n.children().any(|c| c.index() == i));
     for (j, jt) in spec.iter().zip(joints) {
         let child = index[jt.child];
         if parent_of(child) != Some(index[jt.parent]) {
             return Err(format!("node '{}' is not a child of node '{}' (joint '{}')", j.child, j.parent, j.name));
         }
-        let (q, t) = (&nodes[child]["rotation"], &nodes[child]["translation"]);
-        let num = |v: &serde_json::Value, k: usize, default: f32| {
-            v.get(k).and_then(|x| x.as_f64()).map_or(default, |x| x as f32)
+        let gltf::scene::Transform::Decomposed { translation, rotation, .. } = nodes[child].transform() else {
+            return Err(format!("node '{}' is placed by a matrix, not by a rotation and translation", j.child));
         };
-        let rot = Quat::from_xyzw(num(q, 0, 0.0), num(q, 1, 0.0), num(q, 2, 0.0), num(q, 3, 1.0));
-        let trans = Vec3::new(num(t, 0, 0.0), num(t, 1, 0.0), num(t, 2, 0.0));
+        let (rot, trans) = (Quat::from_array(rotation), Vec3::from_array(translation));
         let want = jt.transform(j.state);
         let rot_err =
             (Mat3::from_quat(rot.normalize()) - want.rot).to_cols_array().iter().fold(0.0f32, |a, b| a.max(b.abs()));
-        if nodes[child].get("matrix").is_some() || rot_err > 1e-3 || trans.distance(want.trans) > 1e-4 {
+        if rot_err > 1e-3 || trans.distance(want.trans) > 1e-4 {
             return Err(format!(
                 "node '{}' is not placed at joint '{}''s state {} (the page moves parts by result.json's joints)",
                 j.child, j.name, j.state
@@ -370,16 +357,8 @@ fn escape_html(s: &str) -> String {
 
 /// Standard base64 with padding (RFC 4648), as the page's `atob` reads it.
 fn base64(bytes: &[u8]) -> String {
-    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let n =
-            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
-        for k in 0..4 {
-            out.push(if k <= c.len() { ABC[(n >> (18 - 6 * k)) as usize & 63] as char } else { '=' });
-        }
-    }
-    out
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
 #[cfg(test)]

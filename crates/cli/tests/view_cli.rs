@@ -17,22 +17,10 @@ fn page_data(page: &str) -> serde_json::Value {
     serde_json::from_str(&page[at..at + len]).expect("the data is JSON")
 }
 
+/// The page's base64 (standard alphabet, padded) decoded.
 fn unbase64(s: &str) -> Vec<u8> {
-    let val = |c: u8| match c {
-        b'A'..=b'Z' => c - b'A',
-        b'a'..=b'z' => c - b'a' + 26,
-        b'0'..=b'9' => c - b'0' + 52,
-        b'+' => 62,
-        b'/' => 63,
-        _ => panic!("not base64: {c}"),
-    };
-    let mut out = Vec::new();
-    for chunk in s.as_bytes().chunks(4) {
-        let digits: Vec<u8> = chunk.iter().copied().filter(|c| *c != b'=').map(val).collect();
-        let n = digits.iter().enumerate().fold(0u32, |n, (i, d)| n | (u32::from(*d) << (18 - 6 * i)));
-        out.extend_from_slice(&n.to_be_bytes()[1..digits.len()]);
-    }
-    out
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD.decode(s).expect("the page's data is base64")
 }
 
 fn copy_dir(from: &Path, to: &Path) {

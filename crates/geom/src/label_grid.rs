@@ -22,9 +22,10 @@ impl LabelGrid {
         if points.len() != labels.len() {
             return Err(GeomError::Invalid(format!("label grid: {} labels for {} points", labels.len(), points.len())));
         }
-        let (lo, hi) = crate::TriMesh::new(points.to_vec(), Vec::new())
-            .bounds()
-            .ok_or_else(|| GeomError::Invalid("label grid: no labelled points".into()))?;
+        if points.is_empty() {
+            return Err(GeomError::Invalid("label grid: no labelled points".into()));
+        }
+        let (lo, hi) = points.iter().fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
         let size = (hi - lo).max(Vec3::splat(1e-6));
         let cell = ((size.x * size.y * size.z) / cells.max(1) as f32).cbrt().min(size.max_element() / 4.0).max(1e-6);
         let dims = (size / cell).ceil().max(Vec3::ONE).as_uvec3();

@@ -26,9 +26,7 @@ pub struct RigidBodyMass {
 /// The mass properties of the solid enclosed by `pieces` (closed meshes with outward faces whose
 /// interiors do not overlap, such as convex decomposition pieces) at `density` kg/m³.
 pub fn solid_mass(pieces: &[TriMesh], density: f32) -> Result<RigidBodyMass, GeomError> {
-    if !(density.is_finite() && density > 0.0) {
-        return Err(GeomError::Invalid(format!("mass properties: density {density} kg/m³ is not positive")));
-    }
+    check_density(density)?;
     let mut total: Option<MassProperties> = None;
     let mut volume = 0.0f32;
     for p in pieces {
@@ -56,9 +54,7 @@ pub fn solid_mass(pieces: &[TriMesh], density: f32) -> Result<RigidBodyMass, Geo
 /// from the holes of an open mesh) is negative. For meshes that are not closed; a closed one is
 /// exact with [`solid_mass`].
 pub fn voxel_mass(mesh: &TriMesh, density: f32, max_voxels: usize) -> Result<RigidBodyMass, GeomError> {
-    if !(density.is_finite() && density > 0.0) {
-        return Err(GeomError::Invalid(format!("mass properties: density {density} kg/m³ is not positive")));
-    }
+    check_density(density)?;
     let Some((lo, hi)) = mesh.bounds() else {
         return Err(GeomError::Invalid("mass properties: the mesh is empty".into()));
     };
@@ -106,6 +102,13 @@ pub fn voxel_mass(mesh: &TriMesh, density: f32, max_voxels: usize) -> Result<Rig
         center_of_mass: com.as_vec3(),
         inertia: inertia.as_mat3(),
     })
+}
+
+fn check_density(density: f32) -> Result<(), GeomError> {
+    if !(density.is_finite() && density > 0.0) {
+        return Err(GeomError::Invalid(format!("mass properties: density {density} kg/m³ is not positive")));
+    }
+    Ok(())
 }
 
 #[cfg(test)]

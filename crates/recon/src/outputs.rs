@@ -52,7 +52,8 @@ impl Outputs {
     /// Writes everything into the existing folder `dir`: `result.json`, `config.json` (`a`: the
     /// front-end's arguments), `parts/*.ply` and `observed.ply` (camera frame), `object.glb`
     /// (canonical frame, kinematic tree, joint sweeps), `urdf/` (the twin of `twin`),
-    /// `preview.png`, and `articulated/state_KK/` for each extra joint state.
+    /// `preview.png`, and `articulated/state_KK/` for each extra joint state. Returns what the
+    /// URDF twin holds.
     #[allow(clippy::too_many_arguments)]
     pub fn write(
         &self,
@@ -65,7 +66,7 @@ impl Outputs {
         twin: &TwinConfig,
         load_ms: f64,
         dir: &Path,
-    ) -> Result<()> {
+    ) -> Result<UrdfTwin> {
         twin.validate()?;
         let t = Instant::now();
         let best = self.rec.best();
@@ -113,7 +114,7 @@ impl Outputs {
         result["times_ms"]["twin"] = json!(twin_ms);
         result["twin"] = twin_json(&urdf);
         write_json(&dir.join("result.json"), &result)?;
-        Ok(())
+        Ok(urdf)
     }
 
     /// Writes `parts/*.ply` (camera frame), `object.glb` with its joint sweeps, `preview.png`

@@ -66,15 +66,7 @@ pub fn run(a: FloorArgs) -> Result<()> {
     let report =
         eval_floor(&opts, &bar).with_context(|| format!("meshing the ground truth of {}", a.data.display()))?;
     drop(bar);
-    if let Some(path) = &a.report {
-        kinediff_data::files::write_json(path, &report)?;
-    }
-    if a.json {
-        let mut v = serde_json::to_value(&report)?;
-        if let Some(o) = v.as_object_mut() {
-            o.remove("shapes");
-        }
-        println!("{}", serde_json::to_string_pretty(&v)?);
+    if crate::eval::write_or_print_json(&report, a.report.as_deref(), a.json, "shapes")? {
         return Ok(());
     }
     let s = &report.summary;

@@ -89,6 +89,23 @@ pub fn opt(v: Option<f64>, unit: &str) -> String {
     v.map(|v| format!("{v:.3} {unit}")).unwrap_or_else(|| "-".into())
 }
 
+/// Writes `report` to `path` when given and, with `json`, prints it without its top-level list
+/// `records` (the per-item records `--report` keeps). True when it printed the JSON, so the
+/// caller prints no text.
+pub fn write_or_print_json(report: &impl serde::Serialize, path: Option<&std::path::Path>, json: bool, records: &str) -> anyhow::Result<bool> {
+    if let Some(path) = path {
+        kinediff_data::files::write_json(path, report)?;
+    }
+    if json {
+        let mut v = serde_json::to_value(report)?;
+        if let Some(o) = v.as_object_mut() {
+            o.remove(records);
+        }
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    }
+    Ok(json)
+}
+
 /// The JSON report without the per-view records of each entry of `list` (what `--json` prints;
 /// `--report` keeps them).
 pub fn without_per_view(mut v: serde_json::Value, list: &str) -> serde_json::Value {

@@ -66,15 +66,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
     let report = eval_recon(&models, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
     drop(bar);
-    if let Some(path) = &a.report {
-        kinediff_data::files::write_json(path, &report)?;
-    }
-    if a.json {
-        let mut v = serde_json::to_value(&report)?;
-        if let Some(o) = v.as_object_mut() {
-            o.remove("per_view");
-        }
-        println!("{}", serde_json::to_string_pretty(&v)?);
+    if crate::eval::write_or_print_json(&report, a.report.as_deref(), a.json, "per_view")? {
         return Ok(());
     }
     println!(
