@@ -15,8 +15,11 @@ use kinediff_model::shape_prior::config::SdfClampMode;
 use kinediff_model::shape_prior::data::{Selection, VaeDataset};
 use kinediff_model::shape_prior::inference::LatentFit;
 use kinediff_model::shape_prior::loss::clamp_prediction;
+use kinediff_model::shape_prior::size_frame::MAX_LOG_ASPECT;
 use kinediff_model::shape_prior::train::{VaeLogLine, run_identity};
-use kinediff_model::training::checkpoint::{CheckpointHeader, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint};
+use kinediff_model::training::checkpoint::{
+    CheckpointHeader, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint,
+};
 use kinediff_model::training::model_kind::KA_VAE_KIND;
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
@@ -48,7 +51,7 @@ fn read_log(run: &Path) -> Vec<VaeLogLine> {
 fn outputs(data: &Path, model: &KaVae, device: &Device) -> Vec<f32> {
     let data = VaeDataset::load(data, Selection::All).unwrap();
     let b = data.batch(99, 0, 3, 200, 100).to_tensors(device);
-    let out = model.forward(b.cloud, b.state_norm, b.query, &b.params, None);
+    let out = model.forward(b.cloud, b.state_norm, b.query, &b.params, None, None);
     let mut v: Vec<f32> = out.mu.try_into_vec_as().unwrap();
     v.extend(out.logvar.try_into_vec_as::<f32>().unwrap());
     v.extend(out.decoded.part_sdf.try_into_vec_as::<f32>().unwrap());
@@ -156,6 +159,71 @@ fn a_category_override_changes_that_category_alone_and_typos_are_refused() {
 }
 
 #[test]
+fn a_category_train_table_changes_that_categorys_training_alone_and_bad_values_are_refused() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
+    let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
+    let plain = RunConfig::from_toml(&text, Path::new("x.toml")).unwrap();
+    let with = RunConfig::from_toml(
+        &format!("{text}\n[category.box.train]\nscale_augmentation = [0.7, 1.25]\n"),
+        Path::new("x.toml"),
+    )
+    .unwrap();
+    let bx = with.for_category("box").unwrap();
+    assert_eq!(bx.train.scale_augmentation, Some([0.7, 1.25]));
+    assert_eq!(bx.model, plain.model);
+    assert_ne!(bx.identity_hash(), plain.identity_hash());
+    assert_eq!(with.for_category("laptop").unwrap().identity_hash(), plain.identity_hash());
+    for (bad, named) in [
+        ("scale_augmentaton = [1.0, 1.0]", "scale_augmentaton"),
+        ("scale_augmentation = [1.2, 0.8]", "scale_augmentation"),
+    ] {
+        let err = RunConfig::from_toml(&format!("{text}\n[category.box.train]\n{bad}\n"), Path::new("x.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("x.toml") && err.contains("category.box.train") && err.contains(named), "{err}");
+    }
+}
+
+#[test]
+fn scale_augmentation_scales_each_pair_exactly_and_keeps_the_pairs() {
+    let ds = dataset();
+    let mut data = VaeDataset::load(ds.path(), Selection::Training).unwrap();
+    let plain = data.batch(7, 2, 6, 50, 40);
+    data.scale_augmentation = Some([0.5, 2.0]);
+    let scaled = data.batch(7, 2, 6, 50, 40);
+    assert_eq!(plain.pairs, scaled.pairs);
+    assert_eq!((&plain.labels, &plain.state_norm, &plain.axis), (&scaled.labels, &scaled.state_norm, &scaled.axis));
+    let ratio = |a: &[f32], b: &[f32]| -> f32 {
+        let (i, _) = a.iter().enumerate().max_by(|x, y| x.1.abs().total_cmp(&y.1.abs())).unwrap();
+        b[i] / a[i]
+    };
+    let mut factors = Vec::new();
+    for b in 0..6 {
+        let span = |v: &Vec<f32>, n: usize| v[b * n..(b + 1) * n].to_vec();
+        let (c0, c1) = (span(&plain.cloud, 150), span(&scaled.cloud, 150));
+        let s = ratio(&c0, &c1);
+        assert!((0.5..=2.0).contains(&s), "{s}");
+        for (a, b2, n) in [
+            (&plain.cloud, &scaled.cloud, 150),
+            (&plain.query, &scaled.query, 120),
+            (&plain.part_sdf, &scaled.part_sdf, 80),
+            (&plain.origin, &scaled.origin, 3),
+        ] {
+            for (x, y) in span(a, n).iter().zip(span(b2, n)) {
+                assert!((x * s - y).abs() <= 1e-5 * (1.0 + y.abs()), "pair {b}: {x} * {s} != {y}");
+            }
+        }
+        let (z0, z1) = (span(&plain.size, 6), span(&scaled.size, 6));
+        assert!(
+            (0..3).all(|i| (z0[i] * s - z1[i]).abs() < 1e-5) && z0[3..] == z1[3..],
+            "the centre scales, the aspect does not"
+        );
+        factors.push(s);
+    }
+    assert!(factors.windows(2).any(|w| (w[0] - w[1]).abs() > 1e-3), "each pair draws its own factor: {factors:?}");
+}
+
+#[test]
 fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
     let ds = dataset();
     let d = ds.path();
@@ -176,7 +244,48 @@ fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
     assert!(info.config.model.latent_every_layer);
     let out = outputs(d, &trained, &device);
     assert!(out.iter().all(|v| v.is_finite()));
-    let dir = write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None).unwrap();
+    let dir =
+        write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None)
+            .unwrap();
+    let (back, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
+    assert_eq!(out, outputs(d, &back, &device));
+}
+
+#[test]
+fn a_size_normalised_model_learns_the_rest_box_and_saves_and_loads_exactly() {
+    let ds = dataset();
+    let d = ds.path();
+    let device = Device::flex();
+    let data = VaeDataset::load(d, Selection::All).unwrap();
+    // The laptops' rest state is closed: a slab, thinnest across its thickness (clamped).
+    let b = data.batch(3, 0, 3, 10, 10);
+    for box_ in b.size.chunks(6) {
+        let ln_a = &box_[3..];
+        assert!(ln_a.iter().all(|v| v.abs() <= MAX_LOG_ASPECT), "{ln_a:?}");
+        assert!(ln_a.iter().cloned().fold(f32::INFINITY, f32::min).exp() < 0.5, "a closed laptop is a slab: {ln_a:?}");
+    }
+    let kin = data.kinematics;
+    let mut cfg = tiny_config();
+    let plain = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
+    cfg.model.size_normalised = true;
+    let fresh = KaVae::new(&cfg.model, &kin, cfg.train.seed, &device);
+    assert!(max_abs_diff(&outputs(d, &fresh, &device), &outputs(d, &plain, &device)) > 1e-4);
+    let tmp = tempfile::tempdir().unwrap();
+    let run = tmp.path().join("run");
+    cfg.train.log_every = 1;
+    let mut o = options(d, &run, cfg);
+    o.stop_after = Some(40);
+    train_vae(&o).unwrap();
+    let log = read_log(&run);
+    let (first, last) = (log[0].terms.size, log[log.len() - 1].terms.size);
+    assert!(first > 0.0 && last < 0.8 * first, "the size head learns the box: {first} -> {last}");
+    let (trained, info) = KaVae::load_checkpoint(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
+    assert!(info.config.model.size_normalised && trained.omega().size_normalised());
+    let out = outputs(d, &trained, &device);
+    assert!(out.iter().all(|v| v.is_finite()));
+    let dir =
+        write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None)
+            .unwrap();
     let (back, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
     assert_eq!(out, outputs(d, &back, &device));
 }
@@ -198,7 +307,8 @@ fn the_one_sided_clamp_counts_a_prediction_beyond_delta_where_the_truth_is_insid
 #[cfg(not(feature = "gpu"))]
 #[test]
 fn gpu_device_without_the_feature_is_a_clear_error() {
-    let err = kinediff_model::training::device::training_device(kinediff_model::DeviceChoice::Gpu).unwrap_err().to_string();
+    let err =
+        kinediff_model::training::device::training_device(kinediff_model::DeviceChoice::Gpu).unwrap_err().to_string();
     assert!(err.contains("--features gpu"), "{err}");
 }
 

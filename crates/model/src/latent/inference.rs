@@ -160,4 +160,3 @@ impl TrainedLatent {
         Ok(LatentSamples { samples, mean, nfe, ms: t0.elapsed().as_secs_f64() * 1e3 })
     }
 }
-

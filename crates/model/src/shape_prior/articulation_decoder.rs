@@ -9,10 +9,11 @@
 //! origin and axis (normalised canonical frame) from Z, so that a latent alone places the part
 //! frames when no joint parameters are given.
 
-use crate::shape_prior::config::ModelConfig;
 use crate::nn::kinematics::Kinematics;
 use crate::nn::mlp::{Mlp, seeded_linear};
 use crate::nn::part_frames::{JointParams, part_frames};
+use crate::shape_prior::config::ModelConfig;
+use crate::shape_prior::size_frame::SizeFrame;
 use burn::module::Param;
 use burn::nn::Linear;
 use burn::prelude::*;
@@ -43,6 +44,8 @@ pub struct ArticulationDecoder {
     log_inv_temp: Param<Tensor<1>>,
     state_head: Mlp,
     joint_head: Mlp,
+    /// Z -> the rest-frame box's centre and log-aspect (only with `size_normalised`).
+    size_head: Option<Mlp>,
     fourier: Tensor<2>,
     #[module(skip)]
     kin: Kinematics,
@@ -65,6 +68,7 @@ impl ArticulationDecoder {
         // Drawn after every other weight, so that a config without them initialises as before.
         let extra = if cfg.latent_every_layer { cfg.sdf_layers - 1 } else { 0 };
         let latent_hidden = (0..extra).map(|_| seeded_linear(cfg.feature_dim + k, h, false, rng, device)).collect();
+        let size_head = cfg.size_normalised.then(|| Mlp::new(&[cfg.latent_dim, cfg.head_hidden, 6], rng, device));
         let log_inv_temp = Param::from_tensor(Tensor::<1>::from_data(
             TensorData::new(vec![(1.0 / cfg.seg_temperature).ln()], [1]),
             device,
@@ -80,6 +84,7 @@ impl ArticulationDecoder {
             log_inv_temp,
             state_head,
             joint_head,
+            size_head,
             fourier,
             kin: kin.clone(),
             n_freq: nf,
@@ -93,22 +98,30 @@ impl ArticulationDecoder {
     }
 
     /// Per-part SDFs, object SDF and segmentation logits of `queries [B, Q, 3]` (articulated
-    /// object, normalised canonical frame) for features `f_kg [B, F]` and joint parameters.
+    /// object, normalised canonical frame) for features `f_kg [B, F]` and joint parameters; the
+    /// rest-frame points are normalised by `size` where the model is size-normalised.
     ///
     /// # Shapes
     ///
     /// - f_kg: `[batch, feature_dim]`
     /// - queries: `[batch, n_queries, 3]`
     /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - size: packed `[batch, 6]`
     /// - output: part_sdf `[batch, n_parts, n_queries]`, sdf `[batch, n_queries]`, seg_logits
     ///   `[batch, n_queries, n_parts]`
-    pub fn decode_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams) -> Decoded {
+    pub fn decode_sdf(
+        &self,
+        f_kg: Tensor<2>,
+        queries: Tensor<3>,
+        params: &JointParams,
+        size: Option<&SizeFrame>,
+    ) -> Decoded {
         let [b, q, _] = queries.dims();
         let k = self.kin.n_parts;
         let device = queries.device();
         let x = Tensor::stack::<4>(part_frames(queries, params, &self.kin), 1); // [B, K, Q, 3]
         let part_code = Tensor::<2>::eye(k, &device).unsqueeze_dim::<3>(0).expand([b, k, k]);
-        let part_sdf = self.part_mlp(f_kg, x, part_code);
+        let part_sdf = self.part_mlp(f_kg, x, part_code, size);
         let inv_temp = self.log_inv_temp.val().exp().reshape([1, 1, 1]).expand([b, q, k]);
         let seg_logits = part_sdf.clone().swap_dims(1, 2).neg() * inv_temp;
         let sdf = part_sdf.clone().min_dim(1).reshape([b, q]);
@@ -123,21 +136,33 @@ impl ArticulationDecoder {
     /// - f_kg: `[batch, feature_dim]`
     /// - queries: `[batch, n_queries, 3]`
     /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - size: packed `[batch, 6]`
     /// - output: `[batch, n_queries]` (a `part` beyond the last is read as the last)
-    pub fn decode_part_sdf(&self, f_kg: Tensor<2>, queries: Tensor<3>, params: &JointParams, part: usize) -> Tensor<2> {
+    pub fn decode_part_sdf(
+        &self,
+        f_kg: Tensor<2>,
+        queries: Tensor<3>,
+        params: &JointParams,
+        size: Option<&SizeFrame>,
+        part: usize,
+    ) -> Tensor<2> {
         let [b, q, _] = queries.dims();
         let k = self.kin.n_parts;
         let device = queries.device();
         let frames = part_frames(queries, params, &self.kin);
         let x = frames[part.min(k - 1)].clone().unsqueeze_dim::<4>(1); // [B, 1, Q, 3]
         let code = Tensor::<2>::eye(k, &device).narrow(0, part.min(k - 1), 1).unsqueeze_dim::<3>(0).expand([b, 1, k]);
-        self.part_mlp(f_kg, x, code).reshape([b, q])
+        self.part_mlp(f_kg, x, code, size).reshape([b, q])
     }
 
     /// The shared SDF MLP on rest-frame points `x [B, P, Q, 3]` of the parts with one-hot codes
-    /// `codes [B, P, K]` -> `[B, P, Q]`.
-    fn part_mlp(&self, f_kg: Tensor<2>, x: Tensor<4>, codes: Tensor<3>) -> Tensor<3> {
+    /// `codes [B, P, K]` -> `[B, P, Q]`; `size` is ignored by a model that is not size-normalised.
+    fn part_mlp(&self, f_kg: Tensor<2>, x: Tensor<4>, codes: Tensor<3>, size: Option<&SizeFrame>) -> Tensor<3> {
         let [b, p, q, _] = x.dims();
+        let x = match (size, &self.size_head) {
+            (Some(s), Some(_)) => s.normalise(x),
+            _ => x,
+        };
         let feat = if self.n_freq > 0 {
             let proj = x.clone().reshape([b * p * q, 3]).matmul(self.fourier.clone()).reshape([b, p, q, self.n_freq]);
             Tensor::cat(vec![x, proj.clone().sin(), proj.cos()], 3)
@@ -147,7 +172,8 @@ impl ArticulationDecoder {
         let [_, f] = f_kg.dims();
         let lat = Tensor::cat(vec![f_kg.unsqueeze_dim::<3>(1).expand([b, p, f]), codes], 2);
         // Computed once per shape and part, broadcast over the queries.
-        let bias = |l: &Linear| l.forward(lat.clone()).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
+        let bias =
+            |l: &Linear| l.forward(lat.clone()).reshape([b, p, 1, self.hidden_dim]).expand([b, p, q, self.hidden_dim]);
         let mut h = relu(self.query_in.forward(feat) + bias(&self.latent_in));
         for (i, l) in self.hidden.iter().enumerate() {
             let pre = l.forward(h);
@@ -197,6 +223,24 @@ impl ArticulationDecoder {
     }
 }
 
+impl ArticulationDecoder {
+    /// Whether the decoder reads rest-frame points normalised by the object's box.
+    pub fn size_normalised(&self) -> bool {
+        self.size_head.is_some()
+    }
+
+    /// The size head: `Z [B, D_z]` -> the rest-frame box `[B, 6]`; `None` when the model is not
+    /// size-normalised.
+    ///
+    /// # Shapes
+    ///
+    /// - z: `[batch, latent_dim]`
+    /// - output: packed `[batch, 6]`
+    pub fn predict_size(&self, z: Tensor<2>) -> Option<SizeFrame> {
+        self.size_head.as_ref().map(|h| SizeFrame { packed: h.forward(z) })
+    }
+}
+
 /// Normalises `[B, J, 3]` axis vectors to unit length.
 ///
 /// # Shapes
@@ -243,13 +287,21 @@ mod tests {
             axis: Tensor::random([b, j, 3], uniform, &device),
             state: Tensor::random([b, j], uniform, &device),
         };
-        for every_layer in [false, true] {
+        for (every_layer, sized) in [(false, false), (true, false), (false, true)] {
             cfg.latent_every_layer = every_layer;
+            cfg.size_normalised = sized;
             let omega = ArticulationDecoder::new(&cfg, &kin, &mut ChaCha8Rng::seed_from_u64(2), &device);
             let f_kg = Tensor::<2>::random([b, cfg.feature_dim], uniform, &device);
             let z = Tensor::<2>::random([b, cfg.latent_dim], uniform, &device);
+            let size = omega.predict_size(z.clone());
+            assert_eq!(size.is_some(), sized);
+            assert_eq!(omega.size_normalised(), sized);
+            if let Some(s) = &size {
+                assert_eq!(s.packed.dims(), [b, 6]);
+            }
+            let size = size.as_ref();
 
-            let dec = omega.decode_sdf(f_kg.clone(), queries.clone(), &params);
+            let dec = omega.decode_sdf(f_kg.clone(), queries.clone(), &params, size);
             assert_eq!(dec.part_sdf.dims(), [b, k, q]);
             assert_eq!(dec.sdf.dims(), [b, q]);
             assert_eq!(dec.seg_logits.dims(), [b, q, k]);
@@ -262,7 +314,7 @@ mod tests {
                     assert!((v - min).abs() < 1e-6, "the object SDF is the minimum over parts");
                 }
             }
-            let part1 = omega.decode_part_sdf(f_kg.clone(), queries.clone(), &params, 1);
+            let part1 = omega.decode_part_sdf(f_kg.clone(), queries.clone(), &params, size, 1);
             assert_eq!(part1.dims(), [b, q]);
             let part1 = values(part1);
             for bi in 0..b {

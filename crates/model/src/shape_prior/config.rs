@@ -43,6 +43,10 @@ pub struct ModelConfig {
     /// still match).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub latent_every_layer: bool,
+    /// Omega decodes rest-frame points divided by the object's aspect, its box predicted from Z
+    /// ([`crate::shape_prior::size_frame`]; default false, left out of the fingerprint when false).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub size_normalised: bool,
 }
 
 /// Where the SDF L1's clamp `[-delta, delta]` applies.
@@ -108,6 +112,16 @@ pub struct TrainConfig {
     /// config fingerprint when default, so older checkpoints still match).
     #[serde(default, skip_serializing_if = "SdfClampMode::is_deepsdf")]
     pub sdf_clamp_mode: SdfClampMode,
+    /// Weight of the size head's L1 (centre and log-aspect of the rest-frame box) of a
+    /// size-normalised model (default 1; left out of the fingerprint when 1).
+    #[serde(default = "default_lambda_size", skip_serializing_if = "is_default_lambda_size")]
+    pub lambda_size: f32,
+    /// Every training pair scaled by a factor drawn log-uniformly from `[lo, hi]` (points, SDF
+    /// values, joint origins and slides scale alike, so the targets stay exact): objects smaller
+    /// or larger than the training instances are then in range. Default none (left out of the
+    /// fingerprint).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale_augmentation: Option<[f32; 2]>,
     /// A checkpoint is written every this many steps (and at the end).
     pub checkpoint_every: usize,
     /// A loss line is appended to the JSONL log every this many steps.
@@ -116,6 +130,14 @@ pub struct TrainConfig {
     pub seed: u64,
     /// Compute device.
     pub device: DeviceChoice,
+}
+
+fn default_lambda_size() -> f32 {
+    1.0
+}
+
+fn is_default_lambda_size(v: &f32) -> bool {
+    *v == default_lambda_size()
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -240,7 +262,9 @@ impl ModelConfig {
         if !(m.logvar_init.is_finite() && (-12.0..=6.0).contains(&m.logvar_init)) {
             return Err(format!("model.logvar_init = {} must be in [-12, 6]", m.logvar_init));
         }
-        for (name, v) in [("model.fourier_sigma", m.fourier_sigma as f64), ("model.seg_temperature", m.seg_temperature as f64)] {
+        for (name, v) in
+            [("model.fourier_sigma", m.fourier_sigma as f64), ("model.seg_temperature", m.seg_temperature as f64)]
+        {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("{name} = {v} must be a positive number"));
             }
@@ -286,11 +310,17 @@ impl TrainConfig {
             ("train.beta", t.beta),
             ("train.free_bits", t.free_bits),
             ("train.sign_weight", t.sign_weight),
+            ("train.lambda_size", t.lambda_size),
         ];
         for (name, v) in non_negative {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(format!("{name} = {v} must be a non-negative number"));
             }
+        }
+        if let Some([lo, hi]) = t.scale_augmentation
+            && !(lo > 0.0 && lo <= hi && hi.is_finite())
+        {
+            return Err(format!("train.scale_augmentation = [{lo}, {hi}] must be 0 < lo <= hi"));
         }
         Ok(())
     }

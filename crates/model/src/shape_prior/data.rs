@@ -10,7 +10,9 @@
 use crate::error::{ModelError, Result};
 use crate::nn::kinematics::Kinematics;
 use crate::nn::part_frames::JointParams;
+use crate::shape_prior::size_frame::rest_box;
 use burn::prelude::*;
+use glam::Vec3;
 use kinediff_data::ObjectInfo;
 use kinediff_data::dataset::{Manifest, Split, derive_seed};
 use kinediff_data::files::{npz_array, open_npz, read_json};
@@ -63,6 +65,8 @@ struct StateData {
 struct InstanceData {
     id: usize,
     tree: KinematicTree,
+    /// The rest-frame box of its inside samples ([`rest_box`]).
+    size: [f32; 6],
     states: Vec<StateData>,
 }
 
@@ -77,6 +81,8 @@ pub struct VaeDataset {
     pub part_names: Vec<String>,
     /// The category's kinematic structure and joint limits.
     pub kinematics: Kinematics,
+    /// Scale every pair of a batch by a log-uniform factor in this range (`train.scale_augmentation`).
+    pub scale_augmentation: Option<[f32; 2]>,
     instances: Vec<InstanceData>,
 }
 
@@ -113,6 +119,8 @@ pub struct VaeBatch {
     pub theta: Vec<f32>,
     /// 1 for revolute joints (their origin is supervised), 0 for prismatic, `[B, J]`.
     pub revolute: Vec<f32>,
+    /// The instance's rest-frame box (centre, log-aspect), `[B, 6]`.
+    pub size: Vec<f32>,
 }
 
 /// A batch on a device.
@@ -132,6 +140,8 @@ pub struct BatchTensors {
     pub params: JointParams,
     /// Revolute mask `[B, J]`.
     pub revolute: Tensor<2>,
+    /// Rest-frame boxes `[B, 6]`.
+    pub size: Tensor<2>,
 }
 
 impl VaeBatch {
@@ -152,6 +162,7 @@ impl VaeBatch {
                 state: t2(&self.theta, [b, j]),
             },
             revolute: t2(&self.revolute, [b, j]),
+            size: t2(&self.size, [b, 6]),
         }
     }
 }
@@ -230,7 +241,10 @@ impl VaeDataset {
                 });
             }
             if !states.is_empty() {
-                instances.push(InstanceData { id: inst.id, tree, states });
+                let size = instance_rest_box(&tree, &states, manifest.scale).ok_or_else(|| {
+                    ModelError::Invalid(format!("{}: instance {} has no inside SDF sample", dir.display(), inst.id))
+                })?;
+                instances.push(InstanceData { id: inst.id, tree, size, states });
             }
         }
         let Some(kinematics) = kinematics.filter(|_| !instances.is_empty()) else {
@@ -244,6 +258,7 @@ impl VaeDataset {
             scale: manifest.scale,
             part_names: manifest.part_names.clone(),
             kinematics,
+            scale_augmentation: None,
             instances,
         })
     }
@@ -265,7 +280,8 @@ impl VaeDataset {
 
     /// Batch number `step` of a run seeded with `seed`: `batch` pairs (instance uniform, both
     /// states uniform over its kept states), `points` cloud points from s1's surface and
-    /// `queries` queries from s2's SDF samples, half outside and half inside.
+    /// `queries` queries from s2's SDF samples, half outside and half inside; with
+    /// `scale_augmentation`, each pair is then scaled ([`scale_pair`]).
     pub fn batch(&self, seed: u64, step: u64, batch: usize, points: usize, queries: usize) -> VaeBatch {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x7AE, step]));
         let (k, j) = (self.kinematics.n_parts, self.kinematics.n_joints());
@@ -285,6 +301,7 @@ impl VaeDataset {
             axis: Vec::with_capacity(batch * j * 3),
             theta: Vec::with_capacity(batch * j),
             revolute: Vec::with_capacity(batch * j),
+            size: Vec::with_capacity(batch * 6),
         };
         for b in 0..batch {
             let inst = &self.instances[rng.random_range(0..self.instances.len())];
@@ -313,6 +330,7 @@ impl VaeDataset {
                 out.labels[(b * queries + qi) * k + set.label[i] as usize] = 1.0;
             }
             out.state_norm.extend_from_slice(&s2.a);
+            out.size.extend_from_slice(&inst.size);
             for (jt, &q) in inst.tree.joints.iter().zip(&s2.q) {
                 out.origin.extend_from_slice(&(jt.origin / self.scale).to_array());
                 out.axis.extend_from_slice(&jt.axis.to_array());
@@ -324,8 +342,52 @@ impl VaeDataset {
                 out.revolute.push(rev);
             }
         }
+        if let Some([lo, hi]) = self.scale_augmentation {
+            // Its own stream, so that the pairs are those of an unaugmented run.
+            let mut srng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5CA, step]));
+            for b in 0..batch {
+                let s = if hi > lo { srng.random_range(lo.ln()..hi.ln()).exp() } else { lo };
+                scale_pair(&mut out, b, s);
+            }
+        }
         out
     }
+}
+
+/// Scales pair `b` of a batch by `s` about the canonical origin: cloud, queries, SDF values,
+/// joint origins, slides and the rest box's centre (its aspect is scale-free). An SDF scaled
+/// with its points is the SDF of the scaled shape, so the targets stay exact.
+pub fn scale_pair(batch: &mut VaeBatch, b: usize, s: f32) {
+    let (p, q, k, j) = (batch.points, batch.queries, batch.n_parts, batch.n_joints);
+    let spans: [(&mut Vec<f32>, usize); 4] = [
+        (&mut batch.cloud, 3 * p),
+        (&mut batch.query, 3 * q),
+        (&mut batch.part_sdf, k * q),
+        (&mut batch.origin, 3 * j),
+    ];
+    for (v, n) in spans {
+        v[b * n..(b + 1) * n].iter_mut().for_each(|x| *x *= s);
+    }
+    for i in b * j..(b + 1) * j {
+        if batch.revolute[i] == 0.0 {
+            batch.theta[i] *= s;
+        }
+    }
+    batch.size[6 * b..6 * b + 3].iter_mut().for_each(|x| *x *= s);
+}
+
+/// The rest-frame box of an instance: every inside SDF sample of every kept state moved into
+/// its part's rest frame (normalised units); `None` when no state has an inside sample.
+fn instance_rest_box(tree: &KinematicTree, states: &[StateData], scale: f32) -> Option<[f32; 6]> {
+    let mut rest = Vec::new();
+    for st in states {
+        let inverse: Vec<_> = tree.part_motions_unchecked(&st.q).iter().map(|m| m.inverse()).collect();
+        for (p, &label) in st.neg.xyz.chunks_exact(3).zip(&st.neg.label) {
+            let x = Vec3::from_slice(p) * scale;
+            rest.push(inverse[label as usize].apply(x) / scale);
+        }
+    }
+    rest_box(&rest)
 }
 
 /// Surface points of a `surface.npz` (canonical metres) divided by `scale`.

@@ -10,6 +10,7 @@ use crate::nn::part_frames::JointParams;
 use crate::shape_prior::config::MeshConfig;
 use crate::shape_prior::ka_vae::KaVae;
 use crate::shape_prior::meshing::{PartField, PartMeshes, mesh_parts};
+use crate::shape_prior::size_frame::SizeFrame;
 use crate::training::checkpoint::{CheckpointInfo, read_checkpoint_info, resolve_checkpoint};
 use crate::training::device::DeviceChoice;
 use crate::training::device::{host, inference_device};
@@ -174,8 +175,10 @@ impl TrainedVae {
     /// placed by `joints` (e.g. [`Self::joints_from_latent`] or ground truth).
     pub fn field(&self, z: &[f32], q: &[f32], joints: &KinematicTree) -> Result<DecodedField<'_>> {
         let (a, params) = self.articulation(q, joints, &self.device)?;
-        let f_kg = self.model.fuse(self.latent(z)?, a);
-        Ok(DecodedField { vae: self, f_kg, params })
+        let z = self.latent(z)?;
+        let size = self.model.omega().predict_size(z.clone());
+        let f_kg = self.model.fuse(z, a);
+        Ok(DecodedField { vae: self, f_kg, params, size })
     }
 
     /// The normalised joint states and part frames of `q` on `joints`, on `device`.
@@ -198,7 +201,15 @@ impl TrainedVae {
     /// part frames of `joints`) so that the decoded surface passes through the cloud: Adam on
     /// the mean |object SDF| at `fit.points` of its points plus `fit.pull` times the squared
     /// distance to `z`. The decoder and the joints stay as they are.
-    pub fn fit_latent(&self, z: &[f32], cloud: &[Vec3], q: &[f32], joints: &KinematicTree, fit: &LatentFit, seed: u64) -> Result<FittedLatent> {
+    pub fn fit_latent(
+        &self,
+        z: &[f32],
+        cloud: &[Vec3],
+        q: &[f32],
+        joints: &KinematicTree,
+        fit: &LatentFit,
+        seed: u64,
+    ) -> Result<FittedLatent> {
         self.latent(z)?;
         check_cloud(cloud, "latent fit")?;
         let dev = &self.fit_device;
@@ -212,7 +223,15 @@ impl TrainedVae {
         let v: Vec<f32> = (0..n).flat_map(|_| (cloud[rng.random_range(0..cloud.len())] / s).to_array()).collect();
         let x = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), dev);
         let start = Tensor::<2>::from_data(TensorData::new(z.to_vec(), [1, z.len()]), dev);
-        let mean_abs = |z: &Tensor<2>| self.fit_model.omega().decode_sdf(self.fit_model.fuse(z.clone(), a.clone()), x.clone(), &params).sdf.abs().mean();
+        let mean_abs = |z: &Tensor<2>| {
+            let omega = self.fit_model.omega();
+            let size = omega.predict_size(z.clone());
+            omega
+                .decode_sdf(self.fit_model.fuse(z.clone(), a.clone()), x.clone(), &params, size.as_ref())
+                .sdf
+                .abs()
+                .mean()
+        };
         let scalar = |t: Tensor<1>| -> Result<f32> { Ok(host(t.detach())?.first().copied().unwrap_or(f32::NAN) * s) };
         let before = scalar(mean_abs(&start))?;
         let mut cur = z.to_vec();
@@ -225,7 +244,10 @@ impl TrainedVae {
             adam.step(&mut cur, &g);
         }
         if cur.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::Invalid(format!("latent fit: the latent became non-finite (learning rate {} too high?)", fit.lr)));
+            return Err(ModelError::Invalid(format!(
+                "latent fit: the latent became non-finite (learning rate {} too high?)",
+                fit.lr
+            )));
         }
         let after = scalar(mean_abs(&Tensor::<2>::from_data(TensorData::new(cur.clone(), [1, cur.len()]), dev)))?;
         Ok(FittedLatent { z: cur, mean_abs_sdf_m: [before, after] })
@@ -260,6 +282,7 @@ pub struct DecodedField<'a> {
     vae: &'a TrainedVae,
     f_kg: Tensor<2>,
     params: JointParams,
+    size: Option<SizeFrame>,
 }
 
 impl DecodedField<'_> {
@@ -293,7 +316,7 @@ impl PartField for DecodedField<'_> {
         }
         let v: Vec<f32> = points.iter().flat_map(|p| p.to_array()).collect();
         let q = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.vae.device);
-        let d = self.vae.model.omega().decode_sdf(self.f_kg.clone(), q, &self.params);
+        let d = self.vae.model.omega().decode_sdf(self.f_kg.clone(), q, &self.params, self.size.as_ref());
         // [1, K, N] -> [N, K]
         host(d.part_sdf.reshape([self.n_parts(), n]).swap_dims(0, 1))
     }
@@ -305,6 +328,6 @@ impl PartField for DecodedField<'_> {
         }
         let v: Vec<f32> = points.iter().flat_map(|p| p.to_array()).collect();
         let q = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), &self.vae.device);
-        host(self.vae.model.omega().decode_part_sdf(self.f_kg.clone(), q, &self.params, part))
+        host(self.vae.model.omega().decode_part_sdf(self.f_kg.clone(), q, &self.params, self.size.as_ref(), part))
     }
 }

@@ -10,6 +10,7 @@ use crate::nn::part_frames::JointParams;
 use crate::nn::pointnet::PointNet;
 use crate::shape_prior::articulation_decoder::{ArticulationDecoder, Decoded, unit_axes};
 use crate::shape_prior::config::ModelConfig;
+use crate::shape_prior::size_frame::SizeFrame;
 use crate::training::checkpoint::{CheckpointInfo, RunIdentity, load_weights, read_checkpoint_info};
 use crate::training::model_kind::KA_VAE_KIND;
 use burn::prelude::*;
@@ -36,6 +37,8 @@ pub struct VaeOutput {
     pub joint_axis: Tensor<3>,
     /// The joint-axis head's output before normalisation, `[B, J, 3]` (what the loss supervises).
     pub joint_axis_raw: Tensor<3>,
+    /// The size head's rest-frame box, `[B, 6]` (a size-normalised model only).
+    pub size: Option<SizeFrame>,
 }
 
 /// The KA-VAE: PointNet Phi, Theta_enc, Psi, Theta_dec and the articulation decoder Omega.
@@ -64,7 +67,11 @@ impl KaVae {
 
     /// Loads a KA-VAE checkpoint folder onto `device`, after checking its header against
     /// `expect` (when given).
-    pub fn load_checkpoint(dir: &Path, expect: Option<&RunIdentity>, device: &Device) -> Result<(Self, CheckpointInfo)> {
+    pub fn load_checkpoint(
+        dir: &Path,
+        expect: Option<&RunIdentity>,
+        device: &Device,
+    ) -> Result<(Self, CheckpointInfo)> {
         let info = read_checkpoint_info(dir, &[KA_VAE_KIND])?;
         if let Some(e) = expect {
             e.check(&info.header, dir)?;
@@ -126,7 +133,8 @@ impl KaVae {
     }
 
     /// Decodes latents at normalised joint states `a`: SDFs and segmentation at `queries`
-    /// (placed by `params`), and the predicted joint states.
+    /// (placed by `params`, normalised by `size` where the model is size-normalised), and the
+    /// predicted joint states.
     ///
     /// # Shapes
     ///
@@ -134,15 +142,24 @@ impl KaVae {
     /// - a: `[batch, n_joints]`
     /// - queries: `[batch, n_queries, 3]`
     /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
+    /// - size: packed `[batch, 6]`
     /// - output: `(decoded, state [batch, n_joints])`, decoded as [`ArticulationDecoder::decode_sdf`]
-    pub fn decode(&self, z: Tensor<2>, a: Tensor<2>, queries: Tensor<3>, params: &JointParams) -> (Decoded, Tensor<2>) {
+    pub fn decode(
+        &self,
+        z: Tensor<2>,
+        a: Tensor<2>,
+        queries: Tensor<3>,
+        params: &JointParams,
+        size: Option<&SizeFrame>,
+    ) -> (Decoded, Tensor<2>) {
         let f_kg = self.fuse(z, a);
-        let decoded = self.omega.decode_sdf(f_kg.clone(), queries, params);
+        let decoded = self.omega.decode_sdf(f_kg.clone(), queries, params, size);
         (decoded, self.omega.predict_state(f_kg))
     }
 
     /// The whole pass: encode `points`, sample `Z` with `eps` (or take `mu` when `None`), decode
-    /// at `queries` for joint states `a` with joint parameters `params`.
+    /// at `queries` for joint states `a` with joint parameters `params`. A size-normalised model
+    /// decodes with the true box `size_truth` when given (training), else with its own head's.
     ///
     /// # Shapes
     ///
@@ -151,6 +168,7 @@ impl KaVae {
     /// - queries: `[batch, n_queries, 3]`
     /// - params: origin and axis `[batch, n_joints, 3]`, state `[batch, n_joints]`
     /// - eps: `[batch, latent_dim]`
+    /// - size_truth: `[batch, 6]`
     /// - output: [`VaeOutput`]: mu, logvar and z `[batch, latent_dim]`; decoded part_sdf
     ///   `[batch, n_parts, n_queries]`, sdf `[batch, n_queries]`, seg_logits
     ///   `[batch, n_queries, n_parts]`; state `[batch, n_joints]`; joint_origin, joint_axis and
@@ -162,16 +180,22 @@ impl KaVae {
         queries: Tensor<3>,
         params: &JointParams,
         eps: Option<Tensor<2>>,
+        size_truth: Option<Tensor<2>>,
     ) -> VaeOutput {
         let (mu, logvar) = self.encode(points);
         let z = match eps {
             Some(eps) => Self::reparameterise(mu.clone(), logvar.clone(), eps),
             None => mu.clone(),
         };
-        let (decoded, state) = self.decode(z.clone(), a, queries, params);
+        let size = self.omega.predict_size(z.clone());
+        let decode_size = match (&size, size_truth) {
+            (Some(_), Some(t)) => Some(SizeFrame { packed: t }),
+            (s, _) => s.clone(),
+        };
+        let (decoded, state) = self.decode(z.clone(), a, queries, params, decode_size.as_ref());
         let (joint_origin, joint_axis_raw) = self.omega.predict_joints_raw(z.clone());
         let joint_axis = unit_axes(joint_axis_raw.clone());
-        VaeOutput { mu, logvar, z, decoded, state, joint_origin, joint_axis, joint_axis_raw }
+        VaeOutput { mu, logvar, z, decoded, state, joint_origin, joint_axis, joint_axis_raw, size }
     }
 }
 
@@ -216,14 +240,14 @@ mod tests {
         assert_eq!((mu.dims(), logvar.dims()), ([b, d], [b, d]));
         let f_kg = vae.fuse(mu.clone(), a.clone());
         assert_eq!(f_kg.dims(), [b, cfg.feature_dim]);
-        let (decoded, state) = vae.decode(mu, a.clone(), queries.clone(), &params);
+        let (decoded, state) = vae.decode(mu, a.clone(), queries.clone(), &params, None);
         assert_eq!(decoded.part_sdf.dims(), [b, k, q]);
         assert_eq!(decoded.sdf.dims(), [b, q]);
         assert_eq!(decoded.seg_logits.dims(), [b, q, k]);
         assert_eq!(state.dims(), [b, j]);
 
         let eps = Tensor::<2>::random([b, d], Distribution::Normal(0.0, 1.0), &device);
-        let out = vae.forward(points, a, queries, &params, Some(eps));
+        let out = vae.forward(points, a, queries, &params, Some(eps), None);
         for t in [&out.mu, &out.logvar, &out.z] {
             assert_eq!(t.dims(), [b, d]);
         }

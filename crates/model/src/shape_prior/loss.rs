@@ -47,6 +47,8 @@ pub struct LossSettings {
     pub sign_weight: f32,
     /// Where the clamp applies.
     pub sdf_clamp_mode: SdfClampMode,
+    /// Weight of the size head's L1 (size-normalised models only).
+    pub lambda_size: f32,
 }
 
 impl From<&TrainConfig> for LossSettings {
@@ -63,6 +65,7 @@ impl From<&TrainConfig> for LossSettings {
             sdf_clamp: t.sdf_clamp,
             sign_weight: t.sign_weight,
             sdf_clamp_mode: t.sdf_clamp_mode,
+            lambda_size: t.lambda_size,
         }
     }
 }
@@ -106,6 +109,8 @@ pub struct VaeTerms {
     /// Active latent dimensions: those whose posterior mean varies over the batch by more than
     /// a tenth of the prior's spread (variance > 0.01 s^2; Burda et al.'s active units).
     pub active_dims: f32,
+    /// L1 of the size head against the rest-frame box (0 for a model without one).
+    pub size: f32,
 }
 
 impl LossTerms for VaeTerms {
@@ -171,6 +176,10 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
         / rev.sum().add_scalar(1e-6);
     let axis_l1 = joint_axis_l1(out.joint_axis_raw.clone(), batch.params.axis.clone());
     let joint_params = origin_l1 + axis_l1;
+    let size = match &out.size {
+        Some(pred) => (pred.packed.clone() - batch.size.clone()).abs().mean(),
+        None => Tensor::<1>::zeros([1], &batch.size.device()),
+    };
 
     // KL(N(mu, sigma^2) || N(0, s^2)) per dimension.
     let s2 = s.prior_std * s.prior_std;
@@ -186,6 +195,7 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
         + seg.clone().mul_scalar(s.lambda_seg)
         + joint_state.clone().mul_scalar(s.lambda_joint_state)
         + joint_params.clone().mul_scalar(s.lambda_joint_params)
+        + size.clone().mul_scalar(s.lambda_size)
         + kl_objective.clone().mul_scalar(beta);
 
     let mu_var = out.mu.clone().detach().var_bias(0);
@@ -193,11 +203,11 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
     let active = mu_var.greater_elem(0.01 * s2).float().sum();
     let sigma_mean = out.logvar.clone().detach().mul_scalar(0.5).exp().mean();
     let all = Tensor::cat(
-        vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std, sigma_mean, active],
+        vec![total.clone(), sdf, seg, joint_state, joint_params, kl, kl_objective, mu_std, sigma_mean, active, size],
         0,
     )
     .detach();
-    let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 10]);
+    let v: Vec<f32> = all.try_into_vec_as().unwrap_or_else(|_| vec![f32::NAN; 11]);
     let at = |i: usize| v.get(i).copied().unwrap_or(f32::NAN);
     let terms = VaeTerms {
         total: at(0),
@@ -211,6 +221,7 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
         mu_std: at(7),
         sigma_mean: at(8),
         active_dims: at(9),
+        size: at(10),
     };
     (total, terms)
 }

@@ -5,6 +5,7 @@
 //! - [`config`]: `[model]`, `[train]` and `[mesh]` of the run config;
 //! - [`ka_vae`]: Phi, Theta_enc, Psi, Theta_dec and Omega assembled (Eq. 1);
 //! - [`articulation_decoder`]: Omega, per-part SDFs in part rest frames, the state and joint heads;
+//! - [`size_frame`]: the rest-frame box whose proportions a size-normalised Omega divides out;
 //! - [`loss`]: the KA-VAE loss (Eq. 2) with the clamp, sign weight, warm-up and free bits;
 //! - [`data`]: dataset folder -> cross-articulation batches;
 //! - [`train`]: `kinediff train vae`;
@@ -20,4 +21,5 @@ pub mod inference;
 pub mod ka_vae;
 pub mod loss;
 pub mod meshing;
+pub mod size_frame;
 pub mod train;

@@ -87,8 +87,9 @@ pub fn step_noise(seed: u64, step: usize, batch: usize, latent: usize, device: &
 /// before anything is written.
 pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
     opts.config.validate().map_err(|what| ModelError::config("<config>", what))?;
-    let data = VaeDataset::load(&opts.data, Selection::Training)?;
+    let mut data = VaeDataset::load(&opts.data, Selection::Training)?;
     let cfg = &opts.config.for_category(&data.category)?;
+    data.scale_augmentation = cfg.train.scale_augmentation;
     let identity = run_identity(&data, cfg);
     let device = training_device(cfg.train.device)?;
     let resume_from = prepare_run_folder(&opts.out, opts.resume, &identity, KA_VAE_KIND)?;
@@ -98,7 +99,14 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
         config: cfg,
         kind: KA_VAE_KIND,
         label: "vae",
-        header: CheckpointHeader::for_run(KA_VAE_KIND, &data.category, &data.part_names, &data.kinematics, data.scale, cfg),
+        header: CheckpointHeader::for_run(
+            KA_VAE_KIND,
+            &data.category,
+            &data.part_names,
+            &data.kinematics,
+            data.scale,
+            cfg,
+        ),
         steps: t.steps,
         stop_after: opts.stop_after,
         lr: (t.lr, t.lr_decay, t.lr_decay_every),
@@ -114,8 +122,14 @@ pub fn train_vae(opts: &TrainOptions) -> Result<TrainSummary> {
         let batch =
             data.batch(t.seed, step as u64, t.batch_size, t.points_per_cloud, t.queries_per_shape).to_tensors(&device);
         let eps = step_noise(t.seed, step, t.batch_size, cfg.model.latent_dim, &device);
-        let out =
-            model.forward(batch.cloud.clone(), batch.state_norm.clone(), batch.query.clone(), &batch.params, Some(eps));
+        let out = model.forward(
+            batch.cloud.clone(),
+            batch.state_norm.clone(),
+            batch.query.clone(),
+            &batch.params,
+            Some(eps),
+            Some(batch.size.clone()),
+        );
         ka_vae_loss(&out, &batch, &settings, step)
     })?;
     Ok(TrainSummary {

@@ -16,7 +16,9 @@ use crate::pose::config::{PoseConfig, Preconditioning};
 use crate::shape_prior::config::{MeshConfig, ModelConfig, TrainConfig};
 use crate::training::device::DeviceChoice;
 use crate::training::fingerprint::fingerprint;
-use crate::training::model_kind::{ASDF_KIND, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, POSE_REGRESSION_KIND, POSE_SCORE_KIND};
+use crate::training::model_kind::{
+    ASDF_KIND, LATENT_DIFFUSION_KIND, LATENT_REGRESSION_KIND, POSE_REGRESSION_KIND, POSE_SCORE_KIND,
+};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -41,7 +43,7 @@ pub struct RunConfig {
     /// The A-SDF-style baseline (optional section; its own identity hash).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub asdf: Option<AsdfConfig>,
-    /// Per-category changes to `[model]` (`[category.box.model]`), applied by
+    /// Per-category changes to `[model]` and `[train]` (`[category.box.model]`, `[category.box.train]`), applied by
     /// [`RunConfig::for_category`] when a KA-VAE of that category is trained; empty by default.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub category: BTreeMap<String, CategoryOverride>,
@@ -54,6 +56,9 @@ pub struct CategoryOverride {
     /// `[model]` keys and their values for this category.
     #[serde(default)]
     pub model: toml::Table,
+    /// `[train]` keys and their values for this category (the KA-VAE's training only).
+    #[serde(default, skip_serializing_if = "toml::Table::is_empty")]
+    pub train: toml::Table,
 }
 
 impl RunConfig {
@@ -88,10 +93,17 @@ impl RunConfig {
         let Some(over) = self.category.get(category) else { return Ok(out) };
         let at = format!("category.{category}.model");
         let mut model = toml::Table::try_from(&self.model).map_err(|e| format!("{at}: {e}"))?;
-        // An unknown key is refused by [model]'s own deny_unknown_fields, with its name.
+        // An unknown key is refused by [model]'s and [train]'s own deny_unknown_fields, with its name.
         model.extend(over.model.clone());
         out.model = model.try_into().map_err(|e| format!("{at}: {e}"))?;
         out.validate().map_err(|what| format!("{at}: {what}"))?;
+        if !over.train.is_empty() {
+            let at = format!("category.{category}.train");
+            let mut train = toml::Table::try_from(&self.train).map_err(|e| format!("{at}: {e}"))?;
+            train.extend(over.train.clone());
+            out.train = train.try_into().map_err(|e| format!("{at}: {e}"))?;
+            out.validate().map_err(|what| format!("{at}: {what}"))?;
+        }
         Ok(out)
     }
 

@@ -112,5 +112,3 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
         ModelError::io(path, e)
     })
 }
-
-
