@@ -214,10 +214,8 @@ fn scale_augmentation_scales_each_pair_exactly_and_keeps_the_pairs() {
             }
         }
         let (z0, z1) = (span(&plain.size, 6), span(&scaled.size, 6));
-        assert!(
-            (0..3).all(|i| (z0[i] * s - z1[i]).abs() < 1e-5) && z0[3..] == z1[3..],
-            "the centre scales, the aspect does not"
-        );
+        assert!((0..3).all(|i| (z0[i] * s - z1[i]).abs() < 1e-5), "the centre scales");
+        assert!((3..6).all(|i| (z0[i] + s.ln() - z1[i]).abs() < 1e-5), "ln h shifts by ln s");
         factors.push(s);
     }
     assert!(factors.windows(2).any(|w| (w[0] - w[1]).abs() > 1e-3), "each pair draws its own factor: {factors:?}");
@@ -260,9 +258,11 @@ fn a_size_normalised_model_learns_the_rest_box_and_saves_and_loads_exactly() {
     // The laptops' rest state is closed: a slab, thinnest across its thickness (clamped).
     let b = data.batch(3, 0, 3, 10, 10);
     for box_ in b.size.chunks(6) {
-        let ln_a = &box_[3..];
-        assert!(ln_a.iter().all(|v| v.abs() <= MAX_LOG_ASPECT), "{ln_a:?}");
-        assert!(ln_a.iter().cloned().fold(f32::INFINITY, f32::min).exp() < 0.5, "a closed laptop is a slab: {ln_a:?}");
+        let ln_h = &box_[3..];
+        let thinnest = ln_h.iter().cloned().fold(f32::INFINITY, f32::min);
+        let widest = ln_h.iter().cloned().fold(f32::NEG_INFINITY, f32::max);
+        assert!(widest - thinnest <= 2.0 * MAX_LOG_ASPECT + 1e-5, "{ln_h:?}");
+        assert!((thinnest - widest).exp() < 0.25, "a closed laptop is a slab: {ln_h:?}");
     }
     let kin = data.kinematics;
     let mut cfg = tiny_config();

@@ -159,9 +159,10 @@ impl ArticulationDecoder {
     /// `codes [B, P, K]` -> `[B, P, Q]`; `size` is ignored by a model that is not size-normalised.
     fn part_mlp(&self, f_kg: Tensor<2>, x: Tensor<4>, codes: Tensor<3>, size: Option<&SizeFrame>) -> Tensor<3> {
         let [b, p, q, _] = x.dims();
-        let x = match (size, &self.size_head) {
-            (Some(s), Some(_)) => s.normalise(x),
-            _ => x,
+        let size = size.filter(|_| self.size_head.is_some());
+        let x = match size {
+            Some(s) => s.normalise(x),
+            None => x,
         };
         let feat = if self.n_freq > 0 {
             let proj = x.clone().reshape([b * p * q, 3]).matmul(self.fourier.clone()).reshape([b, p, q, self.n_freq]);
@@ -182,7 +183,11 @@ impl ArticulationDecoder {
                 None => pre,
             });
         }
-        self.out.forward(h).reshape([b, p, q])
+        let sdf = self.out.forward(h).reshape([b, p, q]);
+        match size {
+            Some(s) => sdf * s.sdf_scale().expand([b, p, q]),
+            None => sdf,
+        }
     }
 
     /// The joint-state head: `F_kg [B, F]` -> normalised joint states `A_hat [B, J]`.

@@ -119,7 +119,7 @@ pub struct VaeBatch {
     pub theta: Vec<f32>,
     /// 1 for revolute joints (their origin is supervised), 0 for prismatic, `[B, J]`.
     pub revolute: Vec<f32>,
-    /// The instance's rest-frame box (centre, log-aspect), `[B, 6]`.
+    /// The instance's rest-frame box (centre, log half extents), `[B, 6]`.
     pub size: Vec<f32>,
 }
 
@@ -355,7 +355,7 @@ impl VaeDataset {
 }
 
 /// Scales pair `b` of a batch by `s` about the canonical origin: cloud, queries, SDF values,
-/// joint origins, slides and the rest box's centre (its aspect is scale-free). An SDF scaled
+/// joint origins, slides and the rest box (centre times `s`, `ln h` plus `ln s`). An SDF scaled
 /// with its points is the SDF of the scaled shape, so the targets stay exact.
 pub fn scale_pair(batch: &mut VaeBatch, b: usize, s: f32) {
     let (p, q, k, j) = (batch.points, batch.queries, batch.n_parts, batch.n_joints);
@@ -374,6 +374,7 @@ pub fn scale_pair(batch: &mut VaeBatch, b: usize, s: f32) {
         }
     }
     batch.size[6 * b..6 * b + 3].iter_mut().for_each(|x| *x *= s);
+    batch.size[6 * b + 3..6 * b + 6].iter_mut().for_each(|x| *x += s.ln());
 }
 
 /// The rest-frame box of an instance: every inside SDF sample of every kept state moved into
