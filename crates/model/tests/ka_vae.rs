@@ -138,49 +138,32 @@ fn a_category_override_changes_that_category_alone_and_typos_are_refused() {
     let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
     let plain = RunConfig::from_toml(&text, Path::new("x.toml")).unwrap();
     let with = RunConfig::from_toml(
-        &format!("{text}\n[category.box.model]\nfourier_sigma = 2.0\nlatent_every_layer = true\n"),
+        &format!(
+            "{text}\n[category.box.model]\nfourier_sigma = 2.0\nlatent_every_layer = true\n\n[category.box.train]\nscale_augmentation = [0.7, 1.25]\n"
+        ),
         Path::new("x.toml"),
     )
     .unwrap();
     let bx = with.for_category("box").unwrap();
     assert_eq!(bx.model.fourier_sigma, 2.0);
     assert!(bx.model.latent_every_layer && bx.category.is_empty());
+    assert_eq!(bx.train.scale_augmentation, Some([0.7, 1.25]));
     assert_ne!(bx.identity_hash(), plain.identity_hash());
     // Another category trains with the config as written, fingerprint included.
     let laptop = with.for_category("laptop").unwrap();
     assert_eq!(laptop, plain.for_category("laptop").unwrap());
     assert_eq!(laptop.identity_hash(), plain.identity_hash());
-    for (bad, named) in [("fourier_sigmaa = 2.0", "fourier_sigmaa"), ("fourier_sigma = -1.0", "fourier_sigma")] {
-        let err = RunConfig::from_toml(&format!("{text}\n[category.box.model]\n{bad}\n"), Path::new("x.toml"))
-            .unwrap_err()
-            .to_string();
-        assert!(err.contains("x.toml") && err.contains("category.box.model") && err.contains(named), "{err}");
-    }
-}
-
-#[test]
-fn a_category_train_table_changes_that_categorys_training_alone_and_bad_values_are_refused() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs");
-    let text = std::fs::read_to_string(root.join("tiny.toml")).unwrap();
-    let plain = RunConfig::from_toml(&text, Path::new("x.toml")).unwrap();
-    let with = RunConfig::from_toml(
-        &format!("{text}\n[category.box.train]\nscale_augmentation = [0.7, 1.25]\n"),
-        Path::new("x.toml"),
-    )
-    .unwrap();
-    let bx = with.for_category("box").unwrap();
-    assert_eq!(bx.train.scale_augmentation, Some([0.7, 1.25]));
-    assert_eq!(bx.model, plain.model);
-    assert_ne!(bx.identity_hash(), plain.identity_hash());
-    assert_eq!(with.for_category("laptop").unwrap().identity_hash(), plain.identity_hash());
-    for (bad, named) in [
-        ("scale_augmentaton = [1.0, 1.0]", "scale_augmentaton"),
-        ("scale_augmentation = [1.2, 0.8]", "scale_augmentation"),
+    for (table, bad, named) in [
+        ("model", "fourier_sigmaa = 2.0", "fourier_sigmaa"),
+        ("model", "fourier_sigma = -1.0", "fourier_sigma"),
+        ("train", "scale_augmentaton = [1.0, 1.0]", "scale_augmentaton"),
+        ("train", "scale_augmentation = [1.2, 0.8]", "scale_augmentation"),
     ] {
-        let err = RunConfig::from_toml(&format!("{text}\n[category.box.train]\n{bad}\n"), Path::new("x.toml"))
+        let err = RunConfig::from_toml(&format!("{text}\n[category.box.{table}]\n{bad}\n"), Path::new("x.toml"))
             .unwrap_err()
             .to_string();
-        assert!(err.contains("x.toml") && err.contains("category.box.train") && err.contains(named), "{err}");
+        let at = format!("category.box.{table}");
+        assert!(err.contains("x.toml") && err.contains(&at) && err.contains(named), "{err}");
     }
 }
 
