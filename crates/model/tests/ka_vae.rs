@@ -62,6 +62,24 @@ fn outputs(data: &Path, model: &KaVae, device: &Device) -> Vec<f32> {
     v
 }
 
+/// The last checkpoint of `run`, loaded, written again under `tmp` and re-loaded: its outputs are
+/// finite and the same bit for bit.
+fn reloads_exactly(
+    data: &Path,
+    run: &Path,
+    tmp: &Path,
+    device: &Device,
+) -> (KaVae, kinediff_model::training::checkpoint::CheckpointInfo) {
+    let (trained, info) = KaVae::load_checkpoint(&latest_checkpoint(run).unwrap().unwrap(), None, device).unwrap();
+    let out = outputs(data, &trained, device);
+    assert!(out.iter().all(|v| v.is_finite()));
+    let dir = write_checkpoint(&tmp.join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None)
+        .unwrap();
+    let (back, _) = KaVae::load_checkpoint(&dir, None, device).unwrap();
+    assert_eq!(out, outputs(data, &back, device));
+    (trained, info)
+}
+
 fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
     a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max)
@@ -221,15 +239,8 @@ fn latent_every_layer_decodes_differently_and_saves_and_loads_exactly() {
     let mut o = options(d, &run, cfg);
     o.stop_after = Some(2);
     train_vae(&o).unwrap();
-    let (trained, info) = KaVae::load_checkpoint(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
-    assert!(info.config.model.latent_every_layer);
-    let out = outputs(d, &trained, &device);
-    assert!(out.iter().all(|v| v.is_finite()));
-    let dir =
-        write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None)
-            .unwrap();
-    let (back, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
-    assert_eq!(out, outputs(d, &back, &device));
+    let (trained, info) = reloads_exactly(d, &run, tmp.path(), &device);
+    assert!(info.config.model.latent_every_layer && !trained.omega().size_normalised());
 }
 
 #[test]
@@ -262,15 +273,8 @@ fn a_size_normalised_model_learns_the_rest_box_and_saves_and_loads_exactly() {
     let log = read_log(&run);
     let (first, last) = (log[0].terms.size, log[log.len() - 1].terms.size);
     assert!(first > 0.0 && last < 0.8 * first, "the size head learns the box: {first} -> {last}");
-    let (trained, info) = KaVae::load_checkpoint(&latest_checkpoint(&run).unwrap().unwrap(), None, &device).unwrap();
+    let (trained, info) = reloads_exactly(d, &run, tmp.path(), &device);
     assert!(info.config.model.size_normalised && trained.omega().size_normalised());
-    let out = outputs(d, &trained, &device);
-    assert!(out.iter().all(|v| v.is_finite()));
-    let dir =
-        write_checkpoint(&tmp.path().join("again"), &info.header, &info.config, &serde_json::json!({}), &trained, None)
-            .unwrap();
-    let (back, _) = KaVae::load_checkpoint(&dir, None, &device).unwrap();
-    assert_eq!(out, outputs(d, &back, &device));
 }
 
 #[test]
