@@ -223,11 +223,7 @@ impl Reconstruction {
         max_faces: Option<usize>,
         collision_pieces: u32,
     ) -> PyResult<()> {
-        let mut twin = kinediff_recon::twin::TwinConfig {
-            density_kg_m3: density,
-            max_visual_faces: max_faces,
-            ..Default::default()
-        };
+        let mut twin = kinediff_recon::twin::TwinConfig { density_kg_m3: density, max_visual_faces: max_faces, ..Default::default() };
         twin.collision.max_pieces = collision_pieces;
         twin.validate().map_err(|e| input(e.to_string()))?;
         let n = self.out.rec.best().q.len();
@@ -253,10 +249,7 @@ impl Reconstruction {
         py.detach(|| -> kinediff_recon::Result<()> {
             std::fs::create_dir_all(&dir).map_err(|e| kinediff_recon::ReconError::io(&dir, e))?;
             let (models, points, source) = (&self.models, &self.points, &self.source);
-            let res = self
-                .out
-                .write(models, &args, points, source, &states, &self.cfg, &twin, self.load_ms, &dir)
-                .map(|_| ());
+            let res = self.out.write(models, &args, points, source, &states, &self.cfg, &twin, self.load_ms, &dir).map(|_| ());
             if res.is_err() {
                 // Only what this call wrote: the folder was absent or empty.
                 let _ = std::fs::remove_dir_all(&dir);

@@ -35,8 +35,7 @@ pub struct AuditArgs {
 
 /// Runs `kinediff data audit`.
 pub fn run(a: AuditArgs) -> Result<()> {
-    let path =
-        a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
+    let path = a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
     let config = RunConfig::load(&path).with_context(|| format!("reading {}", path.display()))?;
     let finest_cell = 2.0 * config.mesh.bound / (config.mesh.fine_nodes() - 1) as f32;
     let opts = AuditOptions {
@@ -63,10 +62,7 @@ pub fn run(a: AuditArgs) -> Result<()> {
         r.inside_share * 100.0,
         r.finest_cell
     );
-    println!(
-        "{:<16} {:>9} {:>22} {:>12} {:>12} {:>16}",
-        "part", "inside", "sign errors (checked)", "wall p05", "wall median", "under 2 cells"
-    );
+    println!("{:<16} {:>9} {:>22} {:>12} {:>12} {:>16}", "part", "inside", "sign errors (checked)", "wall p05", "wall median", "under 2 cells");
     for p in &r.parts {
         println!(
             "{:<16} {:>8.1}% {:>13} ({:>6}) {:>12.4} {:>12.4} {:>15.1}%",

@@ -14,8 +14,8 @@ use kinediff_data::surface::sample_surface;
 use kinediff_data::view::{ViewConfig, render_view};
 use kinediff_geom::transform::geodesic_angle;
 use kinediff_recon::ReconConfig;
-use kinediff_recon::observation::{PinholeParams, read_observation};
 use kinediff_recon::outputs::Outputs;
+use kinediff_recon::observation::{PinholeParams, read_observation};
 use rand::SeedableRng;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -93,10 +93,8 @@ fn write_demo(args: &DemoArgs, models: &kinediff_recon::ModelSet, dir: &Path) ->
     let depth_png = input.join("depth.png");
     kinediff_data::files::write_depth_png(&depth_png, &view.depth, view.intrinsics.width, view.intrinsics.height)?;
     let mask_png = input.join("mask.png");
-    let mask: Vec<u8> =
-        view.label_image.iter().map(|l| if *l == kinediff_data::render::NO_PART { 0 } else { 255 }).collect();
-    let mask_img =
-        image::GrayImage::from_raw(view.intrinsics.width, view.intrinsics.height, mask).context("mask size")?;
+    let mask: Vec<u8> = view.label_image.iter().map(|l| if *l == kinediff_data::render::NO_PART { 0 } else { 255 }).collect();
+    let mask_img = image::GrayImage::from_raw(view.intrinsics.width, view.intrinsics.height, mask).context("mask size")?;
     kinediff_data::files::encode_png(&mask_png, &image::DynamicImage::ImageLuma8(mask_img))?;
     let i = view.intrinsics;
     let intr = PinholeParams { fx: i.fx, fy: i.fy, cx: i.cx, cy: i.cy };

@@ -258,12 +258,7 @@ pub(crate) fn parse_states(text: &str, n: usize) -> Result<Vec<Vec<f32>>> {
 /// Writes `command`'s output folder through a sibling `.NAME.partial` folder put in place at the
 /// end, so a refused or failed run leaves nothing; an existing `out` is replaced only with
 /// `force` and only when kinediff wrote everything in it ([`kinediff_data::output_folder`]).
-pub(crate) fn write_atomically(
-    out: &Path,
-    force: bool,
-    command: &str,
-    write: impl FnOnce(&Path) -> Result<()>,
-) -> Result<()> {
+pub(crate) fn write_atomically(out: &Path, force: bool, command: &str, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     kinediff_data::output_folder::write_folder(out, force, command, write)
 }
 

@@ -98,9 +98,7 @@ pub fn run(a: ReconstructCanonicalArgs) -> Result<()> {
         SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(cfg.strided_steps).max(1)),
     };
     let samples = a.samples.unwrap_or(cfg.samples).max(1);
-    write_atomically(&a.out, a.force, "reconstruct-canonical", |tmp| {
-        write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, tmp)
-    })?;
+    write_atomically(&a.out, a.force, "reconstruct-canonical", |tmp| write_all(&vae, &latent, &a, &points, &meta, &states, sampler, samples, tmp))?;
     println!("reconstruction of {} ({} samples): {}", a.input.display(), samples, a.out.display());
     println!("preview: {}", a.out.join("reconstruction.png").display());
     if samples > 1 {

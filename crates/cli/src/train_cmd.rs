@@ -207,8 +207,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 progress: true,
                 stop_after: None,
             };
-            let s =
-                train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
+            let s = train_latent(&opts).with_context(|| format!("training the latent model on {}", a.data.display()))?;
             if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }
@@ -235,8 +234,7 @@ pub fn run(cmd: TrainCommand) -> Result<()> {
                 progress: true,
                 stop_after: None,
             };
-            let s =
-                train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;
+            let s = train_asdf(&opts).with_context(|| format!("training the A-SDF baseline on {}", a.data.display()))?;
             if already_trained(s.start_step, s.end_step, s.checkpoint.as_deref(), &a.out) {
                 return Ok(());
             }

@@ -26,11 +26,7 @@ pub struct TwinArgs {
 impl TwinArgs {
     /// The twin config these arguments ask for.
     pub fn config(&self) -> TwinConfig {
-        let mut cfg = TwinConfig {
-            density_kg_m3: self.density,
-            max_visual_faces: self.max_faces.map(|n| n as usize),
-            ..Default::default()
-        };
+        let mut cfg = TwinConfig { density_kg_m3: self.density, max_visual_faces: self.max_faces.map(|n| n as usize), ..Default::default() };
         cfg.collision.max_pieces = self.collision_pieces;
         cfg.collision.resolution = self.collision_resolution;
         cfg

@@ -30,8 +30,7 @@ fn generate_inspect_preview_round_trip() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let manifest: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(manifest["config"]["sdf"]["near_fraction"], 0.5);
     let o = kinediff(&["data", "inspect", out.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&o.stdout);
@@ -74,16 +73,7 @@ fn unknown_category_lists_the_valid_ones_and_writes_nothing() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("instances"));
     assert!(!out.exists());
-    let o = kinediff(&[
-        "data",
-        "generate",
-        "--category",
-        "laptop",
-        "--sdf-near-fraction",
-        "1.5",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = kinediff(&["data", "generate", "--category", "laptop", "--sdf-near-fraction", "1.5", "--out", out.to_str().unwrap()]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("near_fraction"), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(!out.exists());
@@ -125,15 +115,11 @@ fn eval_summary_tables_every_committed_category_beside_the_paper() {
         let s = row(shape).unwrap_or_else(|| panic!("{name} missing from:\n{o}"));
         assert!(row(pose).is_some(), "{name} missing from:\n{o}");
         // The KA-VAE's reconstruction CD-w (L2) as its report has it.
-        let vae: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(cat.join("eval/vae.json")).unwrap()).unwrap();
+        let vae: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(cat.join("eval/vae.json")).unwrap()).unwrap();
         let cd_w = vae["reconstruction"]["cd_w"]["l2"].as_f64().unwrap();
         assert!(s.starts_with(&format!("| {name} | {cd_w:.2} / ")), "{s}");
     }
-    assert!(
-        o.contains("| 1.81 / 2.21 / 1.34 | 2.36 / 2.13 / 2.58 | 4.28 / 6.17 |"),
-        "the laptop's paper figures:\n{o}"
-    );
+    assert!(o.contains("| 1.81 / 2.21 / 1.34 | 2.36 / 2.13 / 2.58 | 4.28 / 6.17 |"), "the laptop's paper figures:\n{o}");
     let e = err(&kinediff(&["eval", "summary", "--models", tmp.path().to_str().unwrap()]));
     assert!(e.contains("no <category>/eval/ folder"), "{e}");
 }
@@ -147,8 +133,7 @@ fn ci_runs_the_readmes_test_command_with_a_time_limit_per_test() {
     let command = "cargo nextest run --workspace";
     assert!(read("README.md").contains(&format!("{command}   ")), "the README's test command is not `{command}`");
     let ci = read(".ci/run");
-    let line =
-        ci.lines().find(|l| l.starts_with(command)).unwrap_or_else(|| panic!(".ci/run does not run `{command}`"));
+    let line = ci.lines().find(|l| l.starts_with(command)).unwrap_or_else(|| panic!(".ci/run does not run `{command}`"));
     assert!(line.contains("--profile ci"), "{line}");
     let cfg: toml::Table = toml::from_str(&read(".config/nextest.toml")).unwrap();
     for profile in ["default", "ci"] {

@@ -10,26 +10,11 @@ use std::process::{Command, Output};
 
 /// `kinediff args` run in `dir` with `HOME` set to `home`.
 fn kinediff_in(dir: &Path, home: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kinediff"))
-        .args(args)
-        .current_dir(dir)
-        .env("HOME", home)
-        .output()
-        .expect("binary runs")
+    Command::new(env!("CARGO_BIN_EXE_kinediff")).args(args).current_dir(dir).env("HOME", home).output().expect("binary runs")
 }
 
 const TINY_DATA: [&str; 12] = [
-    "--category",
-    "laptop",
-    "--instances",
-    "1",
-    "--states",
-    "1",
-    "--views",
-    "1",
-    "--sdf-samples",
-    "200",
-    "--surface-samples",
+    "--category", "laptop", "--instances", "1", "--states", "1", "--views", "1", "--sdf-samples", "200", "--surface-samples",
     "500",
 ];
 
@@ -42,11 +27,7 @@ fn force_never_deletes_a_users_files() {
     std::fs::write(work.join("notes.txt"), b"a week of notes").unwrap();
     std::fs::write(work.join("view.xyz"), "0 0 1\n0.01 0 1\n0 0.01 1\n").unwrap();
     let rec = |out: &str| {
-        kinediff_in(
-            &work,
-            &home,
-            &["reconstruct", "--category", "laptop", "--input", "view.xyz", "--out", out, "--force"],
-        )
+        kinediff_in(&work, &home, &["reconstruct", "--category", "laptop", "--input", "view.xyz", "--out", out, "--force"])
     };
     // The current folder, a folder holding it and the home folder are refused, naming the reason.
     let e = err(&rec("."));
@@ -57,11 +38,7 @@ fn force_never_deletes_a_users_files() {
     assert!(e.contains("holds the current folder") || e.contains("home folder"), "{e}");
     let other = tmp.path().join("elsewhere");
     std::fs::create_dir_all(&other).unwrap();
-    let e = err(&kinediff_in(
-        &other,
-        &home,
-        &["reconstruct", "--category", "laptop", "--input", "x.xyz", "--out", home.to_str().unwrap(), "--force"],
-    ));
+    let e = err(&kinediff_in(&other, &home, &["reconstruct", "--category", "laptop", "--input", "x.xyz", "--out", home.to_str().unwrap(), "--force"]));
     assert!(e.contains("home folder"), "{e}");
     // A folder holding files kinediff did not write is refused whole, marker or not.
     let e = err(&rec(work.to_str().unwrap()));
@@ -73,8 +50,7 @@ fn force_never_deletes_a_users_files() {
     let e = err(&rec(u));
     assert!(e.contains("kinediff did not write it"), "{e}");
     // `generate` and `reconstruct-canonical` share the rule, checked before any model loads.
-    let e =
-        err(&kinediff_in(&work, &home, &["generate", "--model", "m", "--from", "view.xyz", "--out", ".", "--force"]));
+    let e = err(&kinediff_in(&work, &home, &["generate", "--model", "m", "--from", "view.xyz", "--out", ".", "--force"]));
     assert!(e.contains("is the current folder"), "{e}");
     let args = ["reconstruct-canonical", "--vae", "v", "--latent", "l", "--input", "view.xyz", "--out", u, "--force"];
     let e = err(&kinediff_in(&work, &home, &args));

@@ -94,15 +94,8 @@ fn eval_and_generate_a_tiny_model_and_refuse_bad_requests() {
     );
     // Each instance's mean CD-w, the one generation shape's figure as its own.
     let gen_shape = v["shapes"].as_array().unwrap().iter().find(|s| s["task"] == "generation").unwrap();
-    let line = text
-        .lines()
-        .skip_while(|l| !l.starts_with("generation:"))
-        .find(|l| l.contains("CD-w L2 per instance:"))
-        .expect(&text);
-    assert!(
-        line.starts_with(&format!("  CD-w L2 per instance: i{:04} ", gen_shape["instance"].as_u64().unwrap())),
-        "{line}"
-    );
+    let line = text.lines().skip_while(|l| !l.starts_with("generation:")).find(|l| l.contains("CD-w L2 per instance:")).expect(&text);
+    assert!(line.starts_with(&format!("  CD-w L2 per instance: i{:04} ", gen_shape["instance"].as_u64().unwrap())), "{line}");
     // With the latent fitted to the input cloud: the report says so; a zero rate is refused.
     let (r, d) = (run.to_str().unwrap(), data.to_str().unwrap());
     let base = ["eval", "vae", "--model", r, "--data", d, "--samples", "500", "--instances", "1"];

@@ -17,22 +17,8 @@ fn refused(o: &Output) -> String {
 
 fn tiny_dataset(out: &Path, instances: &str, extra: &[&str]) {
     let mut args = vec![
-        "data",
-        "generate",
-        "--category",
-        "laptop",
-        "--instances",
-        instances,
-        "--states",
-        "1",
-        "--views",
-        "1",
-        "--sdf-samples",
-        "200",
-        "--surface-samples",
-        "500",
-        "--out",
-        out.to_str().unwrap(),
+        "data", "generate", "--category", "laptop", "--instances", instances, "--states", "1", "--views", "1",
+        "--sdf-samples", "200", "--surface-samples", "500", "--out", out.to_str().unwrap(),
     ];
     args.extend(extra);
     ok(&kinediff(&args));
@@ -54,15 +40,7 @@ fn a_tiny_npy_claiming_a_huge_shape_is_refused_naming_the_file() {
     b.resize(100.max(b.len()), 0);
     std::fs::write(&npy, &b).unwrap();
     let out = tmp.path().join("rec");
-    let e = refused(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--input",
-        npy.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]));
+    let e = refused(&kinediff(&["reconstruct", "--category", "laptop", "--input", npy.to_str().unwrap(), "--out", out.to_str().unwrap()]));
     assert!(e.contains("huge.npy") && e.contains("1200000000000 bytes"), "{e}");
     assert!(!out.exists());
 }
@@ -83,22 +61,12 @@ fn a_checkpoint_header_with_too_few_part_names_is_refused() {
     }
     edit_json(&models.join("vae/header.json"), |v| v["part_names"] = serde_json::json!(["base"]));
     let cloud = tmp.path().join("view.xyz");
-    let text: String =
-        (0..400).map(|i| format!("{} {} 0.8\n", (i % 20) as f32 * 0.01 - 0.1, (i / 20) as f32 * 0.01 - 0.1)).collect();
+    let text: String = (0..400).map(|i| format!("{} {} 0.8\n", (i % 20) as f32 * 0.01 - 0.1, (i / 20) as f32 * 0.01 - 0.1)).collect();
     std::fs::write(&cloud, text).unwrap();
     let out = tmp.path().join("rec");
     let e = refused(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--models",
-        models.to_str().unwrap(),
-        "--input",
-        cloud.to_str().unwrap(),
-        "--rounds",
-        "0",
-        "--out",
-        out.to_str().unwrap(),
+        "reconstruct", "--category", "laptop", "--models", models.to_str().unwrap(), "--input", cloud.to_str().unwrap(),
+        "--rounds", "0", "--out", out.to_str().unwrap(),
     ]));
     assert!(e.contains("header.json") && e.contains("part_names"), "{e}");
 }

@@ -70,20 +70,8 @@ fn assert_no_temporaries(dir: &Path) {
 }
 
 const DATA: [&str; 14] = [
-    "--category",
-    "laptop",
-    "--instances",
-    "4",
-    "--states",
-    "3",
-    "--views",
-    "2",
-    "--sdf-samples",
-    "3000",
-    "--surface-samples",
-    "3000",
-    "--seed",
-    "5",
+    "--category", "laptop", "--instances", "4", "--states", "3", "--views", "2", "--sdf-samples", "3000",
+    "--surface-samples", "3000", "--seed", "5",
 ];
 
 /// The [`DATA`] dataset generated (uninterrupted) into `dir/ds`.
@@ -129,15 +117,8 @@ fn a_killed_training_resumes_to_the_same_weights() {
     let ds = dataset(tmp.path());
     let tiny = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml")).unwrap();
     let cfg = tmp.path().join("kill.toml");
-    std::fs::write(
-        &cfg,
-        tiny.replacen("steps = 40\n", "steps = 24\n", 1).replacen(
-            "checkpoint_every = 20\n",
-            "checkpoint_every = 4\n",
-            1,
-        ),
-    )
-    .unwrap();
+    std::fs::write(&cfg, tiny.replacen("steps = 40\n", "steps = 24\n", 1).replacen("checkpoint_every = 20\n", "checkpoint_every = 4\n", 1))
+        .unwrap();
     let train = |out: &Path, resume: bool| {
         let mut v = vec!["train", "vae", "--data", ds.to_str().unwrap(), "--config", cfg.to_str().unwrap()];
         v.extend(["--out", out.to_str().unwrap()]);
@@ -152,12 +133,7 @@ fn a_killed_training_resumes_to_the_same_weights() {
     let log = |run: &Path| -> Vec<serde_json::Value> {
         let text = std::fs::read_to_string(run.join("loss.jsonl")).unwrap();
         let lines = text.lines().map(|l| serde_json::from_str::<serde_json::Value>(l).expect("every line parses"));
-        lines
-            .map(|mut v| {
-                v.as_object_mut().unwrap().remove("step_s");
-                v
-            })
-            .collect()
+        lines.map(|mut v| { v.as_object_mut().unwrap().remove("step_s"); v }).collect()
     };
     for seed in SEEDS {
         let b = tmp.path().join(format!("b{seed}"));
@@ -169,11 +145,7 @@ fn a_killed_training_resumes_to_the_same_weights() {
         let weights = |run: &Path| without_param_ids(&std::fs::read(run.join(last).join("model.bpk")).unwrap());
         assert!(weights(&a) == weights(&b), "seed {seed}: model.bpk differs from the uninterrupted run's");
         for f in ["header.json", "config.toml"] {
-            assert_eq!(
-                std::fs::read(a.join(last).join(f)).unwrap(),
-                std::fs::read(b.join(last).join(f)).unwrap(),
-                "seed {seed}: {f}"
-            );
+            assert_eq!(std::fs::read(a.join(last).join(f)).unwrap(), std::fs::read(b.join(last).join(f)).unwrap(), "seed {seed}: {f}");
         }
         assert_eq!(log(&a), log(&b), "seed {seed}: loss.jsonl");
     }
@@ -185,21 +157,10 @@ fn a_killed_reconstruction_leaves_the_old_output_or_the_new_one_whole() {
     let ds = dataset(tmp.path());
     let rec = |input: &str, out: &Path| {
         let input = ds.join("views").join(input);
-        [
-            "reconstruct",
-            "--category",
-            "laptop",
-            "--rounds",
-            "1",
-            "--input",
-            input.to_str().unwrap(),
-            "--force",
-            "--out",
-            out.to_str().unwrap(),
-        ]
-        .into_iter()
-        .map(String::from)
-        .collect::<Vec<_>>()
+        ["reconstruct", "--category", "laptop", "--rounds", "1", "--input", input.to_str().unwrap(), "--force", "--out", out.to_str().unwrap()]
+            .into_iter()
+            .map(String::from)
+            .collect::<Vec<_>>()
     };
     let a = tmp.path().join("a");
     let full = timed(&refs(&rec("i0003_s01_v00.npz", &a)));
@@ -221,10 +182,7 @@ fn a_killed_reconstruction_leaves_the_old_output_or_the_new_one_whole() {
         let m = OwnerMarker::read(dir).unwrap().expect("the output has its marker");
         assert!(m.complete);
         assert!(m.files.iter().all(|f| dir.join(f).is_file()), "{} lacks a listed file", dir.display());
-        assert_eq!(
-            m.files,
-            list_files(dir).unwrap().into_iter().filter(|f| !f.starts_with(".kinediff")).collect::<Vec<_>>()
-        );
+        assert_eq!(m.files, list_files(dir).unwrap().into_iter().filter(|f| !f.starts_with(".kinediff")).collect::<Vec<_>>());
     };
     for seed in SEEDS {
         let b = tmp.path().join(format!("b{seed}"));
@@ -244,9 +202,7 @@ fn a_killed_reconstruction_leaves_the_old_output_or_the_new_one_whole() {
 fn strip_timings(v: &mut serde_json::Value) {
     match v {
         serde_json::Value::Object(m) => {
-            m.retain(|k, _| {
-                !(k == "ms" || k == "times_ms" || k.ends_with("_ms") || k.ends_with("_s") || k.starts_with("peak_rss"))
-            });
+            m.retain(|k, _| !(k == "ms" || k == "times_ms" || k.ends_with("_ms") || k.ends_with("_s") || k.starts_with("peak_rss")));
             m.values_mut().for_each(strip_timings);
         }
         serde_json::Value::Array(a) => a.iter_mut().for_each(strip_timings),

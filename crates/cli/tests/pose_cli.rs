@@ -11,24 +11,8 @@ fn train_and_eval_both_pose_methods_and_refuse_bad_requests() {
     let data = tmp.path().join("ds");
     let d = data.to_str().unwrap();
     ok(&kinediff(&[
-        "data",
-        "generate",
-        "--category",
-        "laptop",
-        "--instances",
-        "4",
-        "--states",
-        "2",
-        "--views",
-        "2",
-        "--seed",
-        "3",
-        "--sdf-samples",
-        "500",
-        "--surface-samples",
-        "500",
-        "--out",
-        d,
+        "data", "generate", "--category", "laptop", "--instances", "4", "--states", "2", "--views", "2", "--seed", "3",
+        "--sdf-samples", "500", "--surface-samples", "500", "--out", d,
     ]));
     let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
     let tiny = tiny.to_str().unwrap();
@@ -40,16 +24,7 @@ fn train_and_eval_both_pose_methods_and_refuse_bad_requests() {
     let log = String::from_utf8_lossy(&o.stderr);
     assert!(log.contains("train pose-score: step 30/30, loss "), "{log}");
     ok(&kinediff(&[
-        "train",
-        "pose",
-        "--data",
-        d,
-        "--config",
-        tiny,
-        "--method",
-        "regression",
-        "--out",
-        base.to_str().unwrap(),
+        "train", "pose", "--data", d, "--config", tiny, "--method", "regression", "--out", base.to_str().unwrap(),
     ]));
     for run in [&score, &base] {
         for f in ["config.toml", "loss.jsonl", "loss.png", "checkpoints/step_00000030/model.bpk"] {
@@ -60,19 +35,8 @@ fn train_and_eval_both_pose_methods_and_refuse_bad_requests() {
     // --json: one object with a report per model, every figure named.
     let report = tmp.path().join("pose.json");
     let out = ok(&kinediff(&[
-        "eval",
-        "pose",
-        "--model",
-        score.to_str().unwrap(),
-        "--model",
-        base.to_str().unwrap(),
-        "--data",
-        d,
-        "--json",
-        "--views",
-        "2",
-        "--report",
-        report.to_str().unwrap(),
+        "eval", "pose", "--model", score.to_str().unwrap(), "--model", base.to_str().unwrap(), "--data", d, "--json",
+        "--views", "2", "--report", report.to_str().unwrap(),
     ]));
     let v: serde_json::Value = serde_json::from_str(&out).expect("stdout is one JSON object");
     let models = v["models"].as_array().unwrap();
@@ -103,14 +67,7 @@ fn train_and_eval_both_pose_methods_and_refuse_bad_requests() {
     let text = std::fs::read_to_string(tiny).unwrap();
     std::fs::write(&no_pose, &text[..text.find("[pose.model]").unwrap()]).unwrap();
     let e = err(&kinediff(&[
-        "train",
-        "pose",
-        "--data",
-        d,
-        "--config",
-        no_pose.to_str().unwrap(),
-        "--out",
-        tmp.path().join("x").to_str().unwrap(),
+        "train", "pose", "--data", d, "--config", no_pose.to_str().unwrap(), "--out", tmp.path().join("x").to_str().unwrap(),
     ]));
     assert!(e.contains("[pose"), "{e}");
     assert!(!tmp.path().join("x").join("config.toml").exists(), "a refused run writes nothing");

@@ -14,24 +14,8 @@ fn tiny_models(root: &Path) -> (String, String) {
     let data = root.join("ds");
     let d = data.to_str().unwrap().to_string();
     ok(&kinediff(&[
-        "data",
-        "generate",
-        "--category",
-        "laptop",
-        "--instances",
-        "4",
-        "--states",
-        "3",
-        "--views",
-        "2",
-        "--seed",
-        "3",
-        "--sdf-samples",
-        "3000",
-        "--surface-samples",
-        "3000",
-        "--out",
-        &d,
+        "data", "generate", "--category", "laptop", "--instances", "4", "--states", "3", "--views", "2", "--seed", "3",
+        "--sdf-samples", "3000", "--surface-samples", "3000", "--out", &d,
     ]));
     let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
     let tiny = tiny.to_str().unwrap();
@@ -46,8 +30,7 @@ fn tiny_models(root: &Path) -> (String, String) {
 fn pose_of(v: &serde_json::Value) -> Pose {
     let r: Vec<Vec<f32>> = serde_json::from_value(v["rotation"].clone()).unwrap();
     let t: Vec<f32> = serde_json::from_value(v["translation"].clone()).unwrap();
-    let rows =
-        glam::Mat3::from_cols_array(&[r[0][0], r[1][0], r[2][0], r[0][1], r[1][1], r[2][1], r[0][2], r[1][2], r[2][2]]);
+    let rows = glam::Mat3::from_cols_array(&[r[0][0], r[1][0], r[2][0], r[0][1], r[1][1], r[2][1], r[0][2], r[1][2], r[2][2]]);
     Pose::new(rows, Vec3::from_slice(&t))
 }
 
@@ -58,39 +41,17 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     let view = Path::new(&d).join("views/i0003_s01_v00.npz");
     let out = tmp.path().join("rec");
     let text = ok(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--models",
-        &m,
-        "--input",
-        view.to_str().unwrap(),
-        "--rounds",
-        "2",
-        "--joints",
-        "0.3;1.2",
-        "--out",
-        out.to_str().unwrap(),
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--rounds", "2",
+        "--joints", "0.3;1.2", "--out", out.to_str().unwrap(),
     ]));
     assert!(text.contains("reconstructed a laptop") && text.contains("URDF:"), "{text}");
     for f in [
-        "result.json",
-        "config.json",
-        "observed.ply",
-        "parts/base.ply",
-        "parts/lid.ply",
-        "object.glb",
-        "preview.png",
-        "urdf/laptop.urdf",
-        "urdf/meshes/base.obj",
-        "urdf/meshes/lid.obj",
-        "articulated/state_01/lid.ply",
-        "articulated/sweep.png",
+        "result.json", "config.json", "observed.ply", "parts/base.ply", "parts/lid.ply", "object.glb", "preview.png",
+        "urdf/laptop.urdf", "urdf/meshes/base.obj", "urdf/meshes/lid.obj", "articulated/state_01/lid.ply", "articulated/sweep.png",
     ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
     let ran = r["rounds"].as_array().unwrap().len();
     assert!(ran == 2 || (ran >= 1 && r["converged_after_round"] == ran as u64), "{}", r["rounds"]);
     let mut prev = f64::INFINITY;
@@ -117,22 +78,14 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         let ours = kinediff_geom::mesh_io::read_ply(out.join(format!("parts/{name}.ply"))).unwrap();
         let (lo, hi) = ours.bounds().unwrap();
         let (tlo, thi) = twin[k].transformed(&base).bounds().unwrap();
-        assert!(
-            (lo - tlo).length() < 2e-3 && (hi - thi).length() < 2e-3,
-            "{name}: {lo} {hi} vs the URDF's {tlo} {thi}"
-        );
+        assert!((lo - tlo).length() < 2e-3 && (hi - thi).length() < 2e-3, "{name}: {lo} {hi} vs the URDF's {tlo} {thi}");
     }
 
     // A depth image of the same view (16-bit PNG, mm) with intrinsics goes the same way.
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(view.with_extension("json")).unwrap()).unwrap();
     let k = &meta["intrinsics"];
-    let (fx, fy, cx, cy) = (
-        k["fx"].as_f64().unwrap() as f32,
-        k["fy"].as_f64().unwrap() as f32,
-        k["cx"].as_f64().unwrap() as f32,
-        k["cy"].as_f64().unwrap() as f32,
-    );
+    let (fx, fy, cx, cy) = (k["fx"].as_f64().unwrap() as f32, k["fy"].as_f64().unwrap() as f32, k["cx"].as_f64().unwrap() as f32, k["cy"].as_f64().unwrap() as f32);
     let (w, h) = (k["width"].as_u64().unwrap() as u32, k["height"].as_u64().unwrap() as u32);
     let pts = kinediff_data::cloud_io::read_point_cloud(&view).unwrap();
     let mut depth = image::ImageBuffer::<image::Luma<u16>, Vec<u16>>::new(w, h);
@@ -147,40 +100,16 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     let intr = format!("{fx},{fy},{cx},{cy}");
     let dout = tmp.path().join("rec-depth");
     ok(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--models",
-        &m,
-        "--input",
-        png.to_str().unwrap(),
-        "--intrinsics",
-        &intr,
-        "--rounds",
-        "1",
-        "--out",
-        dout.to_str().unwrap(),
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", png.to_str().unwrap(), "--intrinsics", &intr,
+        "--rounds", "1", "--out", dout.to_str().unwrap(),
     ]));
     assert!(dout.join("result.json").is_file());
 
     // eval recon: one row per round count and per visible-ratio bucket.
     let report = tmp.path().join("recon.json");
     let text = ok(&kinediff(&[
-        "eval",
-        "recon",
-        "--models",
-        &m,
-        "--data",
-        &d,
-        "--views",
-        "2",
-        "--rounds",
-        "2",
-        "--mesh-samples",
-        "2000",
-        "--json",
-        "--report",
-        report.to_str().unwrap(),
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000", "--json",
+        "--report", report.to_str().unwrap(),
     ]));
     let e: serde_json::Value = serde_json::from_str(&text).expect("one JSON object");
     assert_eq!(e["views"], 2);
@@ -199,22 +128,8 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     // the densest.
     let report = tmp.path().join("recon-modes.json");
     let text = ok(&kinediff(&[
-        "eval",
-        "recon",
-        "--models",
-        &m,
-        "--data",
-        &d,
-        "--views",
-        "2",
-        "--rounds",
-        "2",
-        "--mesh-samples",
-        "2000",
-        "--pose-modes",
-        "8",
-        "--report",
-        report.to_str().unwrap(),
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000",
+        "--pose-modes", "8", "--report", report.to_str().unwrap(),
     ]));
     assert!(text.contains("pose modes:"), "{text}");
     let full: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
@@ -224,64 +139,31 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         for (r, round) in v["rounds"].as_array().unwrap().iter().enumerate() {
             let each: Vec<f64> = modes.iter().map(|m| m["objective_after"][r].as_f64().unwrap()).collect();
             let min = if r == 0 { each[0] } else { each.iter().copied().fold(f64::INFINITY, f64::min) };
-            assert!(
-                (round["objective"].as_f64().unwrap() - min).abs() <= 1e-9 * min.max(1.0),
-                "round {r} kept {round} of {each:?}"
-            );
+            assert!((round["objective"].as_f64().unwrap() - min).abs() <= 1e-9 * min.max(1.0), "round {r} kept {round} of {each:?}");
         }
     }
 
     // With a switch ratio, a further mode is kept only where it fits below that share of the densest.
     let report = tmp.path().join("recon-ratio.json");
     ok(&kinediff(&[
-        "eval",
-        "recon",
-        "--models",
-        &m,
-        "--data",
-        &d,
-        "--views",
-        "2",
-        "--rounds",
-        "2",
-        "--mesh-samples",
-        "2000",
-        "--pose-modes",
-        "8",
-        "--mode-switch-ratio",
-        "0.5",
-        "--report",
-        report.to_str().unwrap(),
+        "eval", "recon", "--models", &m, "--data", &d, "--views", "2", "--rounds", "2", "--mesh-samples", "2000",
+        "--pose-modes", "8", "--mode-switch-ratio", "0.5", "--report", report.to_str().unwrap(),
     ]));
     let full: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     for v in full["per_view"].as_array().unwrap() {
         let modes = v["modes"].as_array().unwrap();
         for (r, round) in v["rounds"].as_array().unwrap().iter().enumerate() {
             let each: Vec<f64> = modes.iter().map(|m| m["objective_after"][r].as_f64().unwrap()).collect();
-            let better =
-                each[1..].iter().copied().filter(|&o| r > 0 && o < 0.5 * each[0]).fold(f64::INFINITY, f64::min);
+            let better = each[1..].iter().copied().filter(|&o| r > 0 && o < 0.5 * each[0]).fold(f64::INFINITY, f64::min);
             let want = if better.is_finite() { better } else { each[0] };
-            assert!(
-                (round["objective"].as_f64().unwrap() - want).abs() <= 1e-6 * want.max(1e-12),
-                "round {r} kept {round} of {each:?}"
-            );
+            assert!((round["objective"].as_f64().unwrap() - want).abs() <= 1e-6 * want.max(1e-12), "round {r} kept {round} of {each:?}");
         }
     }
 
     // Refusals: clear errors, no output folder.
     let refuse = |input: &Path, extra: &[&str], want: &str| {
         let o = tmp.path().join("refused");
-        let mut args = vec![
-            "reconstruct",
-            "--category",
-            "laptop",
-            "--models",
-            &m,
-            "--input",
-            input.to_str().unwrap(),
-            "--out",
-            o.to_str().unwrap(),
-        ];
+        let mut args = vec!["reconstruct", "--category", "laptop", "--models", &m, "--input", input.to_str().unwrap(), "--out", o.to_str().unwrap()];
         args.extend_from_slice(extra);
         let e = err(&kinediff(&args));
         assert!(e.contains(want), "expected '{want}' in: {e}");
@@ -303,27 +185,12 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     refuse(&view, &["--mode-switch-ratio", "1.5"], "--mode-switch-ratio");
     refuse(&view, &["--mode-switch-ratio", "0"], "--mode-switch-ratio");
     let e = err(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "eyeglasses",
-        "--models",
-        &m,
-        "--input",
-        view.to_str().unwrap(),
-        "--out",
+        "reconstruct", "--category", "eyeglasses", "--models", &m, "--input", view.to_str().unwrap(), "--out",
         tmp.path().join("refused").to_str().unwrap(),
     ]));
     assert!(e.contains("'laptop'") && e.contains("eyeglasses"), "{e}");
     let e = err(&kinediff(&[
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--models",
-        &m,
-        "--input",
-        view.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", out.to_str().unwrap(),
     ]));
     assert!(e.contains("not empty"), "{e}");
 }
@@ -336,22 +203,17 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
     let out = tmp.path().join("demo");
     let text = ok(&kinediff(&["demo", "--out", out.to_str().unwrap()]));
     for f in [
-        "previews/laptop.png",
-        "previews/drawer.png",
-        "input/depth.png",
-        "input/mask.png",
-        "input/intrinsics.txt",
-        "reconstruction/result.json",
-        "reconstruction/preview.png",
-        "reconstruction/object.glb",
-        "reconstruction/urdf/laptop.urdf",
+        "previews/laptop.png", "previews/drawer.png", "input/depth.png", "input/mask.png", "input/intrinsics.txt",
+        "reconstruction/result.json", "reconstruction/preview.png", "reconstruction/object.glb", "reconstruction/urdf/laptop.urdf",
     ] {
         assert!(out.join(f).is_file(), "{f} missing:\n{text}");
     }
     // "against the truth: base rotation R deg, translation T mm, lid angle A deg (true B)"
     let line = text.lines().find(|l| l.starts_with("against the truth")).unwrap_or_else(|| panic!("{text}"));
-    let nums: Vec<f32> =
-        line.split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-')).filter_map(|s| s.parse().ok()).collect();
+    let nums: Vec<f32> = line
+        .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+        .filter_map(|s| s.parse().ok())
+        .collect();
     let (rot, trans_mm, lid, lid_true) = (nums[0], nums[1], nums[2], nums[3]);
     // About three times the errors measured on 2026-12-18 (0.58 deg, 8.3 mm, 0.21 deg).
     assert!(rot < 1.8, "base rotation error {rot} deg: {line}");
@@ -370,18 +232,7 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
 fn bench_quick_writes_the_three_tables_and_resumes() {
     let tmp = tempfile::tempdir().unwrap();
     let (runs, out) = (tmp.path().join("runs"), tmp.path().join("bench"));
-    let args = [
-        "bench",
-        "--suite",
-        "artimage",
-        "--quick",
-        "--category",
-        "laptop",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
+    let args = ["bench", "--suite", "artimage", "--quick", "--category", "laptop", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()];
     let first = ok(&kinediff(&args));
     // The repository's laptop models were trained with configs/cpu.toml, not the quick config.
     assert!(first.contains("ka-vae trains here (models/laptop/vae: trained with another config)"), "{first}");
@@ -408,8 +259,7 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     ] {
         assert!(md.contains(want), "'{want}' missing from:\n{md}");
     }
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("artimage-quick.json")).unwrap()).unwrap();
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("artimage-quick.json")).unwrap()).unwrap();
     assert_eq!(j["categories"][0]["category"], "laptop");
     assert_eq!(j["categories"][0]["recon"]["by_round"].as_array().unwrap().len(), 6);
     assert_eq!(j["categories"][0]["asdf"]["rows"].as_array().unwrap().len(), 3);
@@ -448,33 +298,17 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
     // Tables 1 and 3 hold no timings.
     let timeless = |md: &str| {
         let (t1, rest) = md.split_once("## Table 2").unwrap();
-        (
-            t1.to_string(),
-            rest.split_once("## Table 3").unwrap().1.split("## Time and memory").next().unwrap().to_string(),
-        )
+        (t1.to_string(), rest.split_once("## Table 3").unwrap().1.split("## Time and memory").next().unwrap().to_string())
     };
     assert_eq!(timeless(&std::fs::read_to_string(out.join("artimage-quick.md")).unwrap()), timeless(&md));
     // Another category benched on its own: the tables keep the laptop's saved reports.
-    let other: Vec<&str> = [&args[..], &["--pretrained", pre.to_str().unwrap()]]
-        .concat()
-        .into_iter()
-        .map(|a| if a == "laptop" { "eyeglasses" } else { a })
-        .collect();
+    let other: Vec<&str> = [&args[..], &["--pretrained", pre.to_str().unwrap()]].concat().into_iter().map(|a| if a == "laptop" { "eyeglasses" } else { a }).collect();
     let fourth = ok(&kinediff(&other));
     assert!(fourth.contains("laptop: earlier reports kept in the tables"), "{fourth}");
     let md = std::fs::read_to_string(out.join("artimage-quick.md")).unwrap();
     assert!(md.contains("| laptop | pose-score |") && md.contains("| eyeglasses | pose-score |"), "{md}");
     assert!(md.find("| laptop | pose-score |") < md.find("| eyeglasses | pose-score |"), "suite order: {md}");
-    let e = err(&kinediff(&[
-        "bench",
-        "--suite",
-        "artimage",
-        "--quick",
-        "--category",
-        "box",
-        "--runs",
-        runs.to_str().unwrap(),
-    ]));
+    let e = err(&kinediff(&["bench", "--suite", "artimage", "--quick", "--category", "box", "--runs", runs.to_str().unwrap()]));
     assert!(e.contains("not in the artimage suite"), "{e}");
 }
 
@@ -484,29 +318,11 @@ fn bench_quick_writes_the_three_tables_and_resumes() {
 fn bench_quick_reartmix_trains_on_noisy_views_with_table_4_beside() {
     let tmp = tempfile::tempdir().unwrap();
     let (runs, out) = (tmp.path().join("runs"), tmp.path().join("bench"));
-    let log = ok(&kinediff(&[
-        "bench",
-        "--suite",
-        "reartmix",
-        "--quick",
-        "--category",
-        "stapler",
-        "--runs",
-        runs.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]));
-    for want in [
-        "pretrained models: the KA-VAE only",
-        "pose-score trains here (on views with the sensor noise)",
-        "latent-diffusion trains here (on views with the sensor noise)",
-    ] {
+    let log = ok(&kinediff(&["bench", "--suite", "reartmix", "--quick", "--category", "stapler", "--runs", runs.to_str().unwrap(), "--out", out.to_str().unwrap()]));
+    for want in ["pretrained models: the KA-VAE only", "pose-score trains here (on views with the sensor noise)", "latent-diffusion trains here (on views with the sensor noise)"] {
         assert!(log.contains(want), "'{want}' missing from:\n{log}");
     }
-    let view: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(runs.join("reartmix-quick/stapler/data/views/i0000_s00_v00.json")).unwrap(),
-    )
-    .unwrap();
+    let view: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(runs.join("reartmix-quick/stapler/data/views/i0000_s00_v00.json")).unwrap()).unwrap();
     assert_eq!(view["noisy"], true);
     let md = std::fs::read_to_string(out.join("reartmix-quick.md")).unwrap();
     for want in [
@@ -526,32 +342,9 @@ fn train_and_eval_asdf_give_three_rows_and_refuse_bad_inputs() {
     let (d, m) = tiny_models(tmp.path());
     let tiny = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/tiny.toml");
     let run = tmp.path().join("asdf");
-    let out = ok(&kinediff(&[
-        "train",
-        "asdf",
-        "--data",
-        &d,
-        "--config",
-        tiny.to_str().unwrap(),
-        "--out",
-        run.to_str().unwrap(),
-    ]));
+    let out = ok(&kinediff(&["train", "asdf", "--data", &d, "--config", tiny.to_str().unwrap(), "--out", run.to_str().unwrap()]));
     assert!(out.contains("trained asdf steps 0..30"), "{out}");
-    let j = ok(&kinediff(&[
-        "eval",
-        "asdf",
-        "--model",
-        run.to_str().unwrap(),
-        "--models",
-        &m,
-        "--data",
-        &d,
-        "--views",
-        "2",
-        "--mesh-samples",
-        "2000",
-        "--json",
-    ]));
+    let j = ok(&kinediff(&["eval", "asdf", "--model", run.to_str().unwrap(), "--models", &m, "--data", &d, "--views", "2", "--mesh-samples", "2000", "--json"]));
     let v: serde_json::Value = serde_json::from_str(&j).unwrap();
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3, "{j}");
@@ -564,16 +357,7 @@ fn train_and_eval_asdf_give_three_rows_and_refuse_bad_inputs() {
     let text = std::fs::read_to_string(&tiny).unwrap();
     let no_asdf = tmp.path().join("no-asdf.toml");
     std::fs::write(&no_asdf, &text[..text.find("[asdf.model]").unwrap()]).unwrap();
-    let e = err(&kinediff(&[
-        "train",
-        "asdf",
-        "--data",
-        &d,
-        "--config",
-        no_asdf.to_str().unwrap(),
-        "--out",
-        tmp.path().join("x").to_str().unwrap(),
-    ]));
+    let e = err(&kinediff(&["train", "asdf", "--data", &d, "--config", no_asdf.to_str().unwrap(), "--out", tmp.path().join("x").to_str().unwrap()]));
     assert!(e.contains("[asdf.model]"), "{e}");
 }
 
@@ -590,17 +374,7 @@ fn reconstruct_builds_the_twin_it_is_asked_for() {
     let intr = std::fs::read_to_string(input.join("intrinsics.txt")).unwrap();
     let out = tmp.path().join("rec");
     let (depth, mask, o) = (input.join("depth.png"), input.join("mask.png"), out.to_str().unwrap().to_string());
-    let base = [
-        "reconstruct",
-        "--category",
-        "laptop",
-        "--input",
-        depth.to_str().unwrap(),
-        "--mask",
-        mask.to_str().unwrap(),
-        "--intrinsics",
-        intr.trim(),
-    ];
+    let base = ["reconstruct", "--category", "laptop", "--input", depth.to_str().unwrap(), "--mask", mask.to_str().unwrap(), "--intrinsics", intr.trim()];
     let with = |extra: &[&str]| kinediff(&[&base[..], extra].concat());
     let text = ok(&with(&["--max-faces", "400", "--density", "1000", "--collision-pieces", "4", "--out", &o]));
     assert!(text.contains("collision pieces"), "{text}");
@@ -610,12 +384,7 @@ fn reconstruct_builds_the_twin_it_is_asked_for() {
     assert_eq!(links.len(), 2);
     let robot = urdf_rs::read_file(out.join("urdf/laptop.urdf")).unwrap();
     for l in links {
-        let (pieces, faces, mass, vol) = (
-            l["collision_pieces"].as_u64().unwrap(),
-            l["visual_faces"].as_u64().unwrap(),
-            l["mass_kg"].as_f64().unwrap(),
-            l["volume_m3"].as_f64().unwrap(),
-        );
+        let (pieces, faces, mass, vol) = (l["collision_pieces"].as_u64().unwrap(), l["visual_faces"].as_u64().unwrap(), l["mass_kg"].as_f64().unwrap(), l["volume_m3"].as_f64().unwrap());
         assert!((1..=4).contains(&pieces) && faces <= 400 && faces > 100, "{l}");
         assert!((mass - 1000.0 * vol).abs() < 1e-3 * mass, "{l}");
         let link = robot.links.iter().find(|k| k.name == l["link"].as_str().unwrap()).unwrap();
@@ -628,13 +397,7 @@ fn reconstruct_builds_the_twin_it_is_asked_for() {
 
     let fresh = tmp.path().join("refused");
     let f = fresh.to_str().unwrap();
-    for bad in [
-        &["--density=-1"][..],
-        &["--density", "abc"],
-        &["--collision-pieces", "0"],
-        &["--max-faces", "2"],
-        &["--collision-resolution", "4"],
-    ] {
+    for bad in [&["--density=-1"][..], &["--density", "abc"], &["--collision-pieces", "0"], &["--max-faces", "2"], &["--collision-resolution", "4"]] {
         let e = err(&with(&[bad, &["--out", f]].concat()));
         assert!(e.contains(bad[0].split('=').next().unwrap()), "{bad:?}: {e}");
         assert!(!fresh.exists(), "{bad:?} left {f}");

@@ -63,10 +63,7 @@ fn train_vae_tiny_then_resume_and_refuse() {
     resume.push("--resume");
     let o = kinediff(&resume);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        String::from_utf8_lossy(&o.stdout).contains("already trained")
-            && String::from_utf8_lossy(&o.stdout).contains("step 40")
-    );
+    assert!(String::from_utf8_lossy(&o.stdout).contains("already trained") && String::from_utf8_lossy(&o.stdout).contains("step 40"));
     // A config with other model sizes: refused with the reason.
     let other = tmp.path().join("other.toml");
     std::fs::write(&other, std::fs::read_to_string(&tiny).unwrap().replace("latent_dim = 16", "latent_dim = 8"))

@@ -261,19 +261,13 @@ impl Manifest {
         let bad = |field: String, what: String| Err(DataError::inconsistent(path, field, what));
         let n = self.instances.len();
         if self.config.instances != n {
-            return bad(
-                "instances".into(),
-                format!("lists {n} instances but 'config.instances' is {}", self.config.instances),
-            );
+            return bad("instances".into(), format!("lists {n} instances but 'config.instances' is {}", self.config.instances));
         }
         if !self.config.urdf.is_empty() && self.config.urdf.len() != n {
             return bad("config.urdf".into(), format!("lists {} URDF files for {n} instances", self.config.urdf.len()));
         }
         if self.part_names.len() != self.joints.len() + 1 {
-            return bad(
-                "part_names".into(),
-                format!("lists {} parts for {} joints", self.part_names.len(), self.joints.len()),
-            );
+            return bad("part_names".into(), format!("lists {} parts for {} joints", self.part_names.len(), self.joints.len()));
         }
         if let Err(e) = self.camera.validate() {
             return bad("camera".into(), e.to_string());
@@ -283,8 +277,7 @@ impl Manifest {
         }
         let relative = |field: String, p: &str| {
             let q = Path::new(p);
-            if q.is_absolute() || q.components().any(|c| !matches!(c, std::path::Component::Normal(_))) || p.is_empty()
-            {
+            if q.is_absolute() || q.components().any(|c| !matches!(c, std::path::Component::Normal(_))) || p.is_empty() {
                 return bad(field, format!("'{p}' is not a path inside the dataset folder"));
             }
             Ok(())
@@ -302,12 +295,7 @@ impl Manifest {
                 relative(f("sdf"), &st.sdf)?;
                 relative(f("surface"), &st.surface)?;
                 for (v, view) in st.views.iter().enumerate() {
-                    for (name, p) in [
-                        ("npz", &view.npz),
-                        ("meta", &view.meta),
-                        ("depth_png", &view.depth_png),
-                        ("label_png", &view.label_png),
-                    ] {
+                    for (name, p) in [("npz", &view.npz), ("meta", &view.meta), ("depth_png", &view.depth_png), ("label_png", &view.label_png)] {
                         relative(f(&format!("views[{v}].{name}")), p)?;
                     }
                 }
@@ -495,9 +483,7 @@ pub const GENERATE_COMMAND: &str = "data generate";
 pub fn is_dataset_file(rel: &str) -> bool {
     match rel.split_once('/') {
         None => matches!(rel, "config.json" | "manifest.json"),
-        Some((dir, name)) => {
-            matches!(dir, "objects" | "samples" | "views") && !name.contains('/') && name.starts_with('i')
-        }
+        Some((dir, name)) => matches!(dir, "objects" | "samples" | "views") && !name.contains('/') && name.starts_with('i'),
     }
 }
 

@@ -1,8 +1,8 @@
 //! File helpers: atomic writes, deterministic NPZ archives, 16-bit depth PNGs, JSON.
 
 use crate::error::{DataError, Result};
-use crate::numpy::{NpyArray, Npz};
 use ndarray::{Array1, Array2, ArrayD};
+use crate::numpy::{NpyArray, Npz};
 use ndarray_npy::NpzWriter;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -123,8 +123,7 @@ impl NpzElement for u8 {
 pub fn npz_array<T: NpzElement>(npz: &mut Npz, path: &Path, name: &str) -> Result<ArrayD<T>> {
     let a = npz.array(name)?;
     let v = T::values(&a).map_err(|e| DataError::format(path, format!("array '{name}' {e}")))?;
-    ArrayD::from_shape_vec(ndarray::IxDyn(&a.shape), v)
-        .map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
+    ArrayD::from_shape_vec(ndarray::IxDyn(&a.shape), v).map_err(|e| DataError::format(path, format!("array '{name}': {e}")))
 }
 
 /// A part name usable as a file stem (anything but ASCII letters, digits, `-` and `_` becomes `_`).

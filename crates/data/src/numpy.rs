@@ -31,13 +31,7 @@ pub struct Dtype {
 
 impl std::fmt::Display for Dtype {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let order = if self.size == 1 {
-            '|'
-        } else if self.big_endian {
-            '>'
-        } else {
-            '<'
-        };
+        let order = if self.size == 1 { '|' } else if self.big_endian { '>' } else { '<' };
         write!(f, "{order}{}{}", self.kind, self.size)
     }
 }
@@ -264,12 +258,7 @@ fn string_literal(s: &str) -> Option<(String, &str)> {
 /// Reads the data of `header` from `r`, which holds `available` bytes after the header;
 /// `exact_capacity` allocates the checked size at once (a file), else the buffer grows as the
 /// data arrives (a compressed stream whose declared size may lie).
-fn read_data(
-    r: &mut impl Read,
-    header: NpyHeader,
-    available: u64,
-    exact_capacity: bool,
-) -> std::result::Result<NpyArray, String> {
+fn read_data(r: &mut impl Read, header: NpyHeader, available: u64, exact_capacity: bool) -> std::result::Result<NpyArray, String> {
     let need = header.data_len().ok_or_else(|| format!("the shape {:?} overflows", header.shape))?;
     if need as u64 != available {
         return Err(format!(
@@ -325,10 +314,7 @@ pub fn read_npy(path: &Path) -> Result<NpyArray> {
 /// The bytes of an NPY 1.0 file with this header, written as given and unchecked (`shape` is a
 /// Python tuple such as `(2, 3)`), then `data`: for tests of hostile headers.
 pub fn npy_file_bytes(descr: &str, fortran: bool, shape: &str, data: &[u8]) -> Vec<u8> {
-    let mut h = format!(
-        "{{'descr': '{descr}', 'fortran_order': {}, 'shape': {shape}, }}",
-        if fortran { "True" } else { "False" }
-    );
+    let mut h = format!("{{'descr': '{descr}', 'fortran_order': {}, 'shape': {shape}, }}", if fortran { "True" } else { "False" });
     // The header ends in a newline, padded so that the data starts on a 64-byte boundary.
     while (10 + h.len() + 1) % 64 != 0 {
         h.push(' ');
@@ -374,8 +360,7 @@ impl Npz {
 
     /// Reads the array `name` (entry `name` or `name.npy`).
     pub fn array(&mut self, name: &str) -> Result<NpyArray> {
-        let entry =
-            [format!("{name}.npy"), name.to_string()].into_iter().find(|e| self.zip.index_for_name(e).is_some());
+        let entry = [format!("{name}.npy"), name.to_string()].into_iter().find(|e| self.zip.index_for_name(e).is_some());
         let Some(entry) = entry else {
             return Err(DataError::format(
                 &self.path,
@@ -394,9 +379,7 @@ impl Npz {
             _ => packed.saturating_mul(MAX_DEFLATE_RATIO).saturating_add(1024),
         };
         if size > most {
-            return Err(fail(format!(
-                "the entry claims {size} bytes from {packed} compressed ones, more than it can hold"
-            )));
+            return Err(fail(format!("the entry claims {size} bytes from {packed} compressed ones, more than it can hold")));
         }
         let header = read_header(&mut file, size).map_err(fail)?;
         let available = size - header.data_offset as u64;
@@ -443,9 +426,7 @@ mod tests {
         b.extend_from_slice(&u32::MAX.to_le_bytes());
         std::fs::write(&p, b).unwrap();
         assert!(read_npy(&p).unwrap_err().to_string().contains("header claims"));
-        for (descr, shape, want) in
-            [("<c8", "(1,)", "not supported"), ("<f4", "((1,),)", "non-integer"), ("<f4", "(2,)", "needs 8 bytes")]
-        {
+        for (descr, shape, want) in [("<c8", "(1,)", "not supported"), ("<f4", "((1,),)", "non-integer"), ("<f4", "(2,)", "needs 8 bytes")] {
             std::fs::write(&p, npy_file_bytes(descr, false, shape, &[0; 4])).unwrap();
             let e = read_npy(&p).unwrap_err().to_string();
             assert!(e.contains(want), "{descr} {shape}: {e}");
@@ -456,10 +437,7 @@ mod tests {
     fn npz_entries_are_checked_against_the_archive() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("a.npz");
-        let mut w = ndarray_npy::NpzWriter::new_with_options(
-            File::create(&p).unwrap(),
-            zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated),
-        );
+        let mut w = ndarray_npy::NpzWriter::new_with_options(File::create(&p).unwrap(), zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated));
         w.add_array("points", &ndarray::Array2::<f64>::zeros((5, 3))).unwrap();
         w.finish().unwrap();
         let mut z = Npz::open(&p).unwrap();

@@ -232,13 +232,11 @@ pub fn list_files(dir: &Path) -> Result<Vec<String>> {
             if ty.is_dir() {
                 stack.push(r);
             } else {
-                let parts: Vec<String> = r
-                    .components()
-                    .filter_map(|c| match c {
+                let parts: Vec<String> =
+                    r.components().filter_map(|c| match c {
                         Component::Normal(s) => Some(s.to_string_lossy().into_owned()),
                         _ => None,
-                    })
-                    .collect();
+                    }).collect();
                 out.push(parts.join("/"));
             }
         }
@@ -435,10 +433,7 @@ mod tests {
         })
         .unwrap();
         let (sealed, page) = (out.join("rec/result.json"), out.join("rec/viewer.html"));
-        assert_eq!(
-            record_added_file(&sealed, &page).unwrap().as_deref(),
-            Some(std::fs::canonicalize(&out).unwrap().as_path())
-        );
+        assert_eq!(record_added_file(&sealed, &page).unwrap().as_deref(), Some(std::fs::canonicalize(&out).unwrap().as_path()));
         std::fs::write(&page, b"<html>").unwrap();
         let marker = OwnerMarker::read(&out).unwrap().unwrap();
         assert_eq!(marker.files, vec!["rec/result.json", "rec/viewer.html"]);

@@ -160,8 +160,7 @@ pub const MAX_XML_DEPTH: usize = 64;
 fn check_xml_depth(text: &str) -> std::result::Result<(), String> {
     let b = text.as_bytes();
     let (mut i, mut depth) = (0usize, 0usize);
-    let find =
-        |from: usize, pat: &[u8]| b[from..].windows(pat.len()).position(|w| w == pat).map(|p| from + p + pat.len());
+    let find = |from: usize, pat: &[u8]| b[from..].windows(pat.len()).position(|w| w == pat).map(|p| from + p + pat.len());
     while let Some(p) = b[i..].iter().position(|&c| c == b'<') {
         let at = i + p;
         let rest = &b[at + 1..];

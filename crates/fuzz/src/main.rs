@@ -167,9 +167,7 @@ fn supervise(reader: Reader, a: &Args, budget: Option<Duration>) -> Result<Tally
             match rx.recv_timeout(HANG) {
                 Ok(line) => {
                     let mut it = line.splitn(3, ' ');
-                    let (Some(case), Some(kind)) = (it.next().and_then(|c| c.parse::<u64>().ok()), it.next()) else {
-                        continue;
-                    };
+                    let (Some(case), Some(kind)) = (it.next().and_then(|c| c.parse::<u64>().ok()), it.next()) else { continue };
                     let o = match kind {
                         "ok" => Outcome::Accepted,
                         "refused" => Outcome::Refused,
@@ -198,10 +196,8 @@ fn supervise(reader: Reader, a: &Args, budget: Option<Duration>) -> Result<Tally
         if resume_at >= end {
             break;
         }
-        let tail: String =
-            stderr.lines().rev().take(3).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join(" | ");
-        let what =
-            if hung { format!("hang: no answer in {} s", HANG.as_secs()) } else { format!("abort ({status}): {tail}") };
+        let tail: String = stderr.lines().rev().take(3).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join(" | ");
+        let what = if hung { format!("hang: no answer in {} s", HANG.as_secs()) } else { format!("abort ({status}): {tail}") };
         save_crash(a, reader, &seeds, resume_at, &what)?;
         tally.add(resume_at, &Outcome::Crashed(what));
         next = resume_at + 1;

@@ -8,18 +8,8 @@ use rand::Rng;
 
 /// Numbers a header or a count may be replaced by.
 const HUGE: [&str; 12] = [
-    "0",
-    "-1",
-    "1",
-    "255",
-    "65536",
-    "2147483648",
-    "4294967295",
-    "4294967296",
-    "100000000000",
-    "18446744073709551615",
-    "99999999999999999999999",
-    "1e308",
+    "0", "-1", "1", "255", "65536", "2147483648", "4294967295", "4294967296", "100000000000", "18446744073709551615",
+    "99999999999999999999999", "1e308",
 ];
 /// Non-finite spellings.
 const NON_FINITE: [&str; 8] = ["nan", "NaN", "inf", "-inf", "Infinity", "1e999", "-1e999", "-0"];
@@ -59,8 +49,7 @@ fn apply(b: &mut Vec<u8>, others: &[Vec<u8>], rng: &mut impl Rng) {
         }
         3 => {
             // Splice: a chunk of this file or another seed, inserted or overwriting.
-            let src: &[u8] =
-                if !others.is_empty() && rng.random_bool(0.5) { &others[random_below(rng, others.len())] } else { b };
+            let src: &[u8] = if !others.is_empty() && rng.random_bool(0.5) { &others[random_below(rng, others.len())] } else { b };
             if src.is_empty() {
                 return;
             }

@@ -148,13 +148,7 @@ impl Tally {
 
 /// Runs cases `from..to` of `reader` in this process (on a thread with the main thread's 8 MiB
 /// stack), calling `each` after every case.
-pub fn run_cases(
-    reader: Reader,
-    master: u64,
-    from: u64,
-    to: u64,
-    mut each: impl FnMut(u64, &Outcome) -> bool + Send,
-) -> anyhow::Result<Tally> {
+pub fn run_cases(reader: Reader, master: u64, from: u64, to: u64, mut each: impl FnMut(u64, &Outcome) -> bool + Send) -> anyhow::Result<Tally> {
     let dir = tempfile::tempdir()?;
     let seeds = reader.setup(dir.path())?;
     quiet_panics();

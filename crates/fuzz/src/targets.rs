@@ -126,8 +126,7 @@ impl Reader {
                 let mut out = Vec::new();
                 for (name, deflate) in [("a.npz", true), ("b.npz", false)] {
                     let p = tmp.join(name);
-                    let method =
-                        if deflate { zip::CompressionMethod::Deflated } else { zip::CompressionMethod::Stored };
+                    let method = if deflate { zip::CompressionMethod::Deflated } else { zip::CompressionMethod::Stored };
                     let opts = zip::write::SimpleFileOptions::default().compression_method(method);
                     let mut w = ndarray_npy::NpzWriter::new_with_options(std::fs::File::create(&p)?, opts);
                     w.add_array("points", &rows)?;
@@ -143,13 +142,11 @@ impl Reader {
             ],
             Reader::DepthPng | Reader::MaskPng => {
                 let (w, h) = Self::IMAGE;
-                let depth: Vec<f32> =
-                    (0..w * h).map(|i| if i % 3 == 0 { 0.0 } else { 0.8 + (i % 11) as f32 * 0.01 }).collect();
+                let depth: Vec<f32> = (0..w * h).map(|i| if i % 3 == 0 { 0.0 } else { 0.8 + (i % 11) as f32 * 0.01 }).collect();
                 let d = tmp.join("depth.png");
                 kinediff_data::files::write_depth_png(&d, &depth, w, h)?;
                 let m = tmp.join("mask.png");
-                let mask =
-                    image::GrayImage::from_fn(w, h, |x, y| image::Luma([if (x + y) % 2 == 0 { 255 } else { 0 }]));
+                let mask = image::GrayImage::from_fn(w, h, |x, y| image::Luma([if (x + y) % 2 == 0 { 255 } else { 0 }]));
                 mask.save(&m)?;
                 // The mask's cases pair with this valid depth image.
                 std::fs::copy(&d, dir.join("depth-for-mask.png"))?;
@@ -207,9 +204,9 @@ impl Reader {
             }
             Reader::Xyz => read_observation(&path, None, None).map(|_| ()).map_err(|e| e.to_string()),
             Reader::DepthPng => read_observation(&path, Some(k), None).map(|_| ()).map_err(|e| e.to_string()),
-            Reader::MaskPng => read_observation(&dir.join("depth-for-mask.png"), Some(k), Some(&path))
-                .map(|_| ())
-                .map_err(|e| e.to_string()),
+            Reader::MaskPng => {
+                read_observation(&dir.join("depth-for-mask.png"), Some(k), Some(&path)).map(|_| ()).map_err(|e| e.to_string())
+            }
             Reader::Urdf => kinediff_data::urdf::load_urdf(&path, None).map(|_| ()).map_err(|e| e.to_string()),
             Reader::Toml => {
                 let text = String::from_utf8_lossy(&std::fs::read(&path).map_err(|e| e.to_string())?).into_owned();

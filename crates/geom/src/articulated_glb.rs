@@ -68,11 +68,7 @@ pub fn articulated_glb_nodes(
 /// the joint's motion).
 pub fn joint_sweeps(tree: &KinematicTree, q: &[f32]) -> Result<Vec<GlbAnimation>, GeomError> {
     if q.len() != tree.joints.len() {
-        return Err(GeomError::Invalid(format!(
-            "joint sweeps: {} joint values for {} joints",
-            q.len(),
-            tree.joints.len()
-        )));
+        return Err(GeomError::Invalid(format!("joint sweeps: {} joint values for {} joints", q.len(), tree.joints.len())));
     }
     let n = SWEEP_KEYFRAMES;
     Ok(tree
@@ -87,8 +83,7 @@ pub fn joint_sweeps(tree: &KinematicTree, q: &[f32]) -> Result<Vec<GlbAnimation>
             let total: f32 = legs.iter().map(|(a, b)| (b - a).abs()).sum();
             let mut values = Vec::with_capacity(n + 3);
             for (a, b) in legs {
-                let steps =
-                    if total > 0.0 { ((b - a).abs() / total * (n - 1) as f32).round().max(1.0) as usize } else { 1 };
+                let steps = if total > 0.0 { ((b - a).abs() / total * (n - 1) as f32).round().max(1.0) as usize } else { 1 };
                 values.extend((0..steps).map(|i| a + (b - a) * i as f32 / steps as f32));
             }
             values.push(q0);
@@ -103,13 +98,8 @@ pub fn joint_sweeps(tree: &KinematicTree, q: &[f32]) -> Result<Vec<GlbAnimation>
                 rotations.push(r);
                 translations.push(m.trans);
             }
-            let times: Vec<f32> =
-                (0..values.len()).map(|i| SWEEP_SECONDS * i as f32 / (values.len() - 1) as f32).collect();
-            GlbAnimation {
-                name: j.name.clone(),
-                times,
-                tracks: vec![GlbTrack { node: j.child, rotations, translations }],
-            }
+            let times: Vec<f32> = (0..values.len()).map(|i| SWEEP_SECONDS * i as f32 / (values.len() - 1) as f32).collect();
+            GlbAnimation { name: j.name.clone(), times, tracks: vec![GlbTrack { node: j.child, rotations, translations }] }
         })
         .collect())
 }
@@ -168,17 +158,10 @@ mod tests {
             let t = &s.tracks[0];
             assert_eq!((s.name.as_str(), t.node), (joint.name.as_str(), joint.child));
             let at = |k: usize| Pose::new(glam::Mat3::from_quat(t.rotations[k]), t.translations[k]);
-            let close = |a: &Pose, b: &Pose| {
-                (a.rot - b.rot).abs_diff_eq(glam::Mat3::ZERO, 1e-5) && a.trans.distance(b.trans) < 1e-5
-            };
+            let close = |a: &Pose, b: &Pose| (a.rot - b.rot).abs_diff_eq(glam::Mat3::ZERO, 1e-5) && a.trans.distance(b.trans) < 1e-5;
             assert!(close(&at(0), &joint.transform(q[j])) && close(&at(t.rotations.len() - 1), &joint.transform(q[j])));
             let probe = joint.origin + Vec3::new(0.3, -0.2, 0.1);
-            let reach = |lim: f32| {
-                t.rotations
-                    .iter()
-                    .enumerate()
-                    .any(|(k, _)| at(k).apply(probe).distance(joint.transform(lim).apply(probe)) < 1e-4)
-            };
+            let reach = |lim: f32| t.rotations.iter().enumerate().any(|(k, _)| at(k).apply(probe).distance(joint.transform(lim).apply(probe)) < 1e-4);
             assert!(reach(joint.limits[0]) && reach(joint.limits[1]), "joint {j} misses a limit");
         }
         assert!(joint_sweeps(&tree, &q[..1]).is_err());

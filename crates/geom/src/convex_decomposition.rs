@@ -31,22 +31,13 @@ impl ConvexDecompositionConfig {
     /// Checks the settings, naming the field at fault.
     pub fn validate(&self) -> Result<(), GeomError> {
         if !(8..=256).contains(&self.resolution) {
-            return Err(GeomError::Invalid(format!(
-                "convex decomposition: resolution {} is not in 8..=256",
-                self.resolution
-            )));
+            return Err(GeomError::Invalid(format!("convex decomposition: resolution {} is not in 8..=256", self.resolution)));
         }
         if !(1..=256).contains(&self.max_pieces) {
-            return Err(GeomError::Invalid(format!(
-                "convex decomposition: max_pieces {} is not in 1..=256",
-                self.max_pieces
-            )));
+            return Err(GeomError::Invalid(format!("convex decomposition: max_pieces {} is not in 1..=256", self.max_pieces)));
         }
         if !(self.concavity.is_finite() && self.concavity > 0.0 && self.concavity < 1.0) {
-            return Err(GeomError::Invalid(format!(
-                "convex decomposition: concavity {} is not in (0, 1)",
-                self.concavity
-            )));
+            return Err(GeomError::Invalid(format!("convex decomposition: concavity {} is not in (0, 1)", self.concavity)));
         }
         Ok(())
     }

@@ -592,15 +592,9 @@ mod tests {
         assert!(l1 < 0.05 * h as f64 && l2 < 1e-5, "chamfer {l1} {l2}");
         // The adaptive path gives the same kind of surface.
         let f = |pts: &[Vec3]| pts.iter().map(|p| p.distance(c) - r).collect::<Vec<_>>();
-        let (adaptive, _) = extract_isosurface_adaptive_with(
-            Extractor::MarchingTetrahedra,
-            &f,
-            Vec3::splat(-1.0),
-            Vec3::splat(1.0),
-            10,
-            2,
-        )
-        .unwrap();
+        let (adaptive, _) =
+            extract_isosurface_adaptive_with(Extractor::MarchingTetrahedra, &f, Vec3::splat(-1.0), Vec3::splat(1.0), 10, 2)
+                .unwrap();
         assert!(Topology::of(&adaptive).is_watertight());
     }
 

@@ -15,7 +15,14 @@ fn corner(o: usize) -> [i64; 3] {
 }
 
 /// The six tetrahedra of a cube, as corner indices.
-const TETS: [[usize; 4]; 6] = [[0, 1, 3, 7], [0, 1, 5, 7], [0, 2, 3, 7], [0, 2, 6, 7], [0, 4, 5, 7], [0, 4, 6, 7]];
+const TETS: [[usize; 4]; 6] = [
+    [0, 1, 3, 7],
+    [0, 1, 5, 7],
+    [0, 2, 3, 7],
+    [0, 2, 6, 7],
+    [0, 4, 5, 7],
+    [0, 4, 6, 7],
+];
 
 /// Where an edge's crossing may sit, as a fraction of the edge: never on a node, so that two
 /// crossings of one node's edges never share a position.
@@ -54,13 +61,10 @@ impl TetMesher {
                     }
                     let g = [base[0] + x, base[1] + y, base[2] + z];
                     for tet in TETS {
-                        self.tet(
-                            tet.map(|o| {
-                                let c = corner(o);
-                                ([g[0] + c[0], g[1] + c[1], g[2] + c[2]], v[o])
-                            }),
-                            key,
-                        );
+                        self.tet(tet.map(|o| {
+                            let c = corner(o);
+                            ([g[0] + c[0], g[1] + c[1], g[2] + c[2]], v[o])
+                        }), key);
                     }
                 }
             }
@@ -80,15 +84,13 @@ impl TetMesher {
             _ => return,
         };
         // Outward: from the inside corners' centroid towards the outside corners'.
-        let pos =
-            |i: usize| self.origin + self.spacing * Vec3::new(c[i].0[0] as f32, c[i].0[1] as f32, c[i].0[2] as f32);
+        let pos = |i: usize| self.origin + self.spacing * Vec3::new(c[i].0[0] as f32, c[i].0[1] as f32, c[i].0[2] as f32);
         let centroid = |idx: &[usize]| idx.iter().map(|&i| pos(i)).sum::<Vec3>() / idx.len() as f32;
         let outward = centroid(&outs) - centroid(&ins);
         for t in tris {
             let ids = t.map(|(i, o)| self.vertex(c[i], c[o], key));
             let p = ids.map(|v| self.mesh.vertices[v as usize]);
-            let face =
-                if (p[1] - p[0]).cross(p[2] - p[0]).dot(outward) >= 0.0 { ids } else { [ids[0], ids[2], ids[1]] };
+            let face = if (p[1] - p[0]).cross(p[2] - p[0]).dot(outward) >= 0.0 { ids } else { [ids[0], ids[2], ids[1]] };
             self.mesh.faces.push(face);
         }
     }

@@ -143,10 +143,7 @@ mod tests {
 
         // The voxel estimate of the same box, closed and with a face missing: within 2 %.
         let mut open = box_mesh(c, h);
-        for mesh in [box_mesh(c, h), {
-            open.faces.pop();
-            open
-        }] {
+        for mesh in [box_mesh(c, h), { open.faces.pop(); open }] {
             let v = voxel_mass(&mesh, 500.0, 100_000).unwrap();
             assert!((v.mass_kg / mass - 1.0).abs() < 0.02, "{} against {mass}", v.mass_kg);
             assert!(v.center_of_mass.distance(c) < 2e-3);

@@ -282,8 +282,7 @@ pub fn write_point_cloud_ply(
 ) -> Result<(), GeomError> {
     // The same checks as every PLY vertex element.
     check_vertex_data(points, colors, labels)?;
-    let mut header =
-        format!("ply\nformat binary_little_endian 1.0\ncomment written by kinediff\nelement vertex {}\n", points.len());
+    let mut header = format!("ply\nformat binary_little_endian 1.0\ncomment written by kinediff\nelement vertex {}\n", points.len());
     header.push_str("property float x\nproperty float y\nproperty float z\n");
     if colors.is_some() {
         header.push_str("property uchar red\nproperty uchar green\nproperty uchar blue\n");
@@ -320,8 +319,7 @@ fn parse_ply(path: &Path) -> Result<Ply<PlyIn>, GeomError> {
         return Err(GeomError::format(path, "not a regular file"));
     }
     let file = File::open(path).map_err(|e| GeomError::io(path, e))?;
-    let malformed =
-        |e: ply_rs_bw::parser::ParseError| GeomError::format(path, format!("malformed or truncated PLY: {e}"));
+    let malformed = |e: ply_rs_bw::parser::ParseError| GeomError::format(path, format!("malformed or truncated PLY: {e}"));
     let parser = Parser::<PlyIn>::new();
     let mut reader = ply_rs_bw::parser::Reader::new(BufReader::new(file));
     let header = parser.read_header(&mut reader).map_err(malformed)?;
@@ -578,21 +576,10 @@ fn check_glb_animations(animations: &[GlbAnimation], n_nodes: usize) -> Result<(
                 return bad(format!("node {} out of range ({n_nodes} nodes)", t.node));
             }
             if t.rotations.len() != a.times.len() || t.translations.len() != a.times.len() {
-                return bad(format!(
-                    "node {}: {} rotations and {} translations for {} keyframes",
-                    t.node,
-                    t.rotations.len(),
-                    t.translations.len(),
-                    a.times.len()
-                ));
+                return bad(format!("node {}: {} rotations and {} translations for {} keyframes", t.node, t.rotations.len(), t.translations.len(), a.times.len()));
             }
-            if t.rotations.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-3)
-                || t.translations.iter().any(|v| !v.is_finite())
-            {
-                return bad(format!(
-                    "node {}: a rotation is not a unit quaternion or a translation is not finite",
-                    t.node
-                ));
+            if t.rotations.iter().any(|q| !q.is_finite() || (q.length() - 1.0).abs() > 1e-3) || t.translations.iter().any(|v| !v.is_finite()) {
+                return bad(format!("node {}: a rotation is not a unit quaternion or a translation is not finite", t.node));
             }
         }
     }
@@ -659,11 +646,7 @@ pub fn write_glb(path: impl AsRef<Path>, parts: &[GlbNode]) -> Result<(), GeomEr
 
 /// Writes `parts` as [`write_glb`] does, with `animations`: keyframed node transforms that any
 /// glTF viewer plays.
-pub fn write_animated_glb(
-    path: impl AsRef<Path>,
-    parts: &[GlbNode],
-    animations: &[GlbAnimation],
-) -> Result<(), GeomError> {
+pub fn write_animated_glb(path: impl AsRef<Path>, parts: &[GlbNode], animations: &[GlbAnimation]) -> Result<(), GeomError> {
     use gltf_json as json;
     use json::validation::Checked::Valid;
     use json::validation::USize64;
@@ -813,29 +796,28 @@ pub fn write_animated_glb(
         let mut channels = Vec::new();
         let mut samplers = Vec::new();
         for track in &anim.tracks {
-            let mut add =
-                |root: &mut json::Root, bin: &mut Vec<u8>, data: Vec<u8>, ty: T, path: json::animation::Property| {
-                    let ov = view(root, bin, &data, None);
-                    let output = accessor(root, ov, anim.times.len(), C::F32, ty, None);
-                    samplers.push(json::animation::Sampler {
-                        input,
-                        interpolation: Valid(json::animation::Interpolation::Linear),
-                        output,
+            let mut add = |root: &mut json::Root, bin: &mut Vec<u8>, data: Vec<u8>, ty: T, path: json::animation::Property| {
+                let ov = view(root, bin, &data, None);
+                let output = accessor(root, ov, anim.times.len(), C::F32, ty, None);
+                samplers.push(json::animation::Sampler {
+                    input,
+                    interpolation: Valid(json::animation::Interpolation::Linear),
+                    output,
+                    extensions: Default::default(),
+                    extras: Default::default(),
+                });
+                channels.push(json::animation::Channel {
+                    sampler: json::Index::new(samplers.len() as u32 - 1),
+                    target: json::animation::Target {
+                        node: json::Index::new(track.node as u32),
+                        path: Valid(path),
                         extensions: Default::default(),
                         extras: Default::default(),
-                    });
-                    channels.push(json::animation::Channel {
-                        sampler: json::Index::new(samplers.len() as u32 - 1),
-                        target: json::animation::Target {
-                            node: json::Index::new(track.node as u32),
-                            path: Valid(path),
-                            extensions: Default::default(),
-                            extras: Default::default(),
-                        },
-                        extensions: Default::default(),
-                        extras: Default::default(),
-                    });
-                };
+                    },
+                    extensions: Default::default(),
+                    extras: Default::default(),
+                });
+            };
             let r = bytes(&mut track.rotations.iter().flat_map(|q| q.to_array()));
             add(&mut root, &mut bin, r, T::Vec4, json::animation::Property::Rotation);
             let t = bytes(&mut track.translations.iter().flat_map(|v| v.to_array()));
@@ -1150,13 +1132,7 @@ mod tests {
     fn glb_animation_round_trip() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("anim.glb");
-        let node = |name: &str, parent| GlbNode {
-            name: name.into(),
-            mesh: cube(),
-            color: [0.5; 4],
-            parent,
-            local: Pose::IDENTITY,
-        };
+        let node = |name: &str, parent| GlbNode { name: name.into(), mesh: cube(), color: [0.5; 4], parent, local: Pose::IDENTITY };
         let parts = vec![node("base", None), node("lid", Some(0))];
         let rotations: Vec<Quat> = (0..3).map(|i| Quat::from_rotation_x(0.5 * i as f32)).collect();
         let translations = vec![Vec3::ZERO, Vec3::Y * 0.1, Vec3::Y * 0.2];
@@ -1197,12 +1173,7 @@ mod tests {
         };
         assert!(bad(&|a| a.times[2] = 0.5).contains("increasing"));
         assert!(bad(&|a| a.tracks[0].node = 2).contains("out of range"));
-        assert!(
-            bad(&|a| {
-                a.tracks[0].translations.pop();
-            })
-            .contains("keyframes")
-        );
+        assert!(bad(&|a| { a.tracks[0].translations.pop(); }).contains("keyframes"));
         assert!(bad(&|a| a.tracks[0].rotations[0] = Quat::from_xyzw(0.0, 0.0, 0.0, 2.0)).contains("unit"));
     }
 

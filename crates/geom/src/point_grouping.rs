@@ -42,12 +42,7 @@ pub fn farthest_point_sampling(points: &[Vec3], m: usize, start: usize) -> Vec<u
 /// (inclusive), padded to `samples` by repeating the first one found; a centre with no point
 /// in reach gets its nearest point (PointNet++ pads with the centre itself, which is always one
 /// of the points when the centres come from [`farthest_point_sampling`]).
-pub fn ball_query(
-    points: &[Vec3],
-    centres: &[Vec3],
-    radius: f32,
-    samples: usize,
-) -> Result<Vec<Vec<usize>>, GeomError> {
+pub fn ball_query(points: &[Vec3], centres: &[Vec3], radius: f32, samples: usize) -> Result<Vec<Vec<usize>>, GeomError> {
     if points.is_empty() || samples == 0 {
         return Err(GeomError::Invalid("ball query: no points or no samples asked for".into()));
     }
@@ -65,13 +60,8 @@ pub fn ball_query(
     let mut groups = Vec::with_capacity(centres.len());
     for c in centres {
         let q = c.to_array();
-        let mut found: Vec<usize> = tree
-            .query(&q)
-            .best_n_within::<SquaredEuclidean<f32>>(r2, n)
-            .execute()
-            .into_iter()
-            .map(|nb| nb.item as usize)
-            .collect();
+        let mut found: Vec<usize> =
+            tree.query(&q).best_n_within::<SquaredEuclidean<f32>>(r2, n).execute().into_iter().map(|nb| nb.item as usize).collect();
         found.sort_unstable();
         if found.is_empty() {
             found.push(tree.query(&q).nearest_one::<SquaredEuclidean<f32>>().execute().item as usize);
@@ -137,9 +127,7 @@ mod tests {
             assert_eq!(g, &want);
         }
         let far = ball_query(&pts, &[Vec3::splat(10.0)], 0.1, 4).unwrap();
-        let nearest = (0..pts.len())
-            .min_by(|&a, &b| pts[a].distance(Vec3::splat(10.0)).total_cmp(&pts[b].distance(Vec3::splat(10.0))))
-            .unwrap();
+        let nearest = (0..pts.len()).min_by(|&a, &b| pts[a].distance(Vec3::splat(10.0)).total_cmp(&pts[b].distance(Vec3::splat(10.0)))).unwrap();
         assert_eq!(far[0], vec![nearest; 4]);
         assert!(ball_query(&pts, &centres, -1.0, 4).is_err());
     }

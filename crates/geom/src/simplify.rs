@@ -12,8 +12,7 @@ pub fn simplified(mesh: &TriMesh, max_faces: usize) -> TriMesh {
     let positions: Vec<[f32; 3]> = mesh.vertices.iter().map(|v| v.to_array()).collect();
     let indices: Vec<u32> = mesh.faces.iter().flatten().copied().collect();
     // Prune drops the small disconnected bits first, where a reconstruction's noise lives.
-    let kept =
-        meshopt::simplify_decoder(&indices, &positions, max_faces * 3, 1.0, meshopt::SimplifyOptions::Prune, None);
+    let kept = meshopt::simplify_decoder(&indices, &positions, max_faces * 3, 1.0, meshopt::SimplifyOptions::Prune, None);
     let mut remap = vec![u32::MAX; mesh.vertices.len()];
     let mut out = TriMesh::default();
     for tri in kept.chunks_exact(3) {

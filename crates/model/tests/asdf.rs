@@ -13,14 +13,7 @@ use kinediff_model::baselines::asdf::train::{AsdfLogLine, AsdfTrainOptions, trai
 use std::path::Path;
 
 fn options(data: &Path, out: &Path, config: RunConfig) -> AsdfTrainOptions {
-    AsdfTrainOptions {
-        data: data.to_path_buf(),
-        out: out.to_path_buf(),
-        config,
-        resume: false,
-        progress: false,
-        stop_after: None,
-    }
+    AsdfTrainOptions { data: data.to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
 }
 
 fn read_log(run: &Path) -> Vec<AsdfLogLine> {
@@ -46,9 +39,7 @@ fn tiny_run_learns_fits_meshes_and_resumes() {
 
     // Fitting to a test view with the true pose lowers the objective; the mesh is not empty.
     let model = TrainedAsdf::load(&run).unwrap();
-    let views =
-        kinediff_model::pose::data::PoseDataset::load(&data, kinediff_model::pose::data::PoseSelection::Test, 16)
-            .unwrap();
+    let views = kinediff_model::pose::data::PoseDataset::load(&data, kinediff_model::pose::data::PoseSelection::Test, 16).unwrap();
     let s = &views.samples[0];
     let c = kinediff_model::latent::preprocess::canonicalise(&s.points, &s.truth.base, views.scale);
     let camera = s.truth.base.inverse().apply(Vec3::ZERO) / views.scale;

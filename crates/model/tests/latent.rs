@@ -12,14 +12,7 @@ fn setup() -> (tempfile::TempDir, std::path::PathBuf, std::path::PathBuf) {
     let data = tmp.path().join("ds");
     small_dataset(&data, "laptop", (4, 3, 3, 8), 2000, 1000);
     let vae = tmp.path().join("vae");
-    let opts = TrainOptions {
-        data: data.clone(),
-        out: vae.clone(),
-        config: tiny_config(),
-        resume: false,
-        progress: false,
-        stop_after: None,
-    };
+    let opts = TrainOptions { data: data.clone(), out: vae.clone(), config: tiny_config(), resume: false, progress: false, stop_after: None };
     train_vae(&opts).unwrap();
     (tmp, data, vae)
 }

@@ -7,10 +7,10 @@ use common::*;
 use kinediff_data::dataset::Silent;
 use kinediff_geom::Vec3;
 use kinediff_model::RunConfig;
-use kinediff_model::pose::data::{PoseDataset, PoseSelection};
 use kinediff_model::pose::eval::{EvalPoseOptions, eval_pose};
-use kinediff_model::pose::inference::TrainedPose;
+use kinediff_model::pose::data::{PoseDataset, PoseSelection};
 use kinediff_model::pose::train::{PoseLogLine, PoseMethod, PoseTrainOptions, train_pose};
+use kinediff_model::pose::inference::TrainedPose;
 use std::path::Path;
 
 /// A 4-instance, 3-state, 3-view dataset of `category` (small images; well under a second).
@@ -158,20 +158,14 @@ fn bad_clouds_and_foreign_data_are_refused() {
     assert!(ok.part_poses.len() == 2 && ok.estimate.q[0].is_finite());
 
     let other = dataset("scissors");
-    let opts = EvalPoseOptions {
-        data: other.path().to_path_buf(),
-        max_views: Some(2),
-        seed: 0,
-        selection: PoseSelection::Test,
-    };
+    let opts = EvalPoseOptions { data: other.path().to_path_buf(), max_views: Some(2), seed: 0, selection: PoseSelection::Test };
     let err = eval_pose(&m, &opts, &Silent).unwrap_err().to_string();
     assert!(err.contains("scissors") && err.contains("laptop"), "{err}");
     let missing = TrainedPose::load(&tmp.path().join("nothing")).unwrap_err().to_string();
     assert!(missing.contains("no such run"), "{missing}");
     let mut no_pose = tiny_config();
     no_pose.pose = None;
-    let err =
-        train_pose(&options(ds.path(), &tmp.path().join("x"), no_pose, PoseMethod::Score)).unwrap_err().to_string();
+    let err = train_pose(&options(ds.path(), &tmp.path().join("x"), no_pose, PoseMethod::Score)).unwrap_err().to_string();
     assert!(err.contains("[pose"), "{err}");
 }
 
@@ -182,8 +176,7 @@ fn eval_reports_every_figure() {
     let run = tmp.path().join("run");
     train_pose(&options(ds.path(), &run, tiny_config(), PoseMethod::Score)).unwrap();
     let m = TrainedPose::load(&run).unwrap();
-    let opts =
-        EvalPoseOptions { data: ds.path().to_path_buf(), max_views: Some(3), seed: 0, selection: PoseSelection::Test };
+    let opts = EvalPoseOptions { data: ds.path().to_path_buf(), max_views: Some(3), seed: 0, selection: PoseSelection::Test };
     let r = eval_pose(&m, &opts, &Silent).unwrap();
     assert_eq!(r.views, 3);
     let s = &r.summary;

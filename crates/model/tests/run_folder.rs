@@ -16,14 +16,7 @@ fn options(data: &Path, out: &Path, steps: usize) -> TrainOptions {
     let mut config = tiny_config();
     config.train.steps = steps;
     config.train.checkpoint_every = 4;
-    TrainOptions {
-        data: data.to_path_buf(),
-        out: out.to_path_buf(),
-        config,
-        resume: false,
-        progress: false,
-        stop_after: None,
-    }
+    TrainOptions { data: data.to_path_buf(), out: out.to_path_buf(), config, resume: false, progress: false, stop_after: None }
 }
 
 #[test]
@@ -52,8 +45,7 @@ fn a_killed_runs_temporaries_and_torn_log_line_are_cleaned_on_resume() {
     o.resume = true;
     let s = train_vae(&o).unwrap();
     assert_eq!((s.start_step, s.end_step), (4, 10));
-    let left: Vec<String> =
-        std::fs::read_dir(&ck).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let left: Vec<String> = std::fs::read_dir(&ck).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     assert!(left.iter().all(|n| n.starts_with("step_")), "temporary checkpoint folders left: {left:?}");
     assert!(!b.join(".loss.png.tmp4242").exists());
     let steps: Vec<usize> = std::fs::read_to_string(b.join("loss.jsonl"))
@@ -62,7 +54,6 @@ fn a_killed_runs_temporaries_and_torn_log_line_are_cleaned_on_resume() {
         .map(|l| serde_json::from_str::<VaeLogLine>(l).expect("every line parses").step)
         .collect();
     assert_eq!(steps, (1..=10).collect::<Vec<_>>());
-    let weights =
-        |run: &Path| without_param_ids(&std::fs::read(run.join("checkpoints/step_00000010/model.bpk")).unwrap());
+    let weights = |run: &Path| without_param_ids(&std::fs::read(run.join("checkpoints/step_00000010/model.bpk")).unwrap());
     assert!(weights(&a) == weights(&b), "the resumed run's weights differ from the uninterrupted run's");
 }

@@ -40,10 +40,7 @@ impl ModelSet {
             if p.is_dir() {
                 Ok(p)
             } else {
-                Err(ReconError::input(
-                    dir,
-                    format!("no '{name}/' model in this folder (a model set holds pose/, vae/ and latent/)"),
-                ))
+                Err(ReconError::input(dir, format!("no '{name}/' model in this folder (a model set holds pose/, vae/ and latent/)")))
             }
         };
         let mut set = Self::from_dirs(&sub(POSE_DIR)?, &sub(VAE_DIR)?, &sub(LATENT_DIR)?)?;

@@ -76,10 +76,7 @@ pub fn read_depth(path: &Path) -> Result<(Vec<f32>, u32, u32)> {
             };
             Ok((a.to_f32(), w, h))
         }
-        _ => Err(ReconError::input(
-            path,
-            format!("unknown depth-image extension '.{ext}' (use a 16-bit .png in mm or a .npy in m)"),
-        )),
+        _ => Err(ReconError::input(path, format!("unknown depth-image extension '.{ext}' (use a 16-bit .png in mm or a .npy in m)"))),
     }
 }
 
@@ -120,11 +117,7 @@ pub enum Source {
 /// Reads the observation at `path`: a cloud file (PLY, NPY, NPZ, XYZ; NumPy arrays by
 /// [`CLOUD_ARRAY_RULE`]), or a depth image, which needs `intrinsics` and may take a `mask`. The cloud is refused when empty or
 /// when a coordinate is NaN or infinite.
-pub fn read_observation(
-    path: &Path,
-    intrinsics: Option<PinholeParams>,
-    mask: Option<&Path>,
-) -> Result<(Vec<Vec3>, Source)> {
+pub fn read_observation(path: &Path, intrinsics: Option<PinholeParams>, mask: Option<&Path>) -> Result<(Vec<Vec3>, Source)> {
     if !path.is_file() {
         return Err(ReconError::input(path, "no such file"));
     }

@@ -258,9 +258,7 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
     let share = initial.spread.as_ref().map_or(1.0, |s| s.mode_fraction);
     let mut starts = vec![(initial.estimate.base, initial.estimate.q.clone(), share)];
     let others = initial.other_modes.iter().filter(|m| m.fraction >= MIN_MODE_FRACTION);
-    starts.extend(
-        others.take(cfg.pose_modes.saturating_sub(1)).map(|m| (m.estimate.base, m.estimate.q.clone(), m.fraction)),
-    );
+    starts.extend(others.take(cfg.pose_modes.saturating_sub(1)).map(|m| (m.estimate.base, m.estimate.q.clone(), m.fraction)));
     let mut runs = Vec::with_capacity(starts.len());
     for (base, q, fraction) in starts {
         let run = refine_mode(models, points, &fit_points, base, &q, cfg)?;
@@ -272,13 +270,9 @@ pub fn reconstruct(models: &ModelSet, points: &[Vec3], cfg: &ReconConfig) -> Res
     // kept at the end.
     let modes: Vec<ModeLog> = runs
         .iter()
-        .map(|(run, fraction)| ModeLog {
-            fraction: *fraction,
-            objective_after: run.best_after.iter().map(|e| e.objective).collect(),
-        })
+        .map(|(run, fraction)| ModeLog { fraction: *fraction, objective_after: run.best_after.iter().map(|e| e.objective).collect() })
         .collect();
-    let best_after =
-        (0..=cfg.rounds).map(|r| runs[kept_mode(&modes, r, cfg.mode_switch_ratio)].0.best_after[r].clone()).collect();
+    let best_after = (0..=cfg.rounds).map(|r| runs[kept_mode(&modes, r, cfg.mode_switch_ratio)].0.best_after[r].clone()).collect();
     let last = &runs[kept_mode(&modes, cfg.rounds, cfg.mode_switch_ratio)];
     Ok(Reconstruction {
         best_after,
@@ -301,14 +295,7 @@ struct ModeRun {
 }
 
 /// Completes the shape at the pose `(base, q)` and runs the refinement rounds from there.
-fn refine_mode(
-    models: &ModelSet,
-    points: &[Vec3],
-    fit_points: &[Vec3],
-    base: Pose,
-    q: &[f32],
-    cfg: &ReconConfig,
-) -> Result<ModeRun> {
+fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Pose, q: &[f32], cfg: &ReconConfig) -> Result<ModeRun> {
     let vae = &models.vae;
     let kin = vae.kinematics();
     let t = Instant::now();
@@ -417,11 +404,7 @@ mod tests {
     #[test]
     fn the_kept_mode_is_the_densest_unrefined_and_the_best_fit_after() {
         let modes = [mode(0.6, &[2.0, 1.5, 1.5]), mode(0.4, &[1.0, 1.8, 0.5])];
-        assert_eq!(
-            kept_mode(&modes, 0, 1.0),
-            0,
-            "round 0 keeps the modules' first answer even where a flip fits better"
-        );
+        assert_eq!(kept_mode(&modes, 0, 1.0), 0, "round 0 keeps the modules' first answer even where a flip fits better");
         assert_eq!(kept_mode(&modes, 1, 1.0), 0);
         assert_eq!(kept_mode(&modes, 2, 1.0), 1);
         let tied = [mode(0.6, &[1.0, 1.0]), mode(0.4, &[1.0, 1.0])];
@@ -432,15 +415,7 @@ mod tests {
 
     #[test]
     fn a_switch_ratio_outside_zero_to_one_is_refused() {
-        let cfg = |r: f32| ReconConfig {
-            rounds: 1,
-            sampler: Sampler::Strided(20),
-            samples: 1,
-            seed: 0,
-            refine: RefineConfig::default(),
-            pose_modes: 2,
-            mode_switch_ratio: r,
-        };
+        let cfg = |r: f32| ReconConfig { rounds: 1, sampler: Sampler::Strided(20), samples: 1, seed: 0, refine: RefineConfig::default(), pose_modes: 2, mode_switch_ratio: r };
         assert!(cfg(1.0).validate().is_ok() && cfg(0.9).validate().is_ok());
         for bad in [0.0, -0.5, 1.5, f32::NAN] {
             assert!(cfg(bad).validate().is_err(), "{bad} was accepted");

@@ -65,16 +65,7 @@ pub struct RefineConfig {
 
 impl Default for RefineConfig {
     fn default() -> Self {
-        Self {
-            points: 512,
-            iterations: 6,
-            outlier_m: 0.05,
-            step_m: 1e-3,
-            step_rad: 1e-2,
-            damping: 1e-3,
-            joints: true,
-            max_rotation_deg: None,
-        }
+        Self { points: 512, iterations: 6, outlier_m: 0.05, step_m: 1e-3, step_rad: 1e-2, damping: 1e-3, joints: true, max_rotation_deg: None }
     }
 }
 
@@ -387,11 +378,7 @@ mod tests {
         for i in 0..12 {
             for j in 0..12 {
                 for l in 0..4 {
-                    let mut p = Vec3::new(
-                        -0.16 + 0.32 * i as f32 / 11.0,
-                        -0.02 + 0.2 * l as f32 / 3.0,
-                        -0.2 + 0.32 * j as f32 / 11.0,
-                    );
+                    let mut p = Vec3::new(-0.16 + 0.32 * i as f32 / 11.0, -0.02 + 0.2 * l as f32 / 3.0, -0.2 + 0.32 * j as f32 / 11.0);
                     for _ in 0..20 {
                         let (f, _) = field.sdf_labels(q, &[p]).unwrap();
                         let h = 1e-4;
@@ -460,9 +447,7 @@ mod tests {
         let moved_deg = bounded.base.rotation_angle_to(&start).to_degrees();
         assert!(moved_deg <= 2.0 + 1e-3, "moved {moved_deg} deg");
         assert!(bounded.objective < bounded.objective_before, "it still fits within the region");
-        let free =
-            refine(&field, &kin, &pts, start, &[1.2], &start, &RefineConfig { max_rotation_deg: None, ..cfg.clone() })
-                .unwrap();
+        let free = refine(&field, &kin, &pts, start, &[1.2], &start, &RefineConfig { max_rotation_deg: None, ..cfg.clone() }).unwrap();
         assert!(free.base.rotation_angle_to(&truth).to_degrees() < 0.5);
         assert!(free.objective < bounded.objective);
         let bad = RefineConfig { max_rotation_deg: Some(-1.0), ..Default::default() };

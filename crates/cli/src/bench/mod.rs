@@ -131,11 +131,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     } else {
         for c in &a.category {
             if !a.suite.categories().contains(&c.as_str()) {
-                anyhow::bail!(
-                    "--category {c} is not in the {} suite ({})",
-                    a.suite.name(),
-                    a.suite.categories().join(", ")
-                );
+                anyhow::bail!("--category {c} is not in the {} suite ({})", a.suite.name(), a.suite.categories().join(", "));
             }
         }
         a.category.iter().map(String::as_str).collect()
@@ -146,9 +142,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let views = a.views.unwrap_or(if a.quick { 4 } else { 48 });
     let noise = matches!(a.suite, Suite::Reartmix);
     if noise && !a.retrain {
-        println!(
-            "pretrained models: the KA-VAE only (the pose and latent modules train on depth views, which this suite's sensor noise changes)"
-        );
+        println!("pretrained models: the KA-VAE only (the pose and latent modules train on depth views, which this suite's sensor noise changes)");
     }
     // Named in the tables as given, or as `models` for the repository's own.
     let pretrained = (!a.retrain).then(|| match &a.pretrained {
@@ -194,8 +188,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         }),
     )?;
     let md = a.out.join(format!("{tag}.md"));
-    std::fs::write(&md, tables(a.suite, a.quick, &config_label, &all))
-        .with_context(|| format!("writing {}", md.display()))?;
+    std::fs::write(&md, tables(a.suite, a.quick, &config_label, &all)).with_context(|| format!("writing {}", md.display()))?;
     println!("tables: {}", md.display());
     println!("reports: {} (every view: {})", json.display(), runs.display());
     Ok(())

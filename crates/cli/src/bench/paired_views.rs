@@ -26,22 +26,17 @@ impl PairedDifference {
         }
         let d: Vec<f64> = pairs.iter().map(|(a, b)| a - b).collect();
         let mean = d.iter().sum::<f64>() / n as f64;
-        let standard_error =
-            (n > 1).then(|| (d.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64 / n as f64).sqrt());
+        let standard_error = (n > 1).then(|| (d.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64 / n as f64).sqrt());
         Some(Self { views: n, mean, standard_error, a_better: d.iter().filter(|x| **x < 0.0).count() })
     }
 
     /// `a`'s and `b`'s CD-w L2 after `round` rounds, paired by view id.
     pub fn cd_w_l2(a: &EvalReconReport, b: &EvalReconReport, round: usize) -> Option<Self> {
         let at = |r: &EvalReconReport| -> HashMap<String, f64> {
-            r.per_view
-                .iter()
-                .filter_map(|v| Some((v.id.clone(), v.rounds.iter().find(|e| e.round == round)?.cd_w?.l2)))
-                .collect()
+            r.per_view.iter().filter_map(|v| Some((v.id.clone(), v.rounds.iter().find(|e| e.round == round)?.cd_w?.l2))).collect()
         };
         let (a, b) = (at(a), at(b));
-        let mut pairs: Vec<(String, (f64, f64))> =
-            a.into_iter().filter_map(|(id, x)| Some((id.clone(), (x, *b.get(&id)?)))).collect();
+        let mut pairs: Vec<(String, (f64, f64))> = a.into_iter().filter_map(|(id, x)| Some((id.clone(), (x, *b.get(&id)?)))).collect();
         // Sum in view order, so that the figures do not depend on the map's order.
         pairs.sort_by(|x, y| x.0.cmp(&y.0));
         Self::of(&pairs.into_iter().map(|(_, p)| p).collect::<Vec<_>>())

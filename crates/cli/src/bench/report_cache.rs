@@ -2,8 +2,8 @@
 //! views they came from, reused while that key holds, and an interrupted evaluation resumes
 //! after its last finished report.
 
-use super::CategoryReports;
 use super::stages::OursDirs;
+use super::CategoryReports;
 use anyhow::{Context, Result};
 use kinediff_data::files::{read_json, write_json};
 use kinediff_model::RunConfig;
@@ -50,14 +50,7 @@ struct SavedReports {
 
 /// A category's saved reports, if its checkpoints are where a bench with `config` takes them
 /// and unchanged since; it trains and evaluates nothing.
-pub fn earlier_reports(
-    cat: &str,
-    dir: &Path,
-    pretrained: Option<&(PathBuf, PathBuf)>,
-    config: &RunConfig,
-    views: usize,
-    noise: bool,
-) -> Option<CategoryReports> {
+pub fn earlier_reports(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, views: usize, noise: bool) -> Option<CategoryReports> {
     let config = config.for_category(cat).ok()?;
     let (ours, _) = OursDirs::resolve_quietly(cat, dir, pretrained, &config, noise);
     let key = ReportsKey::of(&ours.evaluated(dir, &config), views).ok()?;
@@ -84,10 +77,7 @@ pub fn resume_evaluation(eval_dir: &Path, key: &ReportsKey, reevaluate: bool) ->
         let listing = std::fs::read_dir(eval_dir).with_context(|| format!("reading {}", eval_dir.display()))?;
         let foreign = listing.count() > 0 && !stamp.is_file();
         if foreign {
-            anyhow::bail!(
-                "{} holds files but no key.json: kinediff did not write it; move it away",
-                eval_dir.display()
-            );
+            anyhow::bail!("{} holds files but no key.json: kinediff did not write it; move it away", eval_dir.display());
         }
         std::fs::remove_dir_all(eval_dir).with_context(|| format!("emptying {}", eval_dir.display()))?;
     }
@@ -97,12 +87,7 @@ pub fn resume_evaluation(eval_dir: &Path, key: &ReportsKey, reevaluate: bool) ->
 }
 
 /// `f()`'s report, also written to `path`; with `resume`, the one already at `path` if it reads.
-pub fn report<T: Serialize + DeserializeOwned>(
-    cat: &str,
-    path: &Path,
-    resume: bool,
-    f: impl FnOnce() -> Result<T>,
-) -> Result<T> {
+pub fn report<T: Serialize + DeserializeOwned>(cat: &str, path: &Path, resume: bool, f: impl FnOnce() -> Result<T>) -> Result<T> {
     if resume && let Ok(r) = read_json(path) {
         println!("  {cat}: {} kept from the interrupted evaluation", path.display());
         return Ok(r);

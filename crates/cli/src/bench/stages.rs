@@ -2,8 +2,8 @@
 //! two datasets from fixed seeds, every training (each resumes; a finished one is a no-op) and
 //! every evaluation (reused or resumed through [`super::report_cache`]).
 
-use super::CategoryReports;
 use super::report_cache::{ReportsKey, report, resume_evaluation, saved_reports};
+use super::CategoryReports;
 use crate::progress::Bar;
 use anyhow::{Context, Result};
 use kinediff_data::dataset::{Existing, GenerateConfig, Split, generate};
@@ -44,28 +44,10 @@ pub struct Sizes {
 impl Sizes {
     pub fn for_run(quick: bool) -> Self {
         if quick {
-            Self {
-                instances: 4,
-                states: 3,
-                views: 2,
-                sdf: 3000,
-                surface: 3000,
-                pose_instances: 4,
-                pose_states: 3,
-                pose_views: 2,
-            }
+            Self { instances: 4, states: 3, views: 2, sdf: 3000, surface: 3000, pose_instances: 4, pose_states: 3, pose_views: 2 }
         } else {
             // The issue-3..6 datasets (docs/RESULTS.md, models/make.sh).
-            Self {
-                instances: 20,
-                states: 6,
-                views: 8,
-                sdf: 50_000,
-                surface: 30_000,
-                pose_instances: 40,
-                pose_states: 8,
-                pose_views: 6,
-            }
+            Self { instances: 20, states: 6, views: 8, sdf: 50_000, surface: 30_000, pose_instances: 40, pose_states: 8, pose_views: 6 }
         }
     }
 }
@@ -85,13 +67,7 @@ impl OursDirs {
     /// `pretrained/<cat>/{vae,pose,latent}` where each matches `config`, else `dir`'s runs;
     /// `pretrained` is the folder and its name in the tables. With `noise` (views with the
     /// sensor noise) the pose and latent modules, which train on views, always train here.
-    pub fn resolve(
-        cat: &str,
-        dir: &Path,
-        pretrained: Option<&(PathBuf, PathBuf)>,
-        config: &RunConfig,
-        noise: bool,
-    ) -> Self {
+    pub fn resolve(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, noise: bool) -> Self {
         let (dirs, lines) = Self::resolve_quietly(cat, dir, pretrained, config, noise);
         for l in lines {
             println!("{l}");
@@ -100,24 +76,12 @@ impl OursDirs {
     }
 
     /// `resolve` with its lines (which module is taken, which trains and why) returned.
-    pub fn resolve_quietly(
-        cat: &str,
-        dir: &Path,
-        pretrained: Option<&(PathBuf, PathBuf)>,
-        config: &RunConfig,
-        noise: bool,
-    ) -> (Self, Vec<String>) {
+    pub fn resolve_quietly(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, noise: bool) -> (Self, Vec<String>) {
         // (checkpoint kind, pretrained sub-folder, bench run folder, configured steps, trains on views)
         let modules = [
             (KA_VAE_KIND, "vae", "vae", config.train.steps, false),
             (POSE_SCORE_KIND, "pose", POSE_SCORE_KIND, config.pose.as_ref().map_or(0, |p| p.train.steps), true),
-            (
-                LATENT_DIFFUSION_KIND,
-                "latent",
-                LATENT_DIFFUSION_KIND,
-                config.latent.as_ref().map_or(0, |l| l.train.steps),
-                true,
-            ),
+            (LATENT_DIFFUSION_KIND, "latent", LATENT_DIFFUSION_KIND, config.latent.as_ref().map_or(0, |l| l.train.steps), true),
         ];
         let (mut found, mut labels, mut lines) = (Vec::new(), Vec::new(), Vec::new());
         let [vae, pose, latent] = modules.map(|(kind, sub, run, steps, reads_views)| {
@@ -147,13 +111,7 @@ impl OursDirs {
     /// Every checkpoint folder a category's reports are computed from: ours, the two regression
     /// baselines and A-SDF (when the config has one), under the bench's run folder `dir`.
     pub fn evaluated(&self, dir: &Path, config: &RunConfig) -> Vec<PathBuf> {
-        let mut d = vec![
-            self.vae.clone(),
-            self.pose.clone(),
-            dir.join(PoseMethod::Regression.kind()),
-            self.latent.clone(),
-            dir.join(LatentMethod::Regression.kind()),
-        ];
+        let mut d = vec![self.vae.clone(), self.pose.clone(), dir.join(PoseMethod::Regression.kind()), self.latent.clone(), dir.join(LatentMethod::Regression.kind())];
         if config.asdf.is_some() {
             d.push(dir.join("asdf"));
         }
@@ -167,13 +125,7 @@ impl OursDirs {
 }
 
 /// Why the checkpoint folder `dir` cannot stand in for a `kind` run of `config`, if it cannot.
-fn pretrained_matches(
-    dir: &Path,
-    cat: &str,
-    kind: &str,
-    steps: usize,
-    config: &RunConfig,
-) -> std::result::Result<(), String> {
+fn pretrained_matches(dir: &Path, cat: &str, kind: &str, steps: usize, config: &RunConfig) -> std::result::Result<(), String> {
     if !dir.join("header.json").exists() {
         return Err("none there".into());
     }
@@ -253,29 +205,14 @@ impl Category<'_> {
         let progress = true;
         if ours.trains(&ours.vae) {
             stage(cat, "KA-VAE", || {
-                let opts = TrainOptions {
-                    data: self.data(),
-                    out: ours.vae.clone(),
-                    config: config.clone(),
-                    resume: true,
-                    progress,
-                    stop_after: None,
-                };
+                let opts = TrainOptions { data: self.data(), out: ours.vae.clone(), config: config.clone(), resume: true, progress, stop_after: None };
                 train_vae(&opts).map(|_| ())
             })?;
         }
         for m in [PoseMethod::Score, PoseMethod::Regression] {
             if ours.trains(&self.pose_dir(m)) {
                 stage(cat, m.kind(), || {
-                    let opts = PoseTrainOptions {
-                        data: self.pose_data(),
-                        out: self.pose_dir(m),
-                        config: config.clone(),
-                        method: m,
-                        resume: true,
-                        progress,
-                        stop_after: None,
-                    };
+                    let opts = PoseTrainOptions { data: self.pose_data(), out: self.pose_dir(m), config: config.clone(), method: m, resume: true, progress, stop_after: None };
                     train_pose(&opts).map(|_| ())
                 })?;
             }
@@ -299,14 +236,7 @@ impl Category<'_> {
         }
         if config.asdf.is_some() {
             stage(cat, "asdf", || {
-                let opts = AsdfTrainOptions {
-                    data: self.data(),
-                    out: self.dir.join("asdf"),
-                    config: config.clone(),
-                    resume: true,
-                    progress,
-                    stop_after: None,
-                };
+                let opts = AsdfTrainOptions { data: self.data(), out: self.dir.join("asdf"), config: config.clone(), resume: true, progress, stop_after: None };
                 train_asdf(&opts).map(|_| ())
             })?;
         }
@@ -328,27 +258,14 @@ impl Category<'_> {
         let data = self.data();
         let vae = TrainedVae::load(&ours.vae)?;
         let vae_report: EvalVaeReport = report(cat, &eval_dir.join("vae.json"), resume, || {
-            let opts = EvalVaeOptions {
-                data: data.clone(),
-                samples: 30_000,
-                seed: 0,
-                joints: JointSource::Predicted,
-                max_instances: None,
-                split: Split::Test,
-                fit: Default::default(),
-            };
+            let opts = EvalVaeOptions { data: data.clone(), samples: 30_000, seed: 0, joints: JointSource::Predicted, max_instances: None, split: Split::Test, fit: Default::default() };
             Ok(eval_vae(&vae, &opts, &Bar::new(&format!("  {cat}: eval vae")))?)
         })?;
         let mut pose_reports = Vec::new();
         for m in [PoseMethod::Score, PoseMethod::Regression] {
             pose_reports.push(report(cat, &eval_dir.join(format!("{}.json", m.kind())), resume, || {
                 let model = TrainedPose::load(&self.pose_dir(m))?;
-                let opts = EvalPoseOptions {
-                    data: self.pose_data(),
-                    max_views: None,
-                    seed: 0,
-                    selection: PoseSelection::Test,
-                };
+                let opts = EvalPoseOptions { data: self.pose_data(), max_views: None, seed: 0, selection: PoseSelection::Test };
                 Ok(eval_pose(&model, &opts, &Bar::new(&format!("  {cat}: eval {}", m.kind())))?)
             })?);
         }
@@ -370,12 +287,7 @@ impl Category<'_> {
         let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
             report(cat, &eval_dir.join(file), resume, || {
                 let set = ModelSet::from_dirs(&self.pose_dir(pose), &ours.vae, &self.latent_dir(latent))?;
-                let opts = EvalReconOptions {
-                    data: data.clone(),
-                    max_views: Some(views),
-                    recon: ReconConfig::for_models(&set),
-                    mesh_samples: 30_000,
-                };
+                let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
                 Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
             })
         };
@@ -386,14 +298,8 @@ impl Category<'_> {
                 let asdf = TrainedAsdf::load(&self.dir.join("asdf"))?;
                 let latent = TrainedLatent::load(&ours.latent)?;
                 let cfg = latent.config().sample.clone();
-                let ours = Ours {
-                    vae: &vae,
-                    latent: &latent,
-                    sampler: Sampler::Strided(cfg.strided_steps.max(1)),
-                    samples: cfg.samples.max(1),
-                };
-                let opts =
-                    EvalAsdfOptions { data: data.clone(), max_views: Some(views), mesh_samples: 30_000, seed: 0 };
+                let ours = Ours { vae: &vae, latent: &latent, sampler: Sampler::Strided(cfg.strided_steps.max(1)), samples: cfg.samples.max(1) };
+                let opts = EvalAsdfOptions { data: data.clone(), max_views: Some(views), mesh_samples: 30_000, seed: 0 };
                 Ok(eval_asdf(&asdf, Some(&ours), &opts, &Bar::new(&format!("  {cat}: eval asdf")))?)
             })?),
             None => None,
@@ -420,3 +326,4 @@ fn stage(cat: &str, what: &str, f: impl FnOnce() -> kinediff_model::Result<()>) 
     println!("  {cat}: {what} trained ({:.0} s this run)", t.elapsed().as_secs_f64());
     Ok(())
 }
+

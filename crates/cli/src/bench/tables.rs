@@ -79,11 +79,7 @@ fn deg_cm(deg: Option<f64>, cm: Option<f64>) -> String {
 }
 
 /// Our end-to-end report and the baselines', with their names in the tables.
-fn end_to_end<'a>(
-    c: &'a CategoryReports,
-    ours: &'static str,
-    baselines: &'static str,
-) -> [(&'static str, &'a kinediff_recon::eval_recon::EvalReconReport); 2] {
+fn end_to_end<'a>(c: &'a CategoryReports, ours: &'static str, baselines: &'static str) -> [(&'static str, &'a kinediff_recon::eval_recon::EvalReconReport); 2] {
     [(ours, &c.recon), (baselines, &c.recon_baselines)]
 }
 
@@ -103,36 +99,18 @@ fn shape_table(suite: Suite, all: &[CategoryReports]) -> Table {
         }
         for r in &c.latent.rows {
             let a = &r.all;
-            row(
-                cat,
-                &r.method,
-                "reconstruction",
-                "partial view, true pose",
-                a.views.to_string(),
-                [cd(&a.cd_w), cd(&a.cd_s), cd(&a.cd_m)],
-            );
+            row(cat, &r.method, "reconstruction", "partial view, true pose", a.views.to_string(), [cd(&a.cd_w), cd(&a.cd_s), cd(&a.cd_m)]);
         }
         for r in c.asdf.iter().flat_map(|a| &a.rows) {
             let input = "partial view, true pose";
             row(cat, &r.method, "reconstruction", input, r.views.to_string(), r.reconstruction.each_ref().map(cd));
             row(cat, &r.method, "generation", input, r.generation_views.to_string(), r.generation.each_ref().map(cd));
         }
-        let names = end_to_end(
-            c,
-            "ours end to end (score pose, diffusion, 5 rounds)",
-            "baselines end to end (regression pose and latent, 5 rounds)",
-        );
+        let names = end_to_end(c, "ours end to end (score pose, diffusion, 5 rounds)", "baselines end to end (regression pose and latent, 5 rounds)");
         for (name, r) in names {
             if let Some(last) = r.by_round.last() {
                 let input = "partial view, estimated pose";
-                row(
-                    cat,
-                    name,
-                    "reconstruction",
-                    input,
-                    last.views.to_string(),
-                    [cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m)],
-                );
+                row(cat, name, "reconstruction", input, last.views.to_string(), [cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m)]);
             }
         }
         for p in paper_numbers::shape_rows(suite.name(), cat) {
@@ -146,22 +124,12 @@ fn shape_table(suite: Suite, all: &[CategoryReports]) -> Table {
 
 /// Table 2: pose and joint errors.
 fn pose_table(suite: Suite, all: &[CategoryReports]) -> Table {
-    let mut t = Table::new(&[
-        "category",
-        "method",
-        "rotation (deg)",
-        "translation (cm)",
-        "joint state (deg / cm)",
-        "axis (deg)",
-        "position (cm)",
-        "ms / cloud",
-    ]);
+    let mut t = Table::new(&["category", "method", "rotation (deg)", "translation (cm)", "joint state (deg / cm)", "axis (deg)", "position (cm)", "ms / cloud"]);
     for c in all {
         let cat = || c.category.clone();
         for p in &c.pose {
             let s = &p.summary;
-            let state =
-                deg_cm(s.joint_state_deg.map(|d| d.mean as f64), s.joint_state_m.map(|m| (m.mean * 100.0) as f64));
+            let state = deg_cm(s.joint_state_deg.map(|d| d.mean as f64), s.joint_state_m.map(|m| (m.mean * 100.0) as f64));
             t.row(vec![
                 cat(),
                 p.method.kind().into(),
@@ -176,35 +144,14 @@ fn pose_table(suite: Suite, all: &[CategoryReports]) -> Table {
         for (name, r) in end_to_end(c, "ours, end to end (5 rounds)", "baselines, end to end (5 rounds)") {
             if let Some(last) = r.by_round.last() {
                 let (rot, trans) = (stat(&last.rotation_deg, 1.0, 2), stat(&last.translation_m, 100.0, 2));
-                t.row(vec![
-                    cat(),
-                    name.into(),
-                    rot,
-                    trans,
-                    joint(last),
-                    "-".into(),
-                    "-".into(),
-                    format!("{:.0}", r.times.total_ms()),
-                ]);
+                t.row(vec![cat(), name.into(), rot, trans, joint(last), "-".into(), "-".into(), format!("{:.0}", r.times.total_ms())]);
             }
         }
-        let fitted = c
-            .asdf
-            .as_ref()
-            .and_then(|a| a.rows.iter().find(|r| r.joint_state_deg.is_some() || r.joint_state_cm.is_some()));
+        let fitted = c.asdf.as_ref().and_then(|a| a.rows.iter().find(|r| r.joint_state_deg.is_some() || r.joint_state_cm.is_some()));
         if let Some(row) = fitted {
             let state = deg_cm(row.joint_state_deg, row.joint_state_cm);
             let dash = || "-".to_string();
-            t.row(vec![
-                cat(),
-                "A-SDF, joint state fitted (true pose given)".into(),
-                dash(),
-                dash(),
-                state,
-                dash(),
-                dash(),
-                format!("{:.0}", row.fit_ms),
-            ]);
+            t.row(vec![cat(), "A-SDF, joint state fitted (true pose given)".into(), dash(), dash(), state, dash(), dash(), format!("{:.0}", row.fit_ms)]);
         }
         for p in paper_numbers::pose_rows(suite.name(), &c.category) {
             let state = match p.joint_state {
@@ -230,17 +177,7 @@ fn pose_table(suite: Suite, all: &[CategoryReports]) -> Table {
 
 /// Table 3: our end-to-end figures by refinement round and by visible ratio.
 fn ablation_table(all: &[CategoryReports]) -> Table {
-    let mut t = Table::new(&[
-        "category",
-        "rows",
-        "views",
-        "CD-w",
-        "CD-s",
-        "CD-m",
-        "rotation (deg)",
-        "translation (cm)",
-        "joint state",
-    ]);
+    let mut t = Table::new(&["category", "rows", "views", "CD-w", "CD-s", "CD-m", "rotation (deg)", "translation (cm)", "joint state"]);
     for c in all {
         for r in c.recon.by_round.iter().chain(&c.recon.by_visibility) {
             t.row(vec![
@@ -261,14 +198,7 @@ fn ablation_table(all: &[CategoryReports]) -> Table {
 
 /// Ours minus the regression baselines, view by view, at round 0 and after refinement.
 fn paired_table(all: &[CategoryReports]) -> Table {
-    let mut t = Table::new(&[
-        "category",
-        "rounds",
-        "views",
-        "ours − baselines",
-        "standard error",
-        "views where ours is better",
-    ]);
+    let mut t = Table::new(&["category", "rounds", "views", "ours − baselines", "standard error", "views where ours is better"]);
     for c in all {
         let last = c.recon.by_round.len().saturating_sub(1);
         // Round 0 and the last; one row when there is no refinement.
@@ -276,14 +206,7 @@ fn paired_table(all: &[CategoryReports]) -> Table {
             if let Some(p) = PairedDifference::cd_w_l2(&c.recon, &c.recon_baselines, round) {
                 let se = p.standard_error.map(|e| format!("{e:.2}")).unwrap_or_else(|| "-".into());
                 let better = format!("{} of {}", p.a_better, p.views);
-                t.row(vec![
-                    c.category.clone(),
-                    round.to_string(),
-                    p.views.to_string(),
-                    format!("{:+.2}", p.mean),
-                    se,
-                    better,
-                ]);
+                t.row(vec![c.category.clone(), round.to_string(), p.views.to_string(), format!("{:+.2}", p.mean), se, better]);
             }
         }
     }
@@ -292,8 +215,7 @@ fn paired_table(all: &[CategoryReports]) -> Table {
 
 /// Time and memory per reconstruction, ours, the baselines and A-SDF.
 fn time_table(all: &[CategoryReports]) -> Table {
-    let mut t =
-        Table::new(&["category", "method", "pose", "latent", "refinement", "meshing", "total", "peak memory (MB)"]);
+    let mut t = Table::new(&["category", "method", "pose", "latent", "refinement", "meshing", "total", "peak memory (MB)"]);
     for c in all {
         for (name, r) in end_to_end(c, "ours", "baselines") {
             let s = &r.times;
@@ -304,16 +226,7 @@ fn time_table(all: &[CategoryReports]) -> Table {
         for row in c.asdf.iter().flat_map(|a| &a.rows).filter(|r| r.method.starts_with("A-SDF")) {
             let ms = |v: f64| format!("{v:.0}");
             let dash = || "-".to_string();
-            t.row(vec![
-                c.category.clone(),
-                row.method.clone(),
-                dash(),
-                ms(row.fit_ms),
-                dash(),
-                ms(row.mesh_ms),
-                ms(row.fit_ms + row.mesh_ms),
-                mb(row.peak_rss_mb),
-            ]);
+            t.row(vec![c.category.clone(), row.method.clone(), dash(), ms(row.fit_ms), dash(), ms(row.mesh_ms), ms(row.fit_ms + row.mesh_ms), mb(row.peak_rss_mb)]);
         }
     }
     t
@@ -321,11 +234,7 @@ fn time_table(all: &[CategoryReports]) -> Table {
 
 /// The whole markdown page of a suite.
 pub fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports]) -> String {
-    let mut t = format!(
-        "# Benchmark: {}{}\n\n",
-        suite.name(),
-        if quick { " (quick smoke check: the numbers mean nothing)" } else { "" }
-    );
+    let mut t = format!("# Benchmark: {}{}\n\n", suite.name(), if quick { " (quick smoke check: the numbers mean nothing)" } else { "" });
     t += &format!(
         "Written by `kinediff bench --suite {}{}` with `{}`; every number is computed from the reports in the JSON beside this file. CD x1000 in the truth's unit sphere, L1 / L2. Measured on our generated data: the paper's numbers (other data) are not comparable one to one.\n\n",
         suite.name(),
@@ -347,24 +256,18 @@ pub fn tables(suite: Suite, quick: bool, config: &Path, all: &[CategoryReports])
         ),
         (
             "Table 2: pose and joints (means)",
-            &[
-                "The `paper:` rows: the paper's Table 2 (ArtImage) or Table 4 (ReArtMix, rotation and translation only), on its data.",
-            ],
+            &["The `paper:` rows: the paper's Table 2 (ArtImage) or Table 4 (ReArtMix, rotation and translation only), on its data."],
             pose_table(suite, all),
         ),
         ("Table 3: ablations (ours, end to end)", &[], ablation_table(all)),
         (
             "Ours against the baselines, view by view (end to end)",
-            &[
-                "CD-w L2 of ours minus that of the regression baselines on the same views (negative: ours better), with the standard error of that mean; a gap within about two standard errors is within the spread of the views.",
-            ],
+            &["CD-w L2 of ours minus that of the regression baselines on the same views (negative: ours better), with the standard error of that mean; a gap within about two standard errors is within the spread of the views."],
             paired_table(all),
         ),
         (
             "Time and memory per reconstruction (ms, means; this machine)",
-            &[
-                "Memory: the evaluating process's peak resident set during that evaluation (models and dataset included), an upper bound for one reconstruction.",
-            ],
+            &["Memory: the evaluating process's peak resident set during that evaluation (models and dataset included), an upper bound for one reconstruction."],
             time_table(all),
         ),
     ];

@@ -49,16 +49,12 @@ pub fn run(a: AsdfArgs) -> Result<()> {
     let ours_dir = match (&a.models, a.no_ours) {
         (_, true) => None,
         (Some(d), false) => Some(d.clone()),
-        (None, false) => {
-            Some(kinediff_recon::model_set::default_models_dir(asdf.category())).filter(|d| d.join("vae").exists())
-        }
+        (None, false) => Some(kinediff_recon::model_set::default_models_dir(asdf.category())).filter(|d| d.join("vae").exists()),
     };
     let loaded = match &ours_dir {
         Some(d) => Some((
-            TrainedVae::load(&d.join("vae"))
-                .with_context(|| format!("loading the KA-VAE {}", d.join("vae").display()))?,
-            TrainedLatent::load(&d.join("latent"))
-                .with_context(|| format!("loading the latent model {}", d.join("latent").display()))?,
+            TrainedVae::load(&d.join("vae")).with_context(|| format!("loading the KA-VAE {}", d.join("vae").display()))?,
+            TrainedLatent::load(&d.join("latent")).with_context(|| format!("loading the latent model {}", d.join("latent").display()))?,
         )),
         None => None,
     };
@@ -68,8 +64,7 @@ pub fn run(a: AsdfArgs) -> Result<()> {
     });
     let opts = EvalAsdfOptions { data: a.data.clone(), max_views: a.views, mesh_samples: a.mesh_samples, seed: a.seed };
     let bar = Bar::new(&format!("evaluating the {} A-SDF baseline", asdf.category()));
-    let report =
-        eval_asdf(&asdf, ours.as_ref(), &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
+    let report = eval_asdf(&asdf, ours.as_ref(), &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
     drop(bar);
     if let Some(path) = &a.report {
         kinediff_data::files::write_json(path, &report)?;
@@ -88,14 +83,7 @@ pub fn run(a: AsdfArgs) -> Result<()> {
         let mem = r.peak_rss_mb.map(|m| format!(", peak memory {m:.0} MB")).unwrap_or_default();
         println!("{}: fit {:.0} ms, mesh {:.0} ms a shape{mem}", r.method, r.fit_ms, r.mesh_ms);
         let [w, s, m] = &r.reconstruction;
-        println!(
-            "  reconstruction {:>3} views  CD-w {}  CD-s {}  CD-m {}{}",
-            r.views,
-            cd(w),
-            cd(s),
-            cd(m),
-            if r.empty > 0 { format!("  ({} empty)", r.empty) } else { String::new() }
-        );
+        println!("  reconstruction {:>3} views  CD-w {}  CD-s {}  CD-m {}{}", r.views, cd(w), cd(s), cd(m), if r.empty > 0 { format!("  ({} empty)", r.empty) } else { String::new() });
         let [w, s, m] = &r.generation;
         println!("  generation     {:>3} views  CD-w {}  CD-s {}  CD-m {}", r.generation_views, cd(w), cd(s), cd(m));
         if r.joint_state_deg.is_some() || r.joint_state_cm.is_some() {
@@ -107,3 +95,4 @@ pub fn run(a: AsdfArgs) -> Result<()> {
     }
     Ok(())
 }
+

@@ -71,8 +71,7 @@ pub fn run(a: LatentArgs) -> Result<()> {
     };
     let refs: Vec<&TrainedLatent> = models.iter().collect();
     let bar = Bar::new(&format!("evaluating the {} latent models", vae.category()));
-    let report =
-        eval_latent(&vae, &refs, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
+    let report = eval_latent(&vae, &refs, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
     drop(bar);
     if let Some(path) = &a.report {
         kinediff_data::files::write_json(path, &report)?;
@@ -99,10 +98,7 @@ pub fn run(a: LatentArgs) -> Result<()> {
         )
     };
     for r in &report.rows {
-        println!(
-            "{}: latent {:.0} ms ({:.0} denoiser calls), decode + mesh {:.0} ms",
-            r.method, r.latent_ms, r.nfe, r.mesh_ms
-        );
+        println!("{}: latent {:.0} ms ({:.0} denoiser calls), decode + mesh {:.0} ms", r.method, r.latent_ms, r.nfe, r.mesh_ms);
         println!("  all        {}", b(&r.all));
         for s in &r.buckets {
             println!("  {:>3}-{:<3} %  {}", (s.range[0] * 100.0) as u32, (s.range[1] * 100.0) as u32, b(s));
@@ -113,3 +109,4 @@ pub fn run(a: LatentArgs) -> Result<()> {
     }
     Ok(())
 }
+

@@ -92,12 +92,7 @@ pub fn opt(v: Option<f64>, unit: &str) -> String {
 /// Writes `report` to `path` when given and, with `json`, prints it without its top-level list
 /// `records` (the per-item records `--report` keeps). True when it printed the JSON, so the
 /// caller prints no text.
-pub fn write_or_print_json(
-    report: &impl serde::Serialize,
-    path: Option<&std::path::Path>,
-    json: bool,
-    records: &str,
-) -> anyhow::Result<bool> {
+pub fn write_or_print_json(report: &impl serde::Serialize, path: Option<&std::path::Path>, json: bool, records: &str) -> anyhow::Result<bool> {
     if let Some(path) = path {
         kinediff_data::files::write_json(path, report)?;
     }

@@ -81,8 +81,7 @@ pub fn run(a: PoseArgs) -> Result<()> {
         drop(bar);
         reports.push(r);
     }
-    let all =
-        PoseReports { data: a.data.clone(), split: if a.train_split { "train" } else { "test" }, models: reports };
+    let all = PoseReports { data: a.data.clone(), split: if a.train_split { "train" } else { "test" }, models: reports };
     if let Some(path) = &a.report {
         kinediff_data::files::write_json(path, &all)?;
     }
@@ -93,11 +92,7 @@ pub fn run(a: PoseArgs) -> Result<()> {
     let first = &all.models[0];
     println!(
         "pose and joints, {} {} views of {} instances of {} ({}): mean / median",
-        first.views,
-        all.split,
-        first.instances,
-        first.category,
-        a.data.display()
+        first.views, all.split, first.instances, first.category, a.data.display()
     );
     let st = |s: &Option<Stat>, p: usize| {
         s.map(|s| format!("{:.p$} / {:.p$}", s.mean, s.median, p = p)).unwrap_or_else(|| "-".into())
@@ -137,3 +132,4 @@ pub fn run(a: PoseArgs) -> Result<()> {
     }
     Ok(())
 }
+

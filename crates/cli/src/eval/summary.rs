@@ -160,12 +160,7 @@ fn mean(s: &Option<Stat>, scale: f32) -> String {
 
 /// Rotation / translation / joint state.
 fn pose(p: &PoseFigures) -> String {
-    format!(
-        "{} / {} / {}",
-        mean(&p.rotation_deg, 1.0),
-        mean(&p.translation_m, 100.0),
-        joint(&p.joint_state_deg, &p.joint_state_m)
-    )
+    format!("{} / {} / {}", mean(&p.rotation_deg, 1.0), mean(&p.translation_m, 100.0), joint(&p.joint_state_deg, &p.joint_state_m))
 }
 
 /// Joint state error with its unit: degrees, or cm for prismatic joints.
@@ -187,10 +182,7 @@ fn tables(dir: &Path, evals: &[CategoryEval]) -> String {
         dir.display()
     );
     let _ = writeln!(t, "## Shape\n");
-    let _ = writeln!(
-        t,
-        "| category | KA-VAE reconstruction (complete cloud) | KA-VAE generation (complete cloud, held-out state) | ours end to end (one partial view) | paper: KineDiff3D reconstruction | paper: KineDiff3D generation | paper: A-SDF reconstruction / generation (CD-w) |\n|---|---|---|---|---|---|---|"
-    );
+    let _ = writeln!(t, "| category | KA-VAE reconstruction (complete cloud) | KA-VAE generation (complete cloud, held-out state) | ours end to end (one partial view) | paper: KineDiff3D reconstruction | paper: KineDiff3D generation | paper: A-SDF reconstruction / generation (CD-w) |\n|---|---|---|---|---|---|---|");
     for c in evals {
         let g = c.vae.generation.as_ref().map(l2).unwrap_or_else(|| "-".into());
         let e2e = c.recon.as_ref().map(|f| l2(&f.shape)).unwrap_or_else(|| "-".into());
@@ -208,10 +200,7 @@ fn tables(dir: &Path, evals: &[CategoryEval]) -> String {
         );
     }
     let _ = writeln!(t, "\n## Pose (means: rotation °, translation cm, joint state)\n");
-    let _ = writeln!(
-        t,
-        "| category | pose module alone | ours end to end (after refinement) | paper: KineDiff3D |\n|---|---|---|---|"
-    );
+    let _ = writeln!(t, "| category | pose module alone | ours end to end (after refinement) | paper: KineDiff3D |\n|---|---|---|---|");
     for c in evals {
         let module = pose(&c.pose);
         let e2e = c.recon.as_ref().map(|f| pose(&f.pose)).unwrap_or_else(|| "-".into());

@@ -43,12 +43,7 @@ impl LatentRegressionNet {
 }
 
 /// Squared error of the baseline's one-shot estimate.
-pub fn regression_loss(
-    net: &LatentRegressionNet,
-    b: &LatentBatch,
-    d: usize,
-    device: &Device,
-) -> (Tensor<1>, LatentTerms) {
+pub fn regression_loss(net: &LatentRegressionNet, b: &LatentBatch, d: usize, device: &Device) -> (Tensor<1>, LatentTerms) {
     mse(net.forward(&b.clouds, device), b, d, device)
 }
 

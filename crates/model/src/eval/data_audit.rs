@@ -88,11 +88,7 @@ pub fn audit_dataset(opts: &AuditOptions, progress: &dyn Progress) -> Result<Aud
     let mut thickness: Vec<Vec<f32>> = vec![Vec::new(); k];
     for (inst, st) in picked {
         let (_, object) = objects.get(inst.id).ok_or_else(|| {
-            ModelError::Invalid(format!(
-                "{}: instance {} is not among the config's objects",
-                opts.data.display(),
-                inst.id
-            ))
+            ModelError::Invalid(format!("{}: instance {} is not among the config's objects", opts.data.display(), inst.id))
         })?;
         let state = object.at_state(&st.q)?;
         let (outside, inner) = read_sdf(&opts.data.join(&st.sdf), k)?;
@@ -138,10 +134,7 @@ pub fn audit_dataset(opts: &AuditOptions, progress: &dyn Progress) -> Result<Aud
         let (pts, normals): (Vec<f32>, Vec<f32>) = (pts.iter().copied().collect(), normals.iter().copied().collect());
         let labels: Vec<u8> = labels.iter().copied().collect();
         if pts.len() != normals.len() || pts.len() != 3 * labels.len() {
-            return Err(ModelError::Invalid(format!(
-                "{}: points, normals and labels disagree in length",
-                path.display()
-            )));
+            return Err(ModelError::Invalid(format!("{}: points, normals and labels disagree in length", path.display())));
         }
         let step = 0.05 * opts.finest_cell * scale;
         let cap = 0.2 * scale;

@@ -64,12 +64,7 @@ pub fn read_truth(dir: &Path, st: &StateEntry) -> Result<Truth> {
 /// CD-w, CD-s and CD-m (x1000, unit sphere of the truth) of a decoded mesh against the ground
 /// truth, from `samples` area-weighted mesh samples; all `None` for an empty mesh (counted by
 /// the callers, never given a value).
-pub fn compare_mesh(
-    meshes: &PartMeshes,
-    truth: &Truth,
-    samples: usize,
-    seed: u64,
-) -> Result<(Option<Cd>, Option<Cd>, Option<Cd>)> {
+pub fn compare_mesh(meshes: &PartMeshes, truth: &Truth, samples: usize, seed: u64) -> Result<(Option<Cd>, Option<Cd>, Option<Cd>)> {
     let (pred_pts, pred_labels) = labelled_samples(meshes, samples, seed)?;
     if pred_pts.is_empty() {
         return Ok((None, None, None));
@@ -142,3 +137,4 @@ impl Stat {
         Some(Self { mean: v.iter().sum::<f32>() / v.len() as f32, median: median_f32(v), n: v.len() })
     }
 }
+

@@ -100,16 +100,10 @@ impl LatentConfig {
         }
         let d = &m.denoiser;
         if d.width == 0 || d.heads == 0 || d.width % d.heads != 0 {
-            return Err(format!(
-                "latent.model.denoiser: width {} must be a positive multiple of heads {}",
-                d.width, d.heads
-            ));
+            return Err(format!("latent.model.denoiser: width {} must be a positive multiple of heads {}", d.width, d.heads));
         }
         if d.time_features < 2 || d.time_features % 2 != 0 {
-            return Err(format!(
-                "latent.model.denoiser.time_features = {} must be even and at least 2",
-                d.time_features
-            ));
+            return Err(format!("latent.model.denoiser.time_features = {} must be even and at least 2", d.time_features));
         }
         for (name, v) in [
             ("latent.model.points", m.points),
@@ -134,9 +128,7 @@ impl LatentConfig {
                 return Err(format!("{name} = {v} must be a positive number"));
             }
         }
-        for (name, v) in
-            [("latent.train.pose_noise_deg", t.pose_noise_deg), ("latent.train.pose_noise_m", t.pose_noise_m)]
-        {
+        for (name, v) in [("latent.train.pose_noise_deg", t.pose_noise_deg), ("latent.train.pose_noise_m", t.pose_noise_m)] {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(format!("{name} = {v} must be a non-negative number"));
             }
@@ -147,11 +139,7 @@ impl LatentConfig {
     /// The DDPM schedule of the config.
     pub fn schedule(&self) -> crate::latent::ddpm::Ddpm {
         let t = self.train.diffusion_steps;
-        if self.train.schedule == "linear" {
-            crate::latent::ddpm::Ddpm::linear(t, 1e-4, 0.02)
-        } else {
-            crate::latent::ddpm::Ddpm::cosine(t)
-        }
+        if self.train.schedule == "linear" { crate::latent::ddpm::Ddpm::linear(t, 1e-4, 0.02) } else { crate::latent::ddpm::Ddpm::cosine(t) }
     }
 
     /// FNV-1a fingerprint of the model and train sections (less steps, periods and device).

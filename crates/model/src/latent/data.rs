@@ -35,8 +35,9 @@ impl ZStats {
         let d = zs.first().map_or(0, |z| z.len());
         let n = zs.len().max(1) as f32;
         let mean: Vec<f32> = (0..d).map(|i| zs.iter().map(|z| z[i]).sum::<f32>() / n).collect();
-        let std =
-            (0..d).map(|i| (zs.iter().map(|z| (z[i] - mean[i]).powi(2)).sum::<f32>() / n).sqrt().max(1e-4)).collect();
+        let std = (0..d)
+            .map(|i| (zs.iter().map(|z| (z[i] - mean[i]).powi(2)).sum::<f32>() / n).sqrt().max(1e-4))
+            .collect();
         Self { mean, std }
     }
 
@@ -122,15 +123,7 @@ impl LatentDataset {
     }
 
     /// Batch `step`: `batch` views drawn with replacement, canonicalised with a perturbed pose.
-    pub fn batch(
-        &self,
-        seed: u64,
-        step: u64,
-        batch: usize,
-        points: usize,
-        noise: (f32, f32),
-        stats: &ZStats,
-    ) -> LatentBatch {
+    pub fn batch(&self, seed: u64, step: u64, batch: usize, points: usize, noise: (f32, f32), stats: &ZStats) -> LatentBatch {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x1A7, step]));
         let mut clouds = Vec::with_capacity(batch);
         let mut target = Vec::new();

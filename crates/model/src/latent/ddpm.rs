@@ -172,11 +172,7 @@ mod tests {
             let (mc, vc) = stats(&closed);
             let want_m = ab.sqrt() * z0[parity] as f64;
             assert!((mi - want_m).abs() < 0.02 && (mc - want_m).abs() < 0.02, "means {mi} {mc} vs {want_m}");
-            assert!(
-                (vi - (1.0 - ab)).abs() < 0.02 && (vc - (1.0 - ab)).abs() < 0.02,
-                "variances {vi} {vc} vs {}",
-                1.0 - ab
-            );
+            assert!((vi - (1.0 - ab)).abs() < 0.02 && (vc - (1.0 - ab)).abs() < 0.02, "variances {vi} {vc} vs {}", 1.0 - ab);
         }
     }
 

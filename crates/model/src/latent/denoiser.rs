@@ -79,13 +79,7 @@ pub struct LatentDenoiser {
 
 impl LatentDenoiser {
     /// A denoiser for latents of `latent_dim` reading tokens of `token_dim`.
-    pub fn new(
-        cfg: &DenoiserConfig,
-        latent_dim: usize,
-        token_dim: usize,
-        rng: &mut ChaCha8Rng,
-        device: &Device,
-    ) -> Self {
+    pub fn new(cfg: &DenoiserConfig, latent_dim: usize, token_dim: usize, rng: &mut ChaCha8Rng, device: &Device) -> Self {
         let w = cfg.width;
         Self {
             z_in: seeded_linear(latent_dim, w, true, rng, device),

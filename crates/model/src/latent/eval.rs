@@ -200,9 +200,7 @@ pub fn eval_latent(
         let bucket = |range: [f32; 2], last: bool| {
             let v: Vec<&ViewLatentEval> = per_view
                 .iter()
-                .filter(|e| {
-                    e.visible_ratio >= range[0] && (e.visible_ratio < range[1] || (last && e.visible_ratio <= range[1]))
-                })
+                .filter(|e| e.visible_ratio >= range[0] && (e.visible_ratio < range[1] || (last && e.visible_ratio <= range[1])))
                 .collect();
             BucketSummary {
                 range,

@@ -160,3 +160,4 @@ impl TrainedLatent {
         Ok(LatentSamples { samples, mean, nfe, ms: t0.elapsed().as_secs_f64() * 1e3 })
     }
 }
+

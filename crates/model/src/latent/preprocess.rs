@@ -9,3 +9,4 @@ pub fn canonicalise(points: &[Vec3], pose: &Pose, scale: f32) -> Vec<Vec3> {
     let inv = pose.inverse();
     points.iter().map(|p| inv.apply(*p) / scale).collect()
 }
+

@@ -133,33 +133,18 @@ pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
         config: cfg,
         kind,
         label: kind,
-        header: CheckpointHeader::for_run(
-            kind,
-            &data.views.category,
-            &data.views.part_names,
-            &data.views.kinematics,
-            data.views.scale,
-            cfg,
-        ),
+        header: CheckpointHeader::for_run(kind, &data.views.category, &data.views.part_names, &data.views.kinematics, data.views.scale, cfg),
         steps: t.steps,
         stop_after: opts.stop_after,
         lr: (t.lr, t.lr_decay, t.lr_decay_every),
         checkpoint_every: t.checkpoint_every,
         log_every: t.log_every,
-        title: format!(
-            "latent {} {} ({} views, {} targets)",
-            opts.method.kind(),
-            data.views.category,
-            data.views.samples.len(),
-            data.targets.len()
-        ),
+        title: format!("latent {} {} ({} views, {} targets)", opts.method.kind(), data.views.category, data.views.samples.len(), data.targets.len()),
         progress: opts.progress,
         extra: vec![("z_stats.json", json_bytes(&stats)?), ("vae.json", json_bytes(&vae_ref)?)],
     };
     let d = vae.latent_dim();
-    let batch = |step: usize| {
-        data.batch(t.seed, step as u64, t.batch_size, l.model.points, (t.pose_noise_deg, t.pose_noise_m), &stats)
-    };
+    let batch = |step: usize| data.batch(t.seed, step as u64, t.batch_size, l.model.points, (t.pose_noise_deg, t.pose_noise_m), &stats);
     let s = match opts.method {
         LatentMethod::Diffusion => {
             let fresh = LatentDiffusionNet::new(&l.model, d, t.seed, &device);
@@ -195,21 +180,13 @@ pub fn read_stats(dir: &std::path::Path) -> Result<ZStats> {
     let path = dir.join("z_stats.json");
     let s: ZStats = kinediff_data::files::read_json(&path)?;
     if s.mean.is_empty() || s.mean.len() != s.std.len() {
-        return Err(ModelError::inconsistent(
-            &path,
-            "std",
-            format!("has {} values, 'mean' {}", s.std.len(), s.mean.len()),
-        ));
+        return Err(ModelError::inconsistent(&path, "std", format!("has {} values, 'mean' {}", s.std.len(), s.mean.len())));
     }
     if let Some(i) = s.mean.iter().position(|v| !v.is_finite()) {
         return Err(ModelError::inconsistent(&path, "mean", format!("value {i} is {}", s.mean[i])));
     }
     if let Some(i) = s.std.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
-        return Err(ModelError::inconsistent(
-            &path,
-            "std",
-            format!("value {i} is {}, not a positive deviation", s.std[i]),
-        ));
+        return Err(ModelError::inconsistent(&path, "std", format!("value {i} is {}, not a positive deviation", s.std[i])));
     }
     Ok(s)
 }

@@ -59,11 +59,7 @@ impl Kinematics {
             return Err("has no part".into());
         }
         if self.joints.len() + 1 != self.n_parts {
-            return Err(format!(
-                "has {} joints for {} parts (a tree has one joint fewer)",
-                self.joints.len(),
-                self.n_parts
-            ));
+            return Err(format!("has {} joints for {} parts (a tree has one joint fewer)", self.joints.len(), self.n_parts));
         }
         let mut placed = vec![false; self.n_parts];
         placed[0] = true;

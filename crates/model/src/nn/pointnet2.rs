@@ -88,12 +88,7 @@ impl SetAbstraction {
     /// - features: `[batch, n_points, in_features]` (`None` where `in_features` is 0)
     /// - output: `(tokens [batch, n_centres, out_dim], centres [batch][n_centres])`, with
     ///   `n_centres = min(centres, n_points)`
-    pub fn forward(
-        &self,
-        points: &[Vec<Vec3>],
-        features: Option<Tensor<3>>,
-        device: &Device,
-    ) -> (Tensor<3>, Vec<Vec<Vec3>>) {
+    pub fn forward(&self, points: &[Vec<Vec3>], features: Option<Tensor<3>>, device: &Device) -> (Tensor<3>, Vec<Vec<Vec3>>) {
         let g = self.group(points);
         let b = points.len();
         let m = g.centres.first().map_or(0, |c| c.len());
@@ -184,11 +179,7 @@ mod tests {
         ];
         let net = PointNet2::new(&cfgs, &mut rng, &device);
         let cloud = |rng: &mut ChaCha8Rng| -> Vec<Vec3> {
-            (0..200)
-                .map(|_| {
-                    Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-0.2..0.2))
-                })
-                .collect()
+            (0..200).map(|_| Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-0.2..0.2))).collect()
         };
         let (a, b) = (cloud(&mut rng), cloud(&mut rng));
         let t = net.forward(&[a.clone(), b], &device);

@@ -93,14 +93,12 @@ fn mode_estimate(hyps: &[ArticulatedPose], anchor: usize, members: &[usize]) -> 
         joint_spread.push(median_f32(&states.iter().map(|v| (v - m).abs()).collect::<Vec<_>>()));
         joint.origin = median_vec3(mode.iter().map(|h| h.tree.joints[k].origin));
         let a0 = hyps[anchor].tree.joints[k].axis;
-        let sum = mode
-            .iter()
-            .map(|h| h.tree.joints[k].axis)
-            .fold(Vec3::ZERO, |acc, a| acc + if a.dot(a0) < 0.0 { -a } else { a });
+        let sum = mode.iter().map(|h| h.tree.joints[k].axis).fold(Vec3::ZERO, |acc, a| acc + if a.dot(a0) < 0.0 { -a } else { a });
         joint.axis = sum.try_normalize().unwrap_or(a0);
     }
     (est, joint_spread)
 }
+
 
 fn median_vec3(it: impl Iterator<Item = Vec3>) -> Vec3 {
     let v: Vec<Vec3> = it.collect();
@@ -141,11 +139,7 @@ mod tests {
         let m = modes(&hyps, 15.0);
         assert_eq!(m.len(), 2);
         assert_eq!(m[0].0, est);
-        assert!(
-            (m[0].1 - 0.6).abs() < 1e-6 && (m[1].1 - 0.4).abs() < 1e-6,
-            "{:?}",
-            m.iter().map(|m| m.1).collect::<Vec<_>>()
-        );
+        assert!((m[0].1 - 0.6).abs() < 1e-6 && (m[1].1 - 0.4).abs() < 1e-6, "{:?}", m.iter().map(|m| m.1).collect::<Vec<_>>());
         let flip = Mat3::from_axis_angle(Vec3::Z, 201.5f32.to_radians());
         assert!(geodesic_angle(&m[1].0.base.rot, &flip).to_degrees() < 0.5);
         assert!((m[1].0.base.trans - Vec3::new(0.5, 0.0, 1.0)).length() < 1e-6);

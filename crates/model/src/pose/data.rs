@@ -106,11 +106,7 @@ impl PoseDataset {
             )));
         }
         if !(manifest.scale > 0.0 && manifest.scale.is_finite()) {
-            return Err(ModelError::Invalid(format!(
-                "{}: manifest scale {} must be positive",
-                dir.display(),
-                manifest.scale
-            )));
+            return Err(ModelError::Invalid(format!("{}: manifest scale {} must be positive", dir.display(), manifest.scale)));
         }
         let mut kinematics: Option<Kinematics> = None;
         let mut samples = Vec::new();
@@ -144,10 +140,7 @@ impl PoseDataset {
                         continue;
                     }
                     let meta: ViewMeta = read_json(&dir.join(&v.meta))?;
-                    let seed = derive_seed(
-                        manifest.config.seed,
-                        &[0x9053, crate::training::fingerprint::fnv1a(v.id.as_bytes())],
-                    );
+                    let seed = derive_seed(manifest.config.seed, &[0x9053, crate::training::fingerprint::fnv1a(v.id.as_bytes())]);
                     let (points, n_points) = read_view_points(&dir.join(&v.npz), seed)?;
                     if meta.part_poses.len() != tree.n_parts || st.q.len() != tree.n_joints() {
                         return Err(ModelError::Invalid(format!(
@@ -221,11 +214,7 @@ fn read_view_points(path: &Path, seed: u64) -> Result<(Vec<Vec3>, usize)> {
     let mut npz = open_npz(path)?;
     let a = npz_array::<f32>(&mut npz, path, "points")?;
     if a.ndim() != 2 || a.shape()[1] != 3 {
-        return Err(ModelError::Invalid(format!(
-            "{}: 'points' has shape {:?}, expected [N, 3]",
-            path.display(),
-            a.shape()
-        )));
+        return Err(ModelError::Invalid(format!("{}: 'points' has shape {:?}, expected [N, 3]", path.display(), a.shape())));
     }
     let v: Vec<f32> = a.iter().copied().collect();
     if v.iter().any(|x| !x.is_finite()) {

@@ -144,8 +144,8 @@ pub fn eval_pose(model: &TrainedPose, opts: &EvalPoseOptions, progress: &dyn Pro
             .map(|(g, p)| geodesic_angle(&p.rot, &g.rot).to_degrees())
             .sum::<f32>()
             / n_parts as f32;
-        let trans: f32 = s.part_poses.iter().zip(&r.part_poses).map(|(g, p)| (p.trans - g.trans).length()).sum::<f32>()
-            / n_parts as f32;
+        let trans: f32 =
+            s.part_poses.iter().zip(&r.part_poses).map(|(g, p)| (p.trans - g.trans).length()).sum::<f32>() / n_parts as f32;
         let gt_joints = s.truth.joints_in_camera();
         let est_joints = r.estimate.joints_in_camera();
         let mut joint_state = Vec::new();

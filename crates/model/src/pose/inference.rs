@@ -87,12 +87,8 @@ impl TrainedPose {
         let layout = PoseLayout::new(info.header.kinematics.clone(), info.header.scale);
         let jd = layout.joint_dim();
         let net = match PoseMethod::from_kind(&info.header.model) {
-            Some(PoseMethod::Score) => {
-                PoseNet::Score(load_weights(&dir, ScoreNet::new(&pose.model, jd, pose.train.seed, &device))?)
-            }
-            _ => {
-                PoseNet::Regression(load_weights(&dir, RegressionNet::new(&pose.model, jd, pose.train.seed, &device))?)
-            }
+            Some(PoseMethod::Score) => PoseNet::Score(load_weights(&dir, ScoreNet::new(&pose.model, jd, pose.train.seed, &device))?),
+            _ => PoseNet::Regression(load_weights(&dir, RegressionNet::new(&pose.model, jd, pose.train.seed, &device))?),
         };
         Ok(Self { net, info, pose, layout, device })
     }
@@ -186,12 +182,8 @@ impl TrainedPose {
         let sde = VeSde::new(self.pose.train.sigma_min as f64, self.pose.train.sigma_max as f64);
         let c = cond.dims()[1];
         let cond = cond.expand([h, c]);
-        let x1: Vec<f32> = (0..h * d)
-            .map(|_| {
-                let v: f32 = StandardNormal.sample(rng);
-                v * self.pose.train.sigma_max
-            })
-            .collect();
+        let x1: Vec<f32> =
+            (0..h * d).map(|_| { let v: f32 = StandardNormal.sample(rng); v * self.pose.train.sigma_max }).collect();
         let score = |t: f64, x: &[f32]| -> Vec<f32> {
             let sigma = sde.sigma(t) as f32;
             let xt = Tensor::<2>::from_data(TensorData::new(x.to_vec(), [h, d]), &self.device);
@@ -205,3 +197,4 @@ impl TrainedPose {
         Ok((out.x, out.nfe))
     }
 }
+

@@ -35,20 +35,13 @@ impl LossTerms for PoseTerms {
         self.total
     }
     fn series() -> Vec<(&'static str, fn(&Self) -> f32)> {
-        vec![
-            ("total", |t| t.total),
-            ("rotation", |t| t.rotation),
-            ("translation", |t| t.translation),
-            ("joints", |t| t.joints),
-        ]
+        vec![("total", |t| t.total), ("rotation", |t| t.rotation), ("translation", |t| t.translation), ("joints", |t| t.joints)]
     }
     fn message(&self) -> String {
-        format!(
-            "loss {:.4} rot {:.4} trans {:.4} joints {:.4}",
-            self.total, self.rotation, self.translation, self.joints
-        )
+        format!("loss {:.4} rot {:.4} trans {:.4} joints {:.4}", self.total, self.rotation, self.translation, self.joints)
     }
 }
+
 
 /// A host batch as `(cloud [B, N, 3], target [B, dim])` tensors.
 pub(crate) fn upload(b: &PoseBatch, device: &Device) -> (Tensor<3>, Tensor<2>) {
@@ -113,3 +106,4 @@ pub fn score_loss(
     };
     block_terms(err.powi_scalar(2), d)
 }
+

@@ -71,9 +71,14 @@ pub fn sample_pf_ode<F: Fn(f64, &[f32]) -> Vec<f32>>(
         .method(method)
         .solve()
         .map_err(|e| ModelError::Invalid(format!("probability-flow ODE solve failed: {e:?}")))?;
-    let (_, y) =
-        solution.last().map_err(|e| ModelError::Invalid(format!("probability-flow ODE returned no state: {e}")))?;
-    Ok(PfOdeSamples { x: y.iter().map(|v| *v as f32).collect(), nfe: ode.calls.get(), steps: solution.steps.accepted })
+    let (_, y) = solution
+        .last()
+        .map_err(|e| ModelError::Invalid(format!("probability-flow ODE returned no state: {e}")))?;
+    Ok(PfOdeSamples {
+        x: y.iter().map(|v| *v as f32).collect(),
+        nfe: ode.calls.get(),
+        steps: solution.steps.accepted,
+    })
 }
 
 #[cfg(test)]

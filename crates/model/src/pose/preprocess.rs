@@ -22,3 +22,4 @@ pub fn prepare_cloud(points: &[Vec3], n: usize, scale: f32, rng: &mut impl Rng) 
     let cloud = chosen.iter().flat_map(|p| ((*p - centroid) / scale).to_array()).collect();
     (cloud, centroid)
 }
+

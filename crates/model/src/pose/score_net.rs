@@ -74,9 +74,9 @@ impl ScoreNet {
         let dim = ROT_DIM + TRANS_DIM + joint_dim;
         let state = Mlp::new(&[dim, cfg.state_hidden, cfg.state_hidden], &mut rng, device);
         let half = cfg.time_features / 2;
-        let normal =
-            Normal::new(0.0f32, cfg.time_scale).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
-        let freqs: Vec<f32> = (0..half).map(|_| normal.sample(&mut rng) * std::f32::consts::TAU).collect();
+        let normal = Normal::new(0.0f32, cfg.time_scale).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
+        let freqs: Vec<f32> =
+            (0..half).map(|_| normal.sample(&mut rng) * std::f32::consts::TAU).collect();
         let time_freq = Tensor::<2>::from_data(TensorData::new(freqs, [1, half]), device);
         let time = Mlp::new(&[cfg.time_features, cfg.state_hidden], &mut rng, device);
         let d_in = cond.out_dim() + 2 * cfg.state_hidden;

@@ -125,11 +125,7 @@ impl PoseLayout {
             });
         }
         let q = self.kinematics.denormalise_state(&a);
-        ArticulatedPose {
-            base: Pose::new(rot, trans),
-            tree: KinematicTree { n_parts: self.kinematics.n_parts, joints },
-            q,
-        }
+        ArticulatedPose { base: Pose::new(rot, trans), tree: KinematicTree { n_parts: self.kinematics.n_parts, joints }, q }
     }
 }
 
@@ -162,8 +158,7 @@ mod tests {
                 limits: s.limits,
             })
             .collect();
-        let base =
-            Pose::new(Mat3::from_axis_angle(Vec3::new(1.0, 2.0, -0.5).normalize(), 1.1), Vec3::new(0.1, -0.05, 0.9));
+        let base = Pose::new(Mat3::from_axis_angle(Vec3::new(1.0, 2.0, -0.5).normalize(), 1.1), Vec3::new(0.1, -0.05, 0.9));
         ArticulatedPose { base, tree: KinematicTree { n_parts: 3, joints }, q: vec![1.2, 0.1] }
     }
 

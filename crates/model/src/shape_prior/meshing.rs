@@ -5,8 +5,8 @@
 //! faces split into part meshes, which are then mapped out of the normalised canonical frame
 //! (multiplied by the category scale: canonical metres).
 
-use crate::error::{ModelError, Result};
 use crate::shape_prior::config::MeshConfig;
+use crate::error::{ModelError, Result};
 use glam::Vec3;
 use kinediff_geom::TriMesh;
 use kinediff_geom::isosurface::extract_isosurface_adaptive_with;
@@ -232,9 +232,8 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
         let Some((lo, hi)) = parts[j].bounds() else { continue };
         let (lo, hi) = (lo - Vec3::splat(cell), hi + Vec3::splat(cell));
         for (label, m) in parts.iter().enumerate().filter(|(l, _)| *l != j) {
-            let near: Vec<usize> = (0..m.vertices.len())
-                .filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all())
-                .collect();
+            let near: Vec<usize> =
+                (0..m.vertices.len()).filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all()).collect();
             let pts: Vec<Vec3> = near.iter().map(|&v| m.vertices[v]).collect();
             let t = Instant::now();
             let sdf = decode_dense(field, cfg, &pts, Some(j))?;
@@ -320,10 +319,7 @@ fn mesh_object_split(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
         let n = cfg.coarse as usize;
         let h = 2.0 * cfg.bound / n as f32;
         let nodes: Vec<Vec3> = (0..(n + 1).pow(3))
-            .map(|i| {
-                Vec3::new((i % (n + 1)) as f32, ((i / (n + 1)) % (n + 1)) as f32, (i / (n + 1).pow(2)) as f32) * h
-                    - Vec3::splat(cfg.bound)
-            })
+            .map(|i| Vec3::new((i % (n + 1)) as f32, ((i / (n + 1)) % (n + 1)) as f32, (i / (n + 1).pow(2)) as f32) * h - Vec3::splat(cfg.bound))
             .collect();
         *part_evals.borrow_mut() += nodes.len() * k;
         CoarseBounds { k, n, h, lo: -cfg.bound, lipschitz: cfg.lipschitz, values: dense(&nodes, None) }
@@ -520,11 +516,7 @@ mod tests {
         // The object keeps each part's faces outside the other part: the sphere's two halves,
         // not the caps inside it.
         let inner = m.object.vertices.iter().filter(|v| v.length() < 0.6 * scale - 0.02).count();
-        assert!(
-            inner * 100 < m.object.vertices.len(),
-            "{inner} of {} object vertices lie inside",
-            m.object.vertices.len()
-        );
+        assert!(inner * 100 < m.object.vertices.len(), "{inner} of {} object vertices lie inside", m.object.vertices.len());
         let area = m.object.area();
         let want = 4.0 * std::f32::consts::PI * (0.6 * scale).powi(2);
         assert!((area - want).abs() < 0.03 * want, "object area {area} against the sphere's {want}");
@@ -541,10 +533,7 @@ mod tests {
         }
         fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
             let cell = 2.0 * 1.05 / 128.0;
-            Ok(points
-                .iter()
-                .map(|p| (p.y - 0.3 * cell).abs().max(p.x.abs().max(p.z.abs()) - 0.4) - 0.2 * cell)
-                .collect())
+            Ok(points.iter().map(|p| (p.y - 0.3 * cell).abs().max(p.x.abs().max(p.z.abs()) - 0.4) - 0.2 * cell).collect())
         }
     }
 
@@ -561,12 +550,7 @@ mod tests {
         // Pulled back from the dilated level: the faces lie within the plate's half-thickness
         // (0.2 cell) of its mid-plane plus a fraction of a cell, not a whole dilation away.
         let cell = 2.0 * 1.05 / 128.0;
-        let inner: Vec<f32> = m.parts[0]
-            .vertices
-            .iter()
-            .filter(|v| v.x.abs() < 0.3 && v.z.abs() < 0.3)
-            .map(|v| (v.y - 0.3 * cell).abs())
-            .collect();
+        let inner: Vec<f32> = m.parts[0].vertices.iter().filter(|v| v.x.abs() < 0.3 && v.z.abs() < 0.3).map(|v| (v.y - 0.3 * cell).abs()).collect();
         let mean = inner.iter().sum::<f32>() / inner.len().max(1) as f32;
         assert!(!inner.is_empty() && mean < 0.45 * cell, "mean distance from the mid-plane {mean} (cell {cell})");
     }

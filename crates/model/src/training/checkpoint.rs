@@ -54,14 +54,7 @@ pub struct CheckpointHeader {
 
 impl CheckpointHeader {
     /// The header of a `kind` run's checkpoints (step 0; the loop sets it per checkpoint).
-    pub fn for_run(
-        kind: &str,
-        category: &str,
-        part_names: &[String],
-        kinematics: &Kinematics,
-        scale: f32,
-        config: &RunConfig,
-    ) -> Self {
+    pub fn for_run(kind: &str, category: &str, part_names: &[String], kinematics: &Kinematics, scale: f32, config: &RunConfig) -> Self {
         Self {
             format_version: CHECKPOINT_FORMAT,
             model: kind.into(),
@@ -85,25 +78,16 @@ impl CheckpointHeader {
     pub fn check_consistent(&self, path: &Path) -> Result<()> {
         let bad = |field: &str, what: String| Err(ModelError::inconsistent(path, field, what));
         if self.part_names.len() != self.n_parts {
-            return bad(
-                "part_names",
-                format!("lists {} names but 'n_parts' is {}", self.part_names.len(), self.n_parts),
-            );
+            return bad("part_names", format!("lists {} names but 'n_parts' is {}", self.part_names.len(), self.n_parts));
         }
         if let Some(i) = self.part_names.iter().position(|n| n.trim().is_empty()) {
             return bad("part_names", format!("entry {i} is empty"));
         }
         if self.kinematics.n_parts != self.n_parts {
-            return bad(
-                "kinematics.n_parts",
-                format!("is {} but 'n_parts' is {}", self.kinematics.n_parts, self.n_parts),
-            );
+            return bad("kinematics.n_parts", format!("is {} but 'n_parts' is {}", self.kinematics.n_parts, self.n_parts));
         }
         if self.kinematics.n_joints() != self.n_joints {
-            return bad(
-                "kinematics.joints",
-                format!("lists {} joints but 'n_joints' is {}", self.kinematics.n_joints(), self.n_joints),
-            );
+            return bad("kinematics.joints", format!("lists {} joints but 'n_joints' is {}", self.kinematics.n_joints(), self.n_joints));
         }
         if let Err(what) = self.kinematics.check() {
             return bad("kinematics", what);
@@ -299,11 +283,7 @@ pub fn read_checkpoint_info(dir: &Path, kinds: &[&str]) -> Result<CheckpointInfo
     if let Some(step) = dir.file_name().and_then(|n| n.to_str()?.strip_prefix("step_")?.parse::<usize>().ok())
         && step != header.step
     {
-        return Err(ModelError::inconsistent(
-            &hp,
-            "step",
-            format!("is {} but the folder is {}", header.step, dir.display()),
-        ));
+        return Err(ModelError::inconsistent(&hp, "step", format!("is {} but the folder is {}", header.step, dir.display())));
     }
     if !kinds.contains(&header.model.as_str()) {
         return Err(ModelError::checkpoint(

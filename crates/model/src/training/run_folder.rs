@@ -112,3 +112,5 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
         ModelError::io(path, e)
     })
 }
+
+

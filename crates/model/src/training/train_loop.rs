@@ -7,9 +7,7 @@
 
 use crate::error::{ModelError, Result};
 use crate::eval::metrics::median;
-use crate::training::checkpoint::{
-    CheckpointHeader, load_optimizer, load_weights, read_checkpoint_info, write_checkpoint_with,
-};
+use crate::training::checkpoint::{CheckpointHeader, load_optimizer, load_weights, read_checkpoint_info, write_checkpoint_with};
 use crate::training::loss_curve::plot_series;
 use crate::training::run_config::RunConfig;
 use crate::training::run_folder::{LogStep, read_log, rewrite_log, write_text};
@@ -130,12 +128,9 @@ pub fn run_loop<M: Module, T: LossTerms>(
     rewrite_log(&log_path, &log)?;
     let bar = if spec.progress { ProgressBar::new(spec.steps as u64) } else { ProgressBar::hidden() };
     bar.set_style(
-        ProgressStyle::with_template(&format!(
-            "train {} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})",
-            spec.label
-        ))
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> "),
+        ProgressStyle::with_template(&format!("train {} [{{bar:30.cyan/blue}}] {{pos}}/{{len}} {{msg}} ({{per_sec}}, eta {{eta}})", spec.label))
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
     );
     bar.set_position(start_step as u64);
     let mut log_file = std::fs::OpenOptions::new()
@@ -176,10 +171,8 @@ pub fn run_loop<M: Module, T: LossTerms>(
             header.step = done;
             checkpoint =
                 Some(write_checkpoint_with(spec.out, &header, &config, &metrics, &model, Some(&optim), &spec.extra)?);
-            let series: Vec<(&str, Vec<(usize, f32)>)> = T::series()
-                .into_iter()
-                .map(|(n, f)| (n, log.iter().map(|l| (l.step, f(&l.terms))).collect()))
-                .collect();
+            let series: Vec<(&str, Vec<(usize, f32)>)> =
+                T::series().into_iter().map(|(n, f)| (n, log.iter().map(|l| (l.step, f(&l.terms))).collect())).collect();
             plot_series(&spec.out.join("loss.png"), &spec.title, &series)?;
             report_checkpoint(&bar, spec.progress, spec.label, (done, spec.steps), median(&times), &terms.message());
         }
@@ -191,14 +184,7 @@ pub fn run_loop<M: Module, T: LossTerms>(
 /// Writes one plain line per checkpoint to stderr where progress was asked for but the bar cannot
 /// draw (stderr is a log file, not a terminal), so that a long run in the background still
 /// says how far it is.
-fn report_checkpoint(
-    bar: &ProgressBar,
-    asked: bool,
-    what: &str,
-    (done, steps): (usize, usize),
-    step_s: f64,
-    msg: &str,
-) {
+fn report_checkpoint(bar: &ProgressBar, asked: bool, what: &str, (done, steps): (usize, usize), step_s: f64, msg: &str) {
     if asked && bar.is_hidden() {
         let left_s = steps.saturating_sub(done) as f64 * step_s;
         let left = if done >= steps {

@@ -11,13 +11,7 @@ pub fn tiny_config() -> RunConfig {
 }
 
 /// Generates a small dataset of `category` into `dir` with 160 x 120 views.
-pub fn small_dataset(
-    dir: &Path,
-    category: &str,
-    (instances, states, views, seed): (usize, usize, usize, u64),
-    sdf: usize,
-    surface: usize,
-) {
+pub fn small_dataset(dir: &Path, category: &str, (instances, states, views, seed): (usize, usize, usize, u64), sdf: usize, surface: usize) {
     let mut cfg = GenerateConfig::new(category, instances, states, views, seed);
     cfg.sdf.count = sdf;
     cfg.surface_samples = surface;

@@ -9,11 +9,11 @@ pub mod density;
 pub mod urdf;
 
 use crate::error::{ReconError, Result};
-use kinediff_geom::TriMesh;
 use kinediff_geom::convex_decomposition::{ConvexDecompositionConfig, convex_pieces};
 use kinediff_geom::mass_properties::{RigidBodyMass, solid_mass, voxel_mass};
 use kinediff_geom::mesh_topology::Topology;
 use kinediff_geom::simplify::simplified;
+use kinediff_geom::TriMesh;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -125,12 +125,7 @@ fn build_part(mesh: &TriMesh, density: f32, cfg: &TwinConfig) -> Result<TwinPart
 fn token_mass(mesh: &TriMesh) -> RigidBodyMass {
     let center = mesh.bounds().map_or(glam::Vec3::ZERO, |(lo, hi)| 0.5 * (lo + hi));
     let i = 0.4 * TOKEN_MASS_KG * 0.01 * 0.01;
-    RigidBodyMass {
-        mass_kg: TOKEN_MASS_KG,
-        volume_m3: 0.0,
-        center_of_mass: center,
-        inertia: glam::Mat3::from_diagonal(glam::Vec3::splat(i)),
-    }
+    RigidBodyMass { mass_kg: TOKEN_MASS_KG, volume_m3: 0.0, center_of_mass: center, inertia: glam::Mat3::from_diagonal(glam::Vec3::splat(i)) }
 }
 
 #[cfg(test)]
@@ -158,9 +153,7 @@ mod tests {
         assert_eq!((parts[2].mass_source, parts[2].mass.mass_kg), (MassSource::Token, TOKEN_MASS_KG));
 
         let cube = |x: f32| {
-            let mut c = Primitive::Cuboid { half: Vec3::splat(0.02), round: 0.0 }
-                .mesh()
-                .transformed(&kinediff_geom::Pose::from_translation(Vec3::X * x));
+            let mut c = Primitive::Cuboid { half: Vec3::splat(0.02), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::X * x));
             c.faces.pop();
             c.faces.iter_mut().for_each(|f| f.swap(1, 2));
             c

@@ -100,31 +100,20 @@ pub fn write_urdf(
         }
         links.push(l);
     }
-    let local: Vec<TriMesh> =
-        (0..tree.n_parts).map(|k| rest[k].transformed(&kinediff_geom::Pose::from_translation(-origin[k]))).collect();
+    let local: Vec<TriMesh> = (0..tree.n_parts).map(|k| rest[k].transformed(&kinediff_geom::Pose::from_translation(-origin[k]))).collect();
     let density = cfg.density_for(name);
     let twin = build_parts(&local, density, cfg)?;
 
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0"?>"#);
-    let _ = writeln!(
-        x,
-        r#"<!-- Written by kinediff {}: a reconstructed articulated object (docs/twin.md). -->"#,
-        env!("CARGO_PKG_VERSION")
-    );
+    let _ = writeln!(x, r#"<!-- Written by kinediff {}: a reconstructed articulated object (docs/twin.md). -->"#, env!("CARGO_PKG_VERSION"));
     let _ = writeln!(x, r#"<robot name="{}">"#, xml_escape(name));
     // MuJoCo reads URDF too: keep the mesh paths as written, and every link a body of its own
     // (it would weld the root and base into the world body, dropping their masses).
-    let _ = writeln!(
-        x,
-        r#"  <mujoco><compiler strippath="false" fusestatic="false" balanceinertia="true" discardvisual="true"/></mujoco>"#
-    );
+    let _ = writeln!(x, r#"  <mujoco><compiler strippath="false" fusestatic="false" balanceinertia="true" discardvisual="true"/></mujoco>"#);
     let _ = writeln!(x, r#"  <link name="{ROOT_LINK}">"#);
     let i = ROOT_MASS_KG * 1e-4;
-    let _ = writeln!(
-        x,
-        r#"    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="{ROOT_MASS_KG}"/><inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/></inertial>"#
-    );
+    let _ = writeln!(x, r#"    <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="{ROOT_MASS_KG}"/><inertia ixx="{i}" ixy="0" ixz="0" iyy="{i}" iyz="0" izz="{i}"/></inertial>"#);
     let _ = writeln!(x, r#"  </link>"#);
     let mut summary = Vec::with_capacity(tree.n_parts);
     for (k, part) in twin.iter().enumerate() {
@@ -230,45 +219,16 @@ mod tests {
     #[test]
     fn written_urdf_loads_back_with_both_importers_and_matches_at_any_state() {
         let base = Primitive::Cuboid { half: Vec3::new(0.2, 0.05, 0.15), round: 0.0 }.mesh();
-        let lid = Primitive::Cuboid { half: Vec3::new(0.19, 0.005, 0.14), round: 0.0 }
-            .mesh()
-            .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.06, 0.0)));
-        let drawer = Primitive::Cuboid { half: Vec3::new(0.1, 0.02, 0.1), round: 0.0 }
-            .mesh()
-            .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 0.05)));
+        let lid = Primitive::Cuboid { half: Vec3::new(0.19, 0.005, 0.14), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.06, 0.0)));
+        let drawer = Primitive::Cuboid { half: Vec3::new(0.1, 0.02, 0.1), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 0.05)));
         let joints = vec![
-            Joint {
-                name: "hinge".into(),
-                kind: JointKind::Revolute,
-                parent: 0,
-                child: 1,
-                axis: Vec3::X,
-                origin: Vec3::new(0.0, 0.06, -0.14),
-                limits: [0.0, 2.0],
-            },
-            Joint {
-                name: "slide".into(),
-                kind: JointKind::Prismatic,
-                parent: 0,
-                child: 2,
-                axis: Vec3::Z,
-                origin: Vec3::ZERO,
-                limits: [0.0, 0.2],
-            },
+            Joint { name: "hinge".into(), kind: JointKind::Revolute, parent: 0, child: 1, axis: Vec3::X, origin: Vec3::new(0.0, 0.06, -0.14), limits: [0.0, 2.0] },
+            Joint { name: "slide".into(), kind: JointKind::Prismatic, parent: 0, child: 2, axis: Vec3::Z, origin: Vec3::ZERO, limits: [0.0, 0.2] },
         ];
         let tree = KinematicTree::new(3, joints).unwrap();
         let names: Vec<String> = ["root", "lid", "drawer"].iter().map(|s| s.to_string()).collect();
         let dir = tempfile::tempdir().unwrap();
-        let twin = write_urdf(
-            dir.path(),
-            "box & co",
-            &names,
-            &[base, lid, drawer],
-            &[[0.5, 0.5, 0.5, 1.0]; 3],
-            &tree,
-            &TwinConfig::default(),
-        )
-        .unwrap();
+        let twin = write_urdf(dir.path(), "box & co", &names, &[base, lid, drawer], &[[0.5, 0.5, 0.5, 1.0]; 3], &tree, &TwinConfig::default()).unwrap();
         let path = twin.path.clone();
         // Closed cuboids: each mass exact from its own mesh at the fallback density; one convex
         // piece each.
@@ -299,12 +259,8 @@ mod tests {
             let m = tree.part_motions(&q).unwrap();
             let rest = [
                 Primitive::Cuboid { half: Vec3::new(0.2, 0.05, 0.15), round: 0.0 }.mesh(),
-                Primitive::Cuboid { half: Vec3::new(0.19, 0.005, 0.14), round: 0.0 }
-                    .mesh()
-                    .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.06, 0.0))),
-                Primitive::Cuboid { half: Vec3::new(0.1, 0.02, 0.1), round: 0.0 }
-                    .mesh()
-                    .transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 0.05))),
+                Primitive::Cuboid { half: Vec3::new(0.19, 0.005, 0.14), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.06, 0.0))),
+                Primitive::Cuboid { half: Vec3::new(0.1, 0.02, 0.1), round: 0.0 }.mesh().transformed(&kinediff_geom::Pose::from_translation(Vec3::new(0.0, 0.0, 0.05))),
             ];
             rest.iter().zip(&m).map(|(r, mo)| r.transformed(mo)).collect::<Vec<_>>()
         };

@@ -113,12 +113,7 @@ pub struct Ours<'a> {
 }
 
 /// Evaluates `asdf` (and `ours`, when given) on the test views of `opts.data`.
-pub fn eval_asdf(
-    asdf: &TrainedAsdf,
-    ours: Option<&Ours<'_>>,
-    opts: &EvalAsdfOptions,
-    progress: &dyn Progress,
-) -> Result<EvalAsdfReport> {
+pub fn eval_asdf(asdf: &TrainedAsdf, ours: Option<&Ours<'_>>, opts: &EvalAsdfOptions, progress: &dyn Progress) -> Result<EvalAsdfReport> {
     if let Some(o) = ours {
         o.latent.check_vae(o.vae)?;
         if o.vae.category() != asdf.category() {
@@ -193,10 +188,7 @@ pub fn eval_asdf(
             let target = targets[&(s.instance, s.state)];
             let target_q = target.and_then(|g| manifest.state(s.instance, g)).map(|st| st.q.clone());
             let t = Instant::now();
-            let compare = |meshes: &crate::shape_prior::meshing::PartMeshes,
-                           state: usize,
-                           parts: bool|
-             -> Result<[Option<Cd>; 3]> {
+            let compare = |meshes: &crate::shape_prior::meshing::PartMeshes, state: usize, parts: bool| -> Result<[Option<Cd>; 3]> {
                 let (w, st, m) = compare_mesh(meshes, &truths[&(s.instance, state)], opts.mesh_samples, seed)?;
                 Ok(if parts { [w, st, m] } else { [w, None, None] })
             };
@@ -267,9 +259,7 @@ fn summarise(name: &str, v: &[ViewAsdfEval], kinds: &[JointKind], peak_rss_mb: O
     let recon_col = |c: usize| mean_cd(v.iter().filter_map(move |e| e.reconstruction[c].as_ref()));
     let gen_col = |c: usize| mean_cd(v.iter().filter_map(move |e| e.generation[c].as_ref()));
     let joint = |kind: JointKind, unit: f64| {
-        mean(v.iter().flat_map(|e| {
-            e.joint_state_error.iter().zip(kinds).filter(move |(_, k)| **k == kind).map(move |(x, _)| *x as f64 * unit)
-        }))
+        mean(v.iter().flat_map(|e| e.joint_state_error.iter().zip(kinds).filter(move |(_, k)| **k == kind).map(move |(x, _)| *x as f64 * unit)))
     };
     let meshes = v.iter().map(|e| 1 + usize::from(e.generation_state.is_some())).sum::<usize>().max(1);
     AsdfRow {

@@ -129,10 +129,7 @@ impl TrainedAsdf {
         }
         let n = pts.len();
         let dev = &self.fit_device;
-        let x = Tensor::<3>::from_data(
-            TensorData::new(pts.iter().flat_map(|p| p.to_array()).collect::<Vec<f32>>(), [1, n, 3]),
-            dev,
-        );
+        let x = Tensor::<3>::from_data(TensorData::new(pts.iter().flat_map(|p| p.to_array()).collect::<Vec<f32>>(), [1, n, 3]), dev);
         let tgt = Tensor::<2>::from_data(TensorData::new(target, [1, n]), dev);
         let j = self.fit_net.n_joints();
         let dz = self.cfg.model.code_dim;

@@ -44,8 +44,7 @@ impl AsdfNet {
         let out = seeded_linear(cfg.hidden, 1, true, &mut rng, device);
         let normal = Normal::new(0.0f32, 0.01).unwrap_or_else(|_| Normal::new(0.0, 1.0).expect("unit normal"));
         let c: Vec<f32> = (0..n_codes.max(1) * cfg.code_dim).map(|_| normal.sample(&mut rng)).collect();
-        let codes =
-            Param::from_tensor(Tensor::<2>::from_data(TensorData::new(c, [n_codes.max(1), cfg.code_dim]), device));
+        let codes = Param::from_tensor(Tensor::<2>::from_data(TensorData::new(c, [n_codes.max(1), cfg.code_dim]), device));
         Self { codes, layers, out, skip_at, code_dim: cfg.code_dim, n_joints: n_joints.max(1) }
     }
 

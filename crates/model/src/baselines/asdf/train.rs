@@ -115,8 +115,7 @@ pub fn train_asdf(opts: &AsdfTrainOptions) -> Result<AsdfTrainSummary> {
     let ids = data.instance_ids();
     let rows: BTreeMap<usize, usize> = ids.iter().enumerate().map(|(r, &id)| (id, r)).collect();
     let t = &a.train;
-    let codes = serde_json::to_vec_pretty(&CodeRows { instances: ids.clone() })
-        .map_err(|e| ModelError::Invalid(e.to_string()))?;
+    let codes = serde_json::to_vec_pretty(&CodeRows { instances: ids.clone() }).map_err(|e| ModelError::Invalid(e.to_string()))?;
     let spec = LoopSpec {
         out: &opts.out,
         config: cfg,
@@ -169,8 +168,7 @@ pub fn asdf_loss(
     let sdf = (pred - target).abs().mean();
     let code_term = code.powi_scalar(2).sum_dim(1).mean();
     let total = sdf.clone() + code_term.clone().mul_scalar(code_reg);
-    let scalar =
-        |t: Tensor<1>| t.detach().try_into_vec_as::<f32>().ok().and_then(|v| v.first().copied()).unwrap_or(f32::NAN);
+    let scalar = |t: Tensor<1>| t.detach().try_into_vec_as::<f32>().ok().and_then(|v| v.first().copied()).unwrap_or(f32::NAN);
     let terms = AsdfTerms { total: scalar(total.clone()), sdf: scalar(sdf), code: scalar(code_term) };
     (total, terms)
 }
