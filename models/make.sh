@@ -28,6 +28,9 @@ for m in vae pose latent; do
   cp "$RUNS/$m/loss.jsonl" "$OUT.partial/logs/$m-loss.jsonl"
   cp "$RUNS/$m/loss.png" "$OUT.partial/logs/$m-loss.png"
 done
+# The set's inference settings (inference.toml) were measured on the models they sit beside:
+# kept, to be measured again on the new ones.
+if [ -f "$OUT/inference.toml" ]; then cp "$OUT/inference.toml" "$OUT.partial/"; fi
 rm -rf "$OUT" && mv "$OUT.partial" "$OUT"
 $K eval vae --model "$OUT/vae" --data "$RUNS/data" --report "$OUT/eval/vae.json" | tee "$OUT/eval/vae.txt"
 $K eval pose --model "$OUT/pose" --data "$RUNS/pose-data" --report "$OUT/eval/pose.json" | tee "$OUT/eval/pose.txt"

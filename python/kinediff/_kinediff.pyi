@@ -23,6 +23,7 @@ class Reconstructor:
         rounds: int = 5,
         pose_modes: int = 2,
         seed: int = 0,
+        fit_latent: Optional[int] = None,
     ) -> None: ...
     def reconstruct(
         self,
@@ -44,6 +45,8 @@ class Reconstructor:
     def rounds(self) -> int: ...
     @property
     def pose_modes(self) -> int: ...
+    @property
+    def fit_latent(self) -> int: ...
     @property
     def seed(self) -> int: ...
     @property

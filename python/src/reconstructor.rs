@@ -28,6 +28,8 @@ use std::time::Instant;
 /// pose_modes: how many of the pose hypotheses' densest rotation modes are each completed and
 ///     refined, the best fit kept (1: the densest only; 2 also tries a nearly symmetric object's flip).
 /// seed: seed of every random choice; the same seed on the same input gives the same result.
+/// fit_latent: Adam steps fitting the shape code to the view in each round (0: none, the paper's
+///     protocol). Default: the model set's inference.toml, as the CLI (0 without one).
 ///
 /// The models load once (a fraction of a second); one Reconstructor can serve several threads at once:
 /// reconstruct() releases the GIL while it runs. Raises kinediff.NotFoundError (a
@@ -48,7 +50,7 @@ fn setting(v: i128, name: &str, min: i128) -> PyResult<u64> {
 #[pymethods]
 impl Reconstructor {
     #[new]
-    #[pyo3(signature = (category, models=None, *, rounds=5, pose_modes=2, seed=0))]
+    #[pyo3(signature = (category, models=None, *, rounds=5, pose_modes=2, seed=0, fit_latent=None))]
     fn new(
         py: Python<'_>,
         category: &str,
@@ -56,10 +58,12 @@ impl Reconstructor {
         rounds: i128,
         pose_modes: i128,
         seed: i128,
+        fit_latent: Option<i128>,
     ) -> PyResult<Self> {
         let rounds = setting(rounds, "rounds", 0)?;
         let pose_modes = setting(pose_modes, "pose_modes", 1)?;
         let seed = setting(seed, "seed", 0)?;
+        let fit_latent = fit_latent.map(|v| setting(v, "fit_latent", 0)).transpose()?;
         if models.is_none() {
             kinediff_data::Category::parse(category).map_err(crate::errors::data_err)?;
         }
@@ -75,6 +79,9 @@ impl Reconstructor {
         cfg.rounds = rounds as usize;
         cfg.pose_modes = pose_modes as usize;
         cfg.seed = seed;
+        if let Some(n) = fit_latent {
+            cfg.latent_fit.iterations = n as usize;
+        }
         Ok(Self { models: Arc::new(set), cfg, load_ms })
     }
 
@@ -152,6 +159,13 @@ impl Reconstructor {
         self.cfg.pose_modes
     }
 
+    /// Adam steps of the latent fit in each round (0: none; by default the model set's
+    /// inference.toml).
+    #[getter]
+    fn fit_latent(&self) -> usize {
+        self.cfg.latent_fit.iterations
+    }
+
     /// Seed of every random choice.
     #[getter]
     fn seed(&self) -> u64 {
@@ -166,12 +180,13 @@ impl Reconstructor {
 
     fn __repr__(&self) -> String {
         format!(
-            "Reconstructor('{}', models='{}', rounds={}, pose_modes={}, seed={})",
+            "Reconstructor('{}', models='{}', rounds={}, pose_modes={}, seed={}, fit_latent={})",
             self.models.category(),
             tidy(&self.models.dir).display(),
             self.cfg.rounds,
             self.cfg.pose_modes,
-            self.cfg.seed
+            self.cfg.seed,
+            self.cfg.latent_fit.iterations
         )
     }
 }

@@ -41,6 +41,8 @@ def test_unknown_categories_and_settings_raise_value_errors():
         kinediff.Reconstructor("laptop", rounds=-1)
     with pytest.raises(ValueError, match="pose_modes must be"):
         kinediff.Reconstructor("laptop", pose_modes=0)
+    with pytest.raises(ValueError, match="fit_latent must be"):
+        kinediff.Reconstructor("laptop", fit_latent=-1)
 
 
 def test_a_missing_models_folder_raises_file_not_found(tmp_path, monkeypatch):

@@ -7,6 +7,7 @@ mod data_cmd;
 mod demo;
 mod eval;
 mod generate_cmd;
+mod latent_fit_args;
 mod mesh_args;
 mod paper_numbers;
 mod progress;

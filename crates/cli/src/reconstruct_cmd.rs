@@ -83,6 +83,8 @@ pub struct ReconstructArgs {
     #[arg(long)]
     pub force: bool,
     #[command(flatten)]
+    pub fit: crate::latent_fit_args::LatentFitArgs,
+    #[command(flatten)]
     #[serde(skip)]
     pub mesh: crate::mesh_args::MeshArgs,
     #[command(flatten)]
@@ -131,6 +133,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     cfg.pose_modes = a.pose_modes.max(1);
     cfg.mode_switch_ratio = a.mode_switch_ratio;
     cfg.refine.max_rotation_deg = a.max_rotation_deg;
+    cfg.latent_fit = a.fit.over(cfg.latent_fit)?;
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);
     }

@@ -160,6 +160,20 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
         }
     }
 
+    // With the latent fitted in every round, the fit is one more candidate: logged, and never
+    // above the round's best.
+    let fout = tmp.path().join("rec-fit");
+    ok(&kinediff(&[
+        "reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--rounds", "2",
+        "--fit-latent", "5", "--out", fout.to_str().unwrap(),
+    ]));
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(fout.join("result.json")).unwrap()).unwrap();
+    for round in r["rounds"].as_array().unwrap() {
+        let fitted = round["fitted"].as_f64().unwrap_or_else(|| panic!("no fitted objective in {round}"));
+        assert!(round["best"].as_f64().unwrap() <= fitted.min(round["before"].as_f64().unwrap()), "{round}");
+    }
+    assert!(!r["rounds"].as_array().unwrap().is_empty(), "no round ran");
+
     // Refusals: clear errors, no output folder.
     let refuse = |input: &Path, extra: &[&str], want: &str| {
         let o = tmp.path().join("refused");
@@ -184,6 +198,7 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     refuse(&view, &["--max-rotation-deg", "nan"], "--max-rotation-deg");
     refuse(&view, &["--mode-switch-ratio", "1.5"], "--mode-switch-ratio");
     refuse(&view, &["--mode-switch-ratio", "0"], "--mode-switch-ratio");
+    refuse(&view, &["--fit-latent", "5", "--fit-lr", "0"], "--fit-lr");
     let e = err(&kinediff(&[
         "reconstruct", "--category", "eyeglasses", "--models", &m, "--input", view.to_str().unwrap(), "--out",
         tmp.path().join("refused").to_str().unwrap(),

@@ -681,6 +681,10 @@ fn fitting_the_latent_brings_the_decoded_surface_to_the_cloud() {
     let fitted = vae.fit_latent(&z, &cloud, &st.q, &joints, &fit, 0).unwrap();
     let [before, after] = fitted.mean_abs_sdf_m;
     assert!(after < 0.9 * before, "mean |SDF| at the cloud {before} -> {after}");
+    // Far too large a step throws Z about; the best iterate, at worst the start, comes back.
+    let wild = LatentFit { iterations: 8, lr: 5.0, pull: 0.0, ..LatentFit::default() };
+    let [before, after] = vae.fit_latent(&z, &cloud, &st.q, &joints, &wild, 0).unwrap().mean_abs_sdf_m;
+    assert!(after <= before, "the fit raised its objective: {before} -> {after}");
     // No iterations: the encoder's latent as it is. An empty cloud is refused.
     assert_eq!(vae.fit_latent(&z, &cloud, &st.q, &joints, &LatentFit::default(), 0).unwrap().z, z);
     let err = vae.fit_latent(&z, &[], &st.q, &joints, &fit, 0).unwrap_err().to_string();

@@ -12,6 +12,7 @@
 
 pub mod error;
 pub mod eval_recon;
+pub mod inference_settings;
 pub mod model_set;
 pub mod observation;
 pub mod outputs;

@@ -1,8 +1,10 @@
 //! The three trained modules of one category, loaded together and checked against each other:
 //! `DIR/pose` (score model or baseline), `DIR/vae` (KA-VAE) and `DIR/latent` (latent model
-//! trained against that KA-VAE). Each may be a run folder or a checkpoint folder.
+//! trained against that KA-VAE). Each may be a run folder or a checkpoint folder. Beside them,
+//! `DIR/inference.toml` may hold the set's inference settings ([`crate::inference_settings`]).
 
 use crate::error::{ReconError, Result};
+use crate::inference_settings::InferenceSettings;
 use kinediff_model::TrainedVae;
 use kinediff_model::latent::inference::TrainedLatent;
 use kinediff_model::pose::inference::TrainedPose;
@@ -26,6 +28,9 @@ pub struct ModelSet {
     pub latent: TrainedLatent,
     /// Where they were loaded from.
     pub dir: PathBuf,
+    /// The set's own inference settings (`DIR/inference.toml`; the defaults for a set assembled
+    /// by [`Self::from_dirs`]).
+    pub inference: InferenceSettings,
 }
 
 impl ModelSet {
@@ -45,6 +50,7 @@ impl ModelSet {
         };
         let mut set = Self::from_dirs(&sub(POSE_DIR)?, &sub(VAE_DIR)?, &sub(LATENT_DIR)?)?;
         set.dir = dir.to_path_buf();
+        set.inference = InferenceSettings::load(dir)?;
         Ok(set)
     }
 
@@ -72,7 +78,7 @@ impl ModelSet {
             )));
         }
         latent.check_vae(&vae)?;
-        Ok(Self { pose, vae, latent, dir })
+        Ok(Self { pose, vae, latent, dir, inference: InferenceSettings::default() })
     }
 
     /// The models of `category`: those in `dir`, else the committed ones ([`default_models_dir`],

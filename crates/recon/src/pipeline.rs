@@ -12,6 +12,7 @@ use glam::Vec3;
 use kinediff_data::dataset::derive_seed;
 use kinediff_geom::{KinematicTree, Pose, TriMesh};
 use kinediff_model::TrainedVae;
+use kinediff_model::shape_prior::inference::LatentFit;
 use kinediff_model::latent::inference::Sampler;
 use kinediff_model::latent::preprocess::canonicalise;
 use kinediff_model::pose::inference::PoseResult;
@@ -48,10 +49,17 @@ pub struct ReconConfig {
     /// switching pose modes").
     #[serde(default = "unit_ratio")]
     pub mode_switch_ratio: f32,
+    /// Fitting of Z to the observed points in each round, after the regeneration and from its
+    /// sample, pulled back toward that sample ([`TrainedVae::fit_latent`]); its result is one
+    /// more candidate, kept only where it lowers the objective. `iterations: 0` (the default,
+    /// and that of reports written before this setting existed): no fit.
+    #[serde(default)]
+    pub latent_fit: LatentFit,
 }
 
 /// The least share of the pose hypotheses a further mode needs to be reconstructed (4 of 32).
 pub const MIN_MODE_FRACTION: f32 = 0.125;
+
 
 fn one() -> usize {
     1
@@ -63,7 +71,8 @@ fn unit_ratio() -> f32 {
 
 impl ReconConfig {
     /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count,
-    /// two pose modes (docs/history/results-2026.md, "Two pose modes").
+    /// two pose modes (docs/history/results-2026.md, "Two pose modes"), the latent fit of the
+    /// set's `inference.toml` (none without one).
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
         Self {
@@ -74,6 +83,7 @@ impl ReconConfig {
             refine: RefineConfig::default(),
             pose_modes: 2,
             mode_switch_ratio: 1.0,
+            latent_fit: models.inference.latent_fit,
         }
     }
 
@@ -127,6 +137,9 @@ pub struct RoundLog {
     pub refined: f32,
     /// After regenerating Z from the re-canonicalised cloud.
     pub regenerated: f32,
+    /// After fitting the regenerated Z to the observed points (`None`: no fit).
+    #[serde(default)]
+    pub fitted: Option<f32>,
     /// The best after the round.
     pub best: f32,
     /// Accepted Gauss-Newton steps.
@@ -324,8 +337,12 @@ fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Po
         let r = refine(&shape, kin, fit_points, current.base, &current.q, &anchor, &cfg.refine)?;
         let refined = Estimate { base: r.base, q: r.q.clone(), objective: r.objective, ..current.clone() };
         let regenerated = complete(&r.base, r.q)?;
+        let fitted = match cfg.latent_fit.iterations {
+            0 => None,
+            _ => Some(fit_latent(models, points, fit_points, &regenerated, &cfg.latent_fit, derive_seed(cfg.seed, &[0xF17, round as u64]), cfg.refine.outlier_m)?),
+        };
         let mut kept = best.clone();
-        for cand in [&refined, &regenerated] {
+        for cand in [Some(&refined), Some(&regenerated), fitted.as_ref()].into_iter().flatten() {
             if cand.objective < kept.objective {
                 kept = cand.clone();
             }
@@ -335,12 +352,17 @@ fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Po
             before: best.objective,
             refined: refined.objective,
             regenerated: regenerated.objective,
+            fitted: fitted.as_ref().map(|f| f.objective),
             best: kept.objective,
             accepted: r.accepted,
             ms: ms(t),
         });
-        // The next round starts from the regenerated shape (the paper's alternation) unless it
-        // fits worse than the refined one.
+        // The next round starts from the regenerated shape (the paper's alternation), or its fit,
+        // unless it fits worse than the refined one.
+        let regenerated = match fitted {
+            Some(f) if f.objective < regenerated.objective => f,
+            _ => regenerated,
+        };
         current = if regenerated.objective <= refined.objective { regenerated } else { refined };
         best_after.push(kept);
         // No step taken: the next round would regenerate from the same pose with the same seed
@@ -354,6 +376,18 @@ fn refine_mode(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], base: Po
         }
     }
     Ok(ModeRun { best_after, rounds, converged_after, latent_ms, refine_ms: ms(t_all) })
+}
+
+/// `est` with its Z fitted to the observed `points` (camera metres) at its pose and joint states,
+/// its joints read again from the fitted Z, and scored on `fit_points` like every candidate.
+fn fit_latent(models: &ModelSet, points: &[Vec3], fit_points: &[Vec3], est: &Estimate, fit: &LatentFit, seed: u64, outlier_m: f32) -> Result<Estimate> {
+    let vae = &models.vae;
+    let inv = est.base.inverse();
+    let canonical: Vec<Vec3> = points.iter().map(|p| inv.apply(*p)).collect();
+    let z = vae.fit_latent(&est.z, &canonical, &est.q, &est.joints, fit, seed)?.z;
+    let joints = vae.joints_from_latent(&z)?;
+    let objective = objective(&LatentShape::new(vae, &z, &joints), fit_points, &est.base, &est.q, outlier_m)?;
+    Ok(Estimate { z, joints, objective, ..est.clone() })
 }
 
 /// A meshed estimate: the parts in the canonical frame at the estimate's state, and each part
@@ -415,7 +449,7 @@ mod tests {
 
     #[test]
     fn a_switch_ratio_outside_zero_to_one_is_refused() {
-        let cfg = |r: f32| ReconConfig { rounds: 1, sampler: Sampler::Strided(20), samples: 1, seed: 0, refine: RefineConfig::default(), pose_modes: 2, mode_switch_ratio: r };
+        let cfg = |r: f32| ReconConfig { rounds: 1, sampler: Sampler::Strided(20), samples: 1, seed: 0, refine: RefineConfig::default(), pose_modes: 2, mode_switch_ratio: r, latent_fit: LatentFit::default() };
         assert!(cfg(1.0).validate().is_ok() && cfg(0.9).validate().is_ok());
         for bad in [0.0, -0.5, 1.5, f32::NAN] {
             assert!(cfg(bad).validate().is_err(), "{bad} was accepted");

@@ -7,6 +7,7 @@ use super::CategoryReports;
 use anyhow::{Context, Result};
 use kinediff_data::files::{read_json, write_json};
 use kinediff_model::RunConfig;
+use kinediff_recon::inference_settings::InferenceSettings;
 use kinediff_model::training::checkpoint::resolve_checkpoint;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -19,11 +20,15 @@ pub struct ReportsKey {
     views: usize,
     /// Per checkpoint folder: its path and each file's name, length and modification time.
     checkpoints: Vec<(PathBuf, Vec<(String, u64, u64)>)>,
+    /// The reconstructions' inference settings (keys saved before them: none).
+    #[serde(default)]
+    inference: InferenceSettings,
 }
 
 impl ReportsKey {
-    /// The key of the checkpoints in (or latest under) `dirs`, evaluated on `views` views.
-    pub fn of(dirs: &[PathBuf], views: usize) -> Result<Self> {
+    /// The key of the checkpoints in (or latest under) `dirs`, evaluated on `views` views with
+    /// the inference settings `inference`.
+    pub fn of(dirs: &[PathBuf], views: usize, inference: InferenceSettings) -> Result<Self> {
         let mut checkpoints = Vec::new();
         for d in dirs {
             let ckpt = resolve_checkpoint(d, "kinediff bench")?;
@@ -37,7 +42,7 @@ impl ReportsKey {
             files.sort();
             checkpoints.push((ckpt, files));
         }
-        Ok(Self { generator: concat!("kinediff ", env!("CARGO_PKG_VERSION")).into(), views, checkpoints })
+        Ok(Self { generator: concat!("kinediff ", env!("CARGO_PKG_VERSION")).into(), views, checkpoints, inference })
     }
 }
 
@@ -53,7 +58,7 @@ struct SavedReports {
 pub fn earlier_reports(cat: &str, dir: &Path, pretrained: Option<&(PathBuf, PathBuf)>, config: &RunConfig, views: usize, noise: bool) -> Option<CategoryReports> {
     let config = config.for_category(cat).ok()?;
     let (ours, _) = OursDirs::resolve_quietly(cat, dir, pretrained, &config, noise);
-    let key = ReportsKey::of(&ours.evaluated(dir, &config), views).ok()?;
+    let key = ReportsKey::of(&ours.evaluated(dir, &config), views, ours.inference).ok()?;
     saved_reports(&dir.join("reports.json"), &key)
 }
 
@@ -102,7 +107,7 @@ mod tests {
     use super::*;
 
     fn key(views: usize) -> ReportsKey {
-        ReportsKey { generator: "test".into(), views, checkpoints: Vec::new() }
+        ReportsKey { generator: "test".into(), views, checkpoints: Vec::new(), inference: InferenceSettings::default() }
     }
 
     #[test]

@@ -26,6 +26,7 @@ use kinediff_model::training::model_kind::{KA_VAE_KIND, LATENT_DIFFUSION_KIND, P
 use kinediff_model::training::run_config::config_hash_for;
 use kinediff_model::{RunConfig, TrainOptions, train_vae};
 use kinediff_recon::eval_recon::{EvalReconOptions, EvalReconReport, eval_recon};
+use kinediff_recon::inference_settings::{INFERENCE_FILE, InferenceSettings};
 use kinediff_recon::{ModelSet, ReconConfig};
 use std::path::{Path, PathBuf};
 
@@ -61,6 +62,9 @@ pub struct OursDirs {
     pub pretrained: Vec<PathBuf>,
     /// Those folders as the tables name them.
     pub labels: Vec<PathBuf>,
+    /// The pretrained set's inference settings (its `inference.toml`) where its KA-VAE is
+    /// taken, else none: both pipelines, ours and the baselines', reconstruct with them.
+    pub inference: InferenceSettings,
 }
 
 impl OursDirs {
@@ -105,7 +109,14 @@ impl OursDirs {
                 }
             }
         });
-        (Self { vae, pose, latent, pretrained: found, labels }, lines)
+        let inference = match pretrained {
+            Some((root, label)) if found.contains(&vae) => InferenceSettings::load(&root.join(cat)).unwrap_or_else(|e| {
+                lines.push(format!("  {cat}: {} not used ({e})", label.join(cat).join(INFERENCE_FILE).display()));
+                InferenceSettings::default()
+            }),
+            _ => InferenceSettings::default(),
+        };
+        (Self { vae, pose, latent, pretrained: found, labels, inference }, lines)
     }
 
     /// Every checkpoint folder a category's reports are computed from: ours, the two regression
@@ -247,7 +258,7 @@ impl Category<'_> {
     /// are unchanged, else evaluated, each finished report kept for a resumed evaluation.
     pub fn evaluate(&self, views: usize, reevaluate: bool) -> Result<CategoryReports> {
         let (cat, ours, config) = (self.cat, self.ours, self.config);
-        let key = ReportsKey::of(&ours.evaluated(self.dir, config), views)?;
+        let key = ReportsKey::of(&ours.evaluated(self.dir, config), views, ours.inference)?;
         let saved = self.dir.join("reports.json");
         if !reevaluate && let Some(r) = saved_reports(&saved, &key) {
             println!("  {cat}: reports reused ({}: same checkpoints and views; --reevaluate to redo)", saved.display());
@@ -286,7 +297,8 @@ impl Category<'_> {
         })?;
         let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
             report(cat, &eval_dir.join(file), resume, || {
-                let set = ModelSet::from_dirs(&self.pose_dir(pose), &ours.vae, &self.latent_dir(latent))?;
+                let mut set = ModelSet::from_dirs(&self.pose_dir(pose), &ours.vae, &self.latent_dir(latent))?;
+                set.inference = ours.inference;
                 let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
                 Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
             })

@@ -46,6 +46,8 @@ pub struct ReconArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     #[command(flatten)]
+    fit: crate::latent_fit_args::LatentFitArgs,
+    #[command(flatten)]
     mesh: crate::mesh_args::MeshArgs,
 }
 
@@ -62,6 +64,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     recon.pose_modes = a.pose_modes.max(1);
     recon.mode_switch_ratio = a.mode_switch_ratio;
     recon.refine.max_rotation_deg = a.max_rotation_deg;
+    recon.latent_fit = a.fit.over(recon.latent_fit)?;
     let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));
     let report = eval_recon(&models, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;
@@ -75,6 +78,10 @@ pub fn run(a: ReconArgs) -> Result<()> {
         report.category,
         report.data.display()
     );
+    let fit = &report.config.latent_fit;
+    if fit.iterations > 0 {
+        println!("latent fitted in every round: {} Adam steps, lr {}, pull {}, {} points", fit.iterations, fit.lr, fit.pull, fit.points);
+    }
     let line = |r: &ReconRow| {
         println!(
             "  {:<8} {:>3} views  CD-w {}  CD-s {}  CD-m {}  rot {}  trans {}  joint {}{}",

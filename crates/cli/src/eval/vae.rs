@@ -49,17 +49,8 @@ pub struct VaeArgs {
     /// Evaluate the train instances instead of the test ones (under-fitting or generalisation?).
     #[arg(long)]
     train_split: bool,
-    /// Refine each encoded latent with this many Adam steps so that the decoded surface passes
-    /// through the input cloud (the decoder fixed; generation decodes the fitted latent). 0: the
-    /// encoder's latent, the paper's protocol
-    #[arg(long, default_value_t = 0)]
-    fit_latent: usize,
-    /// Learning rate of --fit-latent
-    #[arg(long, default_value_t = LatentFit::default().lr)]
-    fit_lr: f32,
-    /// Weight of the pull of --fit-latent back to the encoder's latent (squared distance)
-    #[arg(long, default_value_t = LatentFit::default().pull)]
-    fit_pull: f32,
+    #[command(flatten)]
+    fit: crate::latent_fit_args::LatentFitArgs,
     #[command(flatten)]
     mesh: crate::mesh_args::MeshArgs,
 }
@@ -67,9 +58,7 @@ pub struct VaeArgs {
 /// Runs `kinediff eval vae`.
 pub fn run(a: VaeArgs) -> Result<()> {
     // Refused before the model is loaded.
-    if !(a.fit_lr > 0.0 && a.fit_lr.is_finite() && a.fit_pull >= 0.0 && a.fit_pull.is_finite()) {
-        anyhow::bail!("--fit-lr must be positive and --fit-pull at least 0 (got {} and {})", a.fit_lr, a.fit_pull);
-    }
+    let fit = a.fit.over(LatentFit::default())?;
     let mut vae = TrainedVae::load(&a.model).with_context(|| format!("loading the KA-VAE {}", a.model.display()))?;
     a.mesh.apply(&mut vae)?;
     let opts = EvalVaeOptions {
@@ -82,7 +71,7 @@ pub fn run(a: VaeArgs) -> Result<()> {
         },
         max_instances: a.instances,
         split: if a.train_split { Split::Train } else { Split::Test },
-        fit: LatentFit { iterations: a.fit_latent, lr: a.fit_lr, pull: a.fit_pull, ..LatentFit::default() },
+        fit,
     };
     let bar = Bar::new(&format!("evaluating the {} KA-VAE", vae.category()));
     let report = eval_vae(&vae, &opts, &bar).with_context(|| format!("evaluating on {}", a.data.display()))?;

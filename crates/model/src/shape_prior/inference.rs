@@ -38,6 +38,7 @@ pub struct TrainedVae {
 
 /// Test-time refinement of an encoded latent against its own input cloud (the decoder fixed).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct LatentFit {
     /// Adam iterations on Z (0: the encoder's latent as it is).
     pub iterations: usize,
@@ -200,7 +201,8 @@ impl TrainedVae {
     /// Refines the latent `z` of `cloud` (canonical metres, seen at joint states `q` with the
     /// part frames of `joints`) so that the decoded surface passes through the cloud: Adam on
     /// the mean |object SDF| at `fit.points` of its points plus `fit.pull` times the squared
-    /// distance to `z`. The decoder and the joints stay as they are.
+    /// distance to `z`, the iterate with the lowest such objective returned (never above the
+    /// start's). The decoder and the joints stay as they are.
     pub fn fit_latent(
         &self,
         z: &[f32],
@@ -234,23 +236,34 @@ impl TrainedVae {
         };
         let scalar = |t: Tensor<1>| -> Result<f32> { Ok(host(t.detach())?.first().copied().unwrap_or(f32::NAN) * s) };
         let before = scalar(mean_abs(&start))?;
+        let objective = |zt: &Tensor<2>| mean_abs(zt) + (zt.clone() - start.clone()).powi_scalar(2).sum().mul_scalar(fit.pull);
         let mut cur = z.to_vec();
+        // Adam can step uphill; the iterate with the lowest objective is returned, so the fit
+        // never leaves Z worse than it started by its own measure.
+        let (mut best, mut best_objective) = (cur.clone(), f32::INFINITY);
         let mut adam = HostAdam::new(cur.len(), fit.lr);
-        for _ in 0..fit.iterations {
+        for i in 0..=fit.iterations {
             let zt = Tensor::<2>::from_data(TensorData::new(cur.clone(), [1, cur.len()]), dev).require_grad();
-            let pull = (zt.clone() - start.clone()).powi_scalar(2).sum().mul_scalar(fit.pull);
-            let grads = (mean_abs(&zt) + pull).backward();
+            let loss = objective(&zt);
+            let value = host(loss.clone().detach())?.first().copied().unwrap_or(f32::NAN);
+            if value < best_objective {
+                (best, best_objective) = (cur.clone(), value);
+            }
+            if i == fit.iterations {
+                break;
+            }
+            let grads = loss.backward();
             let g = zt.grad(&grads).map(host).transpose()?.unwrap_or_else(|| vec![0.0; cur.len()]);
             adam.step(&mut cur, &g);
+            if cur.iter().any(|v| !v.is_finite()) {
+                return Err(ModelError::Invalid(format!(
+                    "latent fit: the latent became non-finite (learning rate {} too high?)",
+                    fit.lr
+                )));
+            }
         }
-        if cur.iter().any(|v| !v.is_finite()) {
-            return Err(ModelError::Invalid(format!(
-                "latent fit: the latent became non-finite (learning rate {} too high?)",
-                fit.lr
-            )));
-        }
-        let after = scalar(mean_abs(&Tensor::<2>::from_data(TensorData::new(cur.clone(), [1, cur.len()]), dev)))?;
-        Ok(FittedLatent { z: cur, mean_abs_sdf_m: [before, after] })
+        let after = scalar(mean_abs(&Tensor::<2>::from_data(TensorData::new(best.clone(), [1, best.len()]), dev)))?;
+        Ok(FittedLatent { z: best, mean_abs_sdf_m: [before, after] })
     }
 
     /// The joint-state head's reading of `z` at joint states `q` (radians / metres).

@@ -1,0 +1,97 @@
+//! A model set's own inference settings, `DIR/inference.toml`: what was measured to work best
+//! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
+//! package start from (their flags override them). Absent, every setting is off.
+
+use crate::error::{ReconError, Result};
+use kinediff_model::shape_prior::inference::LatentFit;
+use serde::{Deserialize, Deserializer, Serialize, de::Error as _};
+use std::path::Path;
+
+/// The file of a model set's inference settings.
+pub const INFERENCE_FILE: &str = "inference.toml";
+
+/// The latent fit of a refinement round where a setting is not given: off, and where switched
+/// on, 512 observed points (a quarter of the KA-VAE eval's 2048: the fit runs in every round of
+/// every view, within the 1 s budget) at learning rate 0.05 (measured on the box: 0.02 and 0.1
+/// fit worse; docs/RESULTS.md "Fitting Z in the rounds").
+pub const ROUND_FIT: LatentFit = LatentFit { iterations: 0, lr: 0.05, points: 512, pull: 0.001 };
+
+/// Inference settings stored beside a model set's modules.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InferenceSettings {
+    /// The latent fit of every refinement round (`iterations = 0`: none); keys not given take
+    /// [`ROUND_FIT`]'s values.
+    #[serde(deserialize_with = "over_round_fit")]
+    pub latent_fit: LatentFit,
+}
+
+impl Default for InferenceSettings {
+    fn default() -> Self {
+        Self { latent_fit: ROUND_FIT }
+    }
+}
+
+/// The keys given, over [`ROUND_FIT`].
+fn over_round_fit<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<LatentFit, D::Error> {
+    let given = toml::Table::deserialize(d)?;
+    let mut merged = toml::Table::try_from(ROUND_FIT).map_err(D::Error::custom)?;
+    merged.extend(given);
+    merged.try_into().map_err(D::Error::custom)
+}
+
+impl InferenceSettings {
+    /// Reads `dir/inference.toml`, or the defaults where there is none; refuses unknown keys and
+    /// unusable values, naming the file.
+    pub fn load(dir: &Path) -> Result<Self> {
+        let path = dir.join(INFERENCE_FILE);
+        if !path.exists() {
+            return Ok(Self::default());
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| ReconError::io(&path, e))?;
+        let settings: Self = toml::from_str(&text).map_err(|e| ReconError::input(&path, e.to_string()))?;
+        let f = &settings.latent_fit;
+        if !(f.lr > 0.0 && f.lr.is_finite() && f.pull >= 0.0 && f.pull.is_finite() && f.points > 0) {
+            return Err(ReconError::input(
+                &path,
+                format!("latent_fit: lr must be positive, pull at least 0 and points at least 1 (got {f:?})"),
+            ));
+        }
+        Ok(settings)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn load(text: Option<&str>) -> Result<InferenceSettings> {
+        let dir = tempfile::tempdir().unwrap();
+        if let Some(t) = text {
+            std::fs::write(dir.path().join(INFERENCE_FILE), t).unwrap();
+        }
+        InferenceSettings::load(dir.path())
+    }
+
+    #[test]
+    fn absent_settings_fit_nothing_and_given_ones_override_the_round_defaults() {
+        assert_eq!(load(None).unwrap().latent_fit, ROUND_FIT);
+        assert_eq!(load(Some("")).unwrap().latent_fit, ROUND_FIT);
+        let s = load(Some("[latent_fit]\niterations = 20\npull = 0.01\n")).unwrap().latent_fit;
+        assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
+    }
+
+    #[test]
+    fn unknown_keys_and_bad_values_are_refused_with_the_file_named() {
+        for bad in [
+            "[latent_fit]\nsteps = 20\n",
+            "[latent_fit]\nlr = 0.0\n",
+            "[latent_fit]\npull = -1.0\n",
+            "rounds = 3\n",
+            "[latent_fit\n",
+        ] {
+            let e = load(Some(bad)).unwrap_err().to_string();
+            assert!(e.contains(INFERENCE_FILE), "{bad:?}: {e}");
+        }
+    }
+}
