@@ -35,7 +35,7 @@ impl LatentFitArgs {
             pull: self.fit_pull.unwrap_or(base.pull),
             points: base.points,
         };
-        if !(fit.lr > 0.0 && fit.lr.is_finite() && fit.pull >= 0.0 && fit.pull.is_finite()) {
+        if !fit.is_usable() {
             bail!("--fit-lr must be positive and --fit-pull at least 0 (got {} and {})", fit.lr, fit.pull);
         }
         Ok(fit)

@@ -51,7 +51,7 @@ impl InferenceSettings {
         let text = std::fs::read_to_string(&path).map_err(|e| ReconError::io(&path, e))?;
         let settings: Self = toml::from_str(&text).map_err(|e| ReconError::input(&path, e.to_string()))?;
         let f = &settings.latent_fit;
-        if !(f.lr > 0.0 && f.lr.is_finite() && f.pull >= 0.0 && f.pull.is_finite() && f.points > 0) {
+        if !f.is_usable() {
             return Err(ReconError::input(
                 &path,
                 format!("latent_fit: lr must be positive, pull at least 0 and points at least 1 (got {f:?})"),

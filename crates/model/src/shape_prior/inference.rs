@@ -59,6 +59,14 @@ pub struct FittedLatent {
     pub mean_abs_sdf_m: [f32; 2],
 }
 
+impl LatentFit {
+    /// Whether the settings can run: a positive finite learning rate, a finite pull of at least 0
+    /// and at least one point.
+    pub fn is_usable(&self) -> bool {
+        self.lr > 0.0 && self.lr.is_finite() && self.pull >= 0.0 && self.pull.is_finite() && self.points > 0
+    }
+}
+
 impl Default for LatentFit {
     fn default() -> Self {
         // Measured on the laptop (docs/history/results-2026.md, "Fitting the latent to the input
@@ -234,20 +242,24 @@ impl TrainedVae {
                 .abs()
                 .mean()
         };
-        let scalar = |t: Tensor<1>| -> Result<f32> { Ok(host(t.detach())?.first().copied().unwrap_or(f32::NAN) * s) };
-        let before = scalar(mean_abs(&start))?;
-        let objective = |zt: &Tensor<2>| mean_abs(zt) + (zt.clone() - start.clone()).powi_scalar(2).sum().mul_scalar(fit.pull);
         let mut cur = z.to_vec();
         // Adam can step uphill; the iterate with the lowest objective is returned, so the fit
-        // never leaves Z worse than it started by its own measure.
-        let (mut best, mut best_objective) = (cur.clone(), f32::INFINITY);
+        // never leaves Z worse than it started by its own measure. Each iterate's mean |SDF| is
+        // read with its objective, so the figures before and after cost no decoding of their own.
+        let (mut best, mut best_objective, mut best_mean_abs, mut before) =
+            (cur.clone(), f32::INFINITY, f32::NAN, f32::NAN);
         let mut adam = HostAdam::new(cur.len(), fit.lr);
         for i in 0..=fit.iterations {
             let zt = Tensor::<2>::from_data(TensorData::new(cur.clone(), [1, cur.len()]), dev).require_grad();
-            let loss = objective(&zt);
-            let value = host(loss.clone().detach())?.first().copied().unwrap_or(f32::NAN);
+            let fit_term = mean_abs(&zt);
+            let loss = fit_term.clone() + (zt.clone() - start.clone()).powi_scalar(2).sum().mul_scalar(fit.pull);
+            let values = host(Tensor::cat(vec![fit_term.detach(), loss.clone().detach()], 0))?;
+            let (mean_abs_now, value) = (values[0] * s, values[1]);
+            if i == 0 {
+                before = mean_abs_now;
+            }
             if value < best_objective {
-                (best, best_objective) = (cur.clone(), value);
+                (best, best_objective, best_mean_abs) = (cur.clone(), value, mean_abs_now);
             }
             if i == fit.iterations {
                 break;
@@ -262,8 +274,7 @@ impl TrainedVae {
                 )));
             }
         }
-        let after = scalar(mean_abs(&Tensor::<2>::from_data(TensorData::new(best.clone(), [1, best.len()]), dev)))?;
-        Ok(FittedLatent { z: best, mean_abs_sdf_m: [before, after] })
+        Ok(FittedLatent { z: best, mean_abs_sdf_m: [before, best_mean_abs] })
     }
 
     /// The joint-state head's reading of `z` at joint states `q` (radians / metres).
