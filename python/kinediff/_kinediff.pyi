@@ -20,7 +20,7 @@ class Reconstructor:
         category: str,
         models: Optional[_Path] = None,
         *,
-        rounds: int = 5,
+        rounds: Optional[int] = None,
         pose_modes: int = 2,
         seed: int = 0,
         fit_latent: Optional[int] = None,

@@ -25,6 +25,7 @@ use std::time::Instant;
 ///     when that variable is set, else models/<category> of the source tree the package was built
 ///     from, else models/<category> under the working directory (kinediff.default_models_dir()).
 /// rounds: joint-centric refinement rounds after the first estimate (0: the modules' first answer).
+///     Default: the model set's inference.toml, as the CLI (5 without one).
 /// pose_modes: how many of the pose hypotheses' densest rotation modes are each completed and
 ///     refined, the best fit kept (1: the densest only; 2 also tries a nearly symmetric object's flip).
 /// seed: seed of every random choice; the same seed on the same input gives the same result.
@@ -50,17 +51,17 @@ fn setting(v: i128, name: &str, min: i128) -> PyResult<u64> {
 #[pymethods]
 impl Reconstructor {
     #[new]
-    #[pyo3(signature = (category, models=None, *, rounds=5, pose_modes=2, seed=0, fit_latent=None))]
+    #[pyo3(signature = (category, models=None, *, rounds=None, pose_modes=2, seed=0, fit_latent=None))]
     fn new(
         py: Python<'_>,
         category: &str,
         models: Option<PathBuf>,
-        rounds: i128,
+        rounds: Option<i128>,
         pose_modes: i128,
         seed: i128,
         fit_latent: Option<i128>,
     ) -> PyResult<Self> {
-        let rounds = setting(rounds, "rounds", 0)?;
+        let rounds = rounds.map(|v| setting(v, "rounds", 0)).transpose()?;
         let pose_modes = setting(pose_modes, "pose_modes", 1)?;
         let seed = setting(seed, "seed", 0)?;
         let fit_latent = fit_latent.map(|v| setting(v, "fit_latent", 0)).transpose()?;
@@ -76,7 +77,9 @@ impl Reconstructor {
         })?;
         let load_ms = t.elapsed().as_secs_f64() * 1e3;
         let mut cfg = ReconConfig::for_models(&set);
-        cfg.rounds = rounds as usize;
+        if let Some(n) = rounds {
+            cfg.rounds = n as usize;
+        }
         cfg.pose_modes = pose_modes as usize;
         cfg.seed = seed;
         if let Some(n) = fit_latent {

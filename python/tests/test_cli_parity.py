@@ -29,7 +29,7 @@ def files_under(root: Path):
 
 def test_a_cloud_gives_the_cli_pose_joints_and_files(cli, view_paths, tmp_path):
     view = view_paths[0]
-    rec = kinediff.Reconstructor("laptop", seed=3)  # the CLI's defaults: 5 rounds, 2 pose modes
+    rec = kinediff.Reconstructor("laptop", seed=3)  # the CLI's defaults: the set's rounds, 2 pose modes
     r = rec.reconstruct(kinediff.data.load_view(view)["points"])
     run_cli(cli, "--category", "laptop", "--input", view, "--seed", 3, "--joints", "0.5", "--out", tmp_path / "cli")
     want = json.loads((tmp_path / "cli/result.json").read_text())

@@ -1,9 +1,13 @@
 """Bad input raises a Python exception (never an abort), each a kinediff.Error."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import kinediff
+
+REPO = Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.parametrize(
@@ -43,6 +47,21 @@ def test_unknown_categories_and_settings_raise_value_errors():
         kinediff.Reconstructor("laptop", pose_modes=0)
     with pytest.raises(ValueError, match="fit_latent must be"):
         kinediff.Reconstructor("laptop", fit_latent=-1)
+
+
+def test_the_model_sets_inference_toml_gives_the_defaults_and_arguments_override_it(tmp_path):
+    models = tmp_path / "laptop"
+    models.mkdir()
+    for module in ("pose", "vae", "latent"):
+        (models / module).symlink_to(REPO / "models" / "laptop" / module)
+    (models / "inference.toml").write_text("rounds = 2\n[latent_fit]\niterations = 7\n")
+    rec = kinediff.Reconstructor("laptop", models=models)
+    assert (rec.rounds, rec.fit_latent) == (2, 7)
+    rec = kinediff.Reconstructor("laptop", models=models, rounds=4, fit_latent=0)
+    assert (rec.rounds, rec.fit_latent) == (4, 0)
+    (models / "inference.toml").write_text("rounds = 2.5\n")
+    with pytest.raises(ValueError, match="inference.toml"):
+        kinediff.Reconstructor("laptop", models=models)
 
 
 def test_a_missing_models_folder_raises_file_not_found(tmp_path, monkeypatch):

@@ -46,9 +46,10 @@ pub struct ReconstructArgs {
     /// reconstructed parts rigidly (no new decoding).
     #[arg(long)]
     pub joints: Option<String>,
-    /// Refinement rounds (0: the modules' first answer).
-    #[arg(long, default_value_t = 5)]
-    pub rounds: usize,
+    /// Refinement rounds (0: the modules' first answer) [default: the model set's
+    /// inference.toml, else 5].
+    #[arg(long)]
+    pub rounds: Option<usize>,
     /// Pose modes reconstructed: the pose hypotheses' densest rotation modes (each with at least
     /// 1/8 of them) are each completed and refined, and the best fit is kept (1: the densest
     /// only; 2 also tries a nearly symmetric object's flip).
@@ -128,7 +129,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
         None => Vec::new(),
     };
     let mut cfg = ReconConfig::for_models(&models);
-    cfg.rounds = a.rounds;
+    cfg.rounds = a.rounds.unwrap_or(cfg.rounds);
     cfg.seed = a.seed;
     cfg.pose_modes = a.pose_modes.max(1);
     cfg.mode_switch_ratio = a.mode_switch_ratio;

@@ -174,6 +174,27 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     }
     assert!(!r["rounds"].as_array().unwrap().is_empty(), "no round ran");
 
+    // The set's inference.toml gives the rounds and the fit where no flag does; flags win.
+    let settings = Path::new(&m).join("inference.toml");
+    std::fs::write(&settings, "rounds = 0\n[latent_fit]\niterations = 2\n").unwrap();
+    let rounds_of = |extra: &[&str]| -> Vec<serde_json::Value> {
+        let o = tmp.path().join("rec-set");
+        let mut args = vec!["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--force", "--out", o.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        ok(&kinediff(&args));
+        let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(o.join("result.json")).unwrap()).unwrap();
+        r["rounds"].as_array().unwrap().clone()
+    };
+    assert!(rounds_of(&[]).is_empty(), "rounds = 0 ran rounds");
+    let fitted_by_set = rounds_of(&["--rounds", "1"]);
+    assert!(fitted_by_set.len() == 1 && fitted_by_set[0]["fitted"].is_number(), "{fitted_by_set:?}");
+    let by_flags = rounds_of(&["--rounds", "2", "--fit-latent", "0"]);
+    assert!(!by_flags.is_empty() && by_flags.len() <= 2 && by_flags.iter().all(|r| r["fitted"].is_null()), "{by_flags:?}");
+    std::fs::write(&settings, "rounds = -1\n").unwrap();
+    let e = err(&kinediff(&["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", tmp.path().join("rec-bad").to_str().unwrap()]));
+    assert!(e.contains("inference.toml"), "{e}");
+    std::fs::remove_file(&settings).unwrap();
+
     // Refusals: clear errors, no output folder.
     let refuse = |input: &Path, extra: &[&str], want: &str| {
         let o = tmp.path().join("refused");

@@ -1,6 +1,7 @@
 //! A model set's own inference settings, `DIR/inference.toml`: what was measured to work best
 //! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
-//! package start from (their flags override them). Absent, every setting is off.
+//! package start from (their flags override them). Absent, every setting takes its default:
+//! 5 refinement rounds, no latent fit.
 
 use crate::error::{ReconError, Result};
 use kinediff_model::shape_prior::inference::LatentFit;
@@ -16,10 +17,16 @@ pub const INFERENCE_FILE: &str = "inference.toml";
 /// fit worse; docs/RESULTS.md "Fitting Z in the rounds").
 pub const ROUND_FIT: LatentFit = LatentFit { iterations: 0, lr: 0.05, points: 512, pull: 0.001 };
 
+/// Refinement rounds where a set does not say: the rounds the pipeline was measured with
+/// before per-set rounds existed (every category's CD-w changes by under 1 % after round 3).
+pub const DEFAULT_ROUNDS: usize = 5;
+
 /// Inference settings stored beside a model set's modules.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct InferenceSettings {
+    /// Refinement rounds (0: the modules' first answer).
+    pub rounds: usize,
     /// The latent fit of every refinement round (`iterations = 0`: none); keys not given take
     /// [`ROUND_FIT`]'s values.
     #[serde(deserialize_with = "over_round_fit")]
@@ -28,7 +35,7 @@ pub struct InferenceSettings {
 
 impl Default for InferenceSettings {
     fn default() -> Self {
-        Self { latent_fit: ROUND_FIT }
+        Self { rounds: DEFAULT_ROUNDS, latent_fit: ROUND_FIT }
     }
 }
 
@@ -75,8 +82,9 @@ mod tests {
 
     #[test]
     fn absent_settings_fit_nothing_and_given_ones_override_the_round_defaults() {
-        assert_eq!(load(None).unwrap().latent_fit, ROUND_FIT);
-        assert_eq!(load(Some("")).unwrap().latent_fit, ROUND_FIT);
+        assert_eq!(load(None).unwrap(), InferenceSettings { rounds: DEFAULT_ROUNDS, latent_fit: ROUND_FIT });
+        assert_eq!(load(Some("")).unwrap(), InferenceSettings::default());
+        assert_eq!(load(Some("rounds = 3\n")).unwrap(), InferenceSettings { rounds: 3, ..Default::default() });
         let s = load(Some("[latent_fit]\niterations = 20\npull = 0.01\n")).unwrap().latent_fit;
         assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
     }
@@ -87,7 +95,9 @@ mod tests {
             "[latent_fit]\nsteps = 20\n",
             "[latent_fit]\nlr = 0.0\n",
             "[latent_fit]\npull = -1.0\n",
-            "rounds = 3\n",
+            "rounds = -1\n",
+            "rounds = 2.5\n",
+            "[rounds]\n",
             "[latent_fit\n",
         ] {
             let e = load(Some(bad)).unwrap_err().to_string();

@@ -70,13 +70,13 @@ fn unit_ratio() -> f32 {
 }
 
 impl ReconConfig {
-    /// The defaults for `models`: 5 rounds, the latent run's strided sampler and sample count,
-    /// two pose modes (docs/history/results-2026.md, "Two pose modes"), the latent fit of the
-    /// set's `inference.toml` (none without one).
+    /// The defaults for `models`: the rounds and latent fit of the set's `inference.toml` (5
+    /// rounds and no fit without one), the latent run's strided sampler and sample count, two
+    /// pose modes (docs/history/results-2026.md, "Two pose modes").
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
         Self {
-            rounds: 5,
+            rounds: models.inference.rounds,
             sampler: Sampler::Strided(s.strided_steps.max(1)),
             samples: s.samples.max(1),
             seed: 0,

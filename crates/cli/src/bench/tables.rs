@@ -106,7 +106,7 @@ fn shape_table(suite: Suite, all: &[CategoryReports]) -> Table {
             row(cat, &r.method, "reconstruction", input, r.views.to_string(), r.reconstruction.each_ref().map(cd));
             row(cat, &r.method, "generation", input, r.generation_views.to_string(), r.generation.each_ref().map(cd));
         }
-        let names = end_to_end(c, "ours end to end (score pose, diffusion, 5 rounds)", "baselines end to end (regression pose and latent, 5 rounds)");
+        let names = end_to_end(c, "ours end to end (score pose, diffusion, refined)", "baselines end to end (regression pose and latent, refined)");
         for (name, r) in names {
             if let Some(last) = r.by_round.last() {
                 let input = "partial view, estimated pose";
@@ -141,7 +141,7 @@ fn pose_table(suite: Suite, all: &[CategoryReports]) -> Table {
                 stat(&s.ms, 1.0, 0),
             ]);
         }
-        for (name, r) in end_to_end(c, "ours, end to end (5 rounds)", "baselines, end to end (5 rounds)") {
+        for (name, r) in end_to_end(c, "ours, end to end (refined)", "baselines, end to end (refined)") {
             if let Some(last) = r.by_round.last() {
                 let (rot, trans) = (stat(&last.rotation_deg, 1.0, 2), stat(&last.translation_m, 100.0, 2));
                 t.row(vec![cat(), name.into(), rot, trans, joint(last), "-".into(), "-".into(), format!("{:.0}", r.times.total_ms())]);

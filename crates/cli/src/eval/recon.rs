@@ -17,9 +17,9 @@ pub struct ReconArgs {
     /// Dataset folder; its test views are evaluated.
     #[arg(long)]
     data: PathBuf,
-    /// Refinement rounds (rows 0..=N are reported).
-    #[arg(long, default_value_t = 5)]
-    rounds: usize,
+    /// Refinement rounds, rows 0..=N reported [default: the model set's inference.toml, else 5].
+    #[arg(long)]
+    rounds: Option<usize>,
     /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`).
     #[arg(long, default_value_t = 2)]
     pose_modes: usize,
@@ -59,7 +59,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     let mut models = crate::reconstruct_cmd::load_models(&manifest.category, a.models.as_deref())?;
     a.mesh.apply(&mut models.vae)?;
     let mut recon = kinediff_recon::ReconConfig::for_models(&models);
-    recon.rounds = a.rounds;
+    recon.rounds = a.rounds.unwrap_or(recon.rounds);
     recon.seed = a.seed;
     recon.pose_modes = a.pose_modes.max(1);
     recon.mode_switch_ratio = a.mode_switch_ratio;
@@ -103,14 +103,15 @@ pub fn run(a: ReconArgs) -> Result<()> {
     };
     println!("refinement rounds:");
     report.by_round.iter().for_each(line);
-    println!("visible ratio (after {} rounds):", a.rounds);
+    let rounds = report.config.rounds;
+    println!("visible ratio (after {rounds} round{}):", if rounds == 1 { "" } else { "s" });
     report.by_visibility.iter().for_each(line);
     if a.pose_modes > 1 {
         let tried = report.per_view.iter().filter(|v| v.modes.len() > 1).count();
         let kept = report
             .per_view
             .iter()
-            .filter(|v| kinediff_recon::kept_mode(&v.modes, a.rounds, a.mode_switch_ratio) > 0)
+            .filter(|v| kinediff_recon::kept_mode(&v.modes, rounds, a.mode_switch_ratio) > 0)
             .count();
         println!("pose modes: {tried} of {} views had a further mode to try; {kept} kept one", report.per_view.len());
     }
