@@ -17,8 +17,8 @@ pub const INFERENCE_FILE: &str = "inference.toml";
 /// fit worse; docs/RESULTS.md "Fitting Z in the rounds").
 pub const ROUND_FIT: LatentFit = LatentFit { iterations: 0, lr: 0.05, points: 512, pull: 0.001 };
 
-/// Refinement rounds where a set does not say: the rounds the pipeline was measured with
-/// before per-set rounds existed (every category's CD-w changes by under 1 % after round 3).
+/// Refinement rounds where a set does not say: those of every report written before a set could
+/// say (docs/RESULTS.md "Rounds per model set").
 pub const DEFAULT_ROUNDS: usize = 5;
 
 /// Inference settings stored beside a model set's modules.

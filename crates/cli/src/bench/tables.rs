@@ -78,9 +78,11 @@ fn deg_cm(deg: Option<f64>, cm: Option<f64>) -> String {
     }
 }
 
-/// Our end-to-end report and the baselines', with their names in the tables.
-fn end_to_end<'a>(c: &'a CategoryReports, ours: &'static str, baselines: &'static str) -> [(&'static str, &'a kinediff_recon::eval_recon::EvalReconReport); 2] {
-    [(ours, &c.recon), (baselines, &c.recon_baselines)]
+/// Our end-to-end report and the baselines', with their names in the tables; `{rounds}` in a
+/// name becomes the rounds its report ran (a model set's `inference.toml` sets them).
+fn end_to_end<'a>(c: &'a CategoryReports, ours: &str, baselines: &str) -> [(String, &'a kinediff_recon::eval_recon::EvalReconReport); 2] {
+    let named = |name: &str, r: &'a kinediff_recon::eval_recon::EvalReconReport| (name.replace("{rounds}", &r.by_round.len().saturating_sub(1).to_string()), r);
+    [named(ours, &c.recon), named(baselines, &c.recon_baselines)]
 }
 
 /// Table 1: reconstruction and generation Chamfer distances.
@@ -106,11 +108,11 @@ fn shape_table(suite: Suite, all: &[CategoryReports]) -> Table {
             row(cat, &r.method, "reconstruction", input, r.views.to_string(), r.reconstruction.each_ref().map(cd));
             row(cat, &r.method, "generation", input, r.generation_views.to_string(), r.generation.each_ref().map(cd));
         }
-        let names = end_to_end(c, "ours end to end (score pose, diffusion, refined)", "baselines end to end (regression pose and latent, refined)");
+        let names = end_to_end(c, "ours end to end (score pose, diffusion, {rounds} rounds)", "baselines end to end (regression pose and latent, {rounds} rounds)");
         for (name, r) in names {
             if let Some(last) = r.by_round.last() {
                 let input = "partial view, estimated pose";
-                row(cat, name, "reconstruction", input, last.views.to_string(), [cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m)]);
+                row(cat, &name, "reconstruction", input, last.views.to_string(), [cd(&last.cd_w), cd(&last.cd_s), cd(&last.cd_m)]);
             }
         }
         for p in paper_numbers::shape_rows(suite.name(), cat) {
@@ -141,7 +143,7 @@ fn pose_table(suite: Suite, all: &[CategoryReports]) -> Table {
                 stat(&s.ms, 1.0, 0),
             ]);
         }
-        for (name, r) in end_to_end(c, "ours, end to end (refined)", "baselines, end to end (refined)") {
+        for (name, r) in end_to_end(c, "ours, end to end ({rounds} rounds)", "baselines, end to end ({rounds} rounds)") {
             if let Some(last) = r.by_round.last() {
                 let (rot, trans) = (stat(&last.rotation_deg, 1.0, 2), stat(&last.translation_m, 100.0, 2));
                 t.row(vec![cat(), name.into(), rot, trans, joint(last), "-".into(), "-".into(), format!("{:.0}", r.times.total_ms())]);
