@@ -61,9 +61,10 @@ pub struct ReconstructArgs {
     #[arg(long, default_value_t = 1.0, value_parser = parse_mode_switch_ratio)]
     pub mode_switch_ratio: f32,
     /// Trust region of the refinement: the base rotation stays within this many degrees of the
-    /// pose module's estimate (default: unbounded).
+    /// pose module's estimate; `none` lifts it [default: the model set's inference.toml, else
+    /// none].
     #[arg(long, value_parser = parse_max_rotation_deg)]
-    pub max_rotation_deg: Option<f32>,
+    pub max_rotation_deg: Option<RotationBound>,
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]
     pub sampler: SamplerArg,
@@ -100,11 +101,18 @@ pub fn parse_mode_switch_ratio(text: &str) -> std::result::Result<f32, String> {
     }
 }
 
-/// `--max-rotation-deg`: a finite angle of at least 0 degrees.
-pub fn parse_max_rotation_deg(text: &str) -> std::result::Result<f32, String> {
+/// A `--max-rotation-deg` value: degrees, or none (unbounded).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct RotationBound(pub Option<f32>);
+
+/// `--max-rotation-deg`: a finite angle of at least 0 degrees, or `none` (unbounded).
+pub fn parse_max_rotation_deg(text: &str) -> std::result::Result<RotationBound, String> {
+    if text == "none" {
+        return Ok(RotationBound(None));
+    }
     match text.parse::<f32>() {
-        Ok(d) if d.is_finite() && d >= 0.0 => Ok(d),
-        _ => Err(format!("expected an angle of 0 degrees or more, not '{text}'")),
+        Ok(d) if d.is_finite() && d >= 0.0 => Ok(RotationBound(Some(d))),
+        _ => Err(format!("expected an angle of 0 degrees or more, or 'none', not '{text}'")),
     }
 }
 
@@ -133,7 +141,9 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     cfg.seed = a.seed;
     cfg.pose_modes = a.pose_modes.max(1);
     cfg.mode_switch_ratio = a.mode_switch_ratio;
-    cfg.refine.max_rotation_deg = a.max_rotation_deg;
+    if let Some(RotationBound(d)) = a.max_rotation_deg {
+        cfg.refine.max_rotation_deg = d;
+    }
     cfg.latent_fit = a.fit.over(cfg.latent_fit)?;
     if let Some(n) = a.samples {
         cfg.samples = n.max(1);

@@ -190,6 +190,19 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     assert!(fitted_by_set.len() == 1 && fitted_by_set[0]["fitted"].is_number(), "{fitted_by_set:?}");
     let by_flags = rounds_of(&["--rounds", "2", "--fit-latent", "0"]);
     assert!(!by_flags.is_empty() && by_flags.len() <= 2 && by_flags.iter().all(|r| r["fitted"].is_null()), "{by_flags:?}");
+    // The set's trust region reaches the refinement; `--max-rotation-deg none` lifts it.
+    std::fs::write(&settings, "rounds = 1\nmax_rotation_deg = 0.5\n").unwrap();
+    let bound_of = |extra: &[&str]| -> serde_json::Value {
+        let o = tmp.path().join("rec-bound");
+        let mut args = vec!["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--force", "--out", o.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        ok(&kinediff(&args));
+        let c: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(o.join("config.json")).unwrap()).unwrap();
+        c["recon"]["refine"]["max_rotation_deg"].clone()
+    };
+    assert_eq!(bound_of(&[]).as_f64(), Some(0.5));
+    assert!(bound_of(&["--max-rotation-deg", "none"]).is_null());
+    assert_eq!(bound_of(&["--max-rotation-deg", "3"]).as_f64(), Some(3.0));
     std::fs::write(&settings, "rounds = -1\n").unwrap();
     let e = err(&kinediff(&["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", tmp.path().join("rec-bad").to_str().unwrap()]));
     assert!(e.contains("inference.toml"), "{e}");

@@ -20,7 +20,7 @@ use kinediff_model::shape_prior::train::{VaeLogLine, run_identity};
 use kinediff_model::training::checkpoint::{
     CheckpointHeader, RunIdentity, latest_checkpoint, read_checkpoint_info, write_checkpoint,
 };
-use kinediff_model::training::model_kind::KA_VAE_KIND;
+use kinediff_model::training::model_kind::{KA_VAE_KIND, LATENT_DIFFUSION_KIND};
 use kinediff_model::{KaVae, ModelError, RunConfig, TrainOptions, train_vae};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
@@ -111,6 +111,11 @@ fn configs_parse_and_typos_are_refused() {
     assert_ne!(a.identity_hash(), b.identity_hash());
 }
 
+/// The latent run beside a set's `vae/`.
+fn entry_latent(vae: &Path) -> PathBuf {
+    vae.parent().unwrap().join("latent")
+}
+
 #[test]
 fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -126,6 +131,11 @@ fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it
         let info = kinediff_model::training::checkpoint::read_checkpoint_info(&dir, &[KA_VAE_KIND]).unwrap();
         let cat = info.header.category.clone();
         assert_eq!(cpu.for_category(&cat).unwrap().identity_hash(), info.header.config_hash, "{}", dir.display());
+        // Its latent model too, with the category's `[category.C.latent_train]` applied.
+        let latent = entry_latent(&dir);
+        let l = kinediff_model::training::checkpoint::read_checkpoint_info(&latent, &[LATENT_DIFFUSION_KIND]).unwrap();
+        let want = kinediff_model::training::run_config::config_hash_for(LATENT_DIFFUSION_KIND, &cpu.for_category(&cat).unwrap());
+        assert_eq!(want, l.header.config_hash, "{}", latent.display());
         checked.push(cat);
     }
     assert!(checked.iter().any(|c| c == "laptop") && checked.iter().any(|c| c == "stapler"), "{checked:?}");

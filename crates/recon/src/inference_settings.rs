@@ -1,7 +1,7 @@
 //! A model set's own inference settings, `DIR/inference.toml`: what was measured to work best
 //! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
 //! package start from (their flags override them). Absent, every setting takes its default:
-//! 5 refinement rounds, no latent fit.
+//! 5 refinement rounds, an unbounded refinement, no latent fit.
 
 use crate::error::{ReconError, Result};
 use kinediff_model::shape_prior::inference::LatentFit;
@@ -27,6 +27,9 @@ pub const DEFAULT_ROUNDS: usize = 5;
 pub struct InferenceSettings {
     /// Refinement rounds (0: the modules' first answer).
     pub rounds: usize,
+    /// The refinement's trust region (degrees; [`crate::refine::RefineConfig::max_rotation_deg`]):
+    /// none, unbounded.
+    pub max_rotation_deg: Option<f32>,
     /// The latent fit of every refinement round (`iterations = 0`: none); keys not given take
     /// [`ROUND_FIT`]'s values.
     #[serde(deserialize_with = "over_round_fit")]
@@ -35,7 +38,7 @@ pub struct InferenceSettings {
 
 impl Default for InferenceSettings {
     fn default() -> Self {
-        Self { rounds: DEFAULT_ROUNDS, latent_fit: ROUND_FIT }
+        Self { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT }
     }
 }
 
@@ -64,6 +67,9 @@ impl InferenceSettings {
                 format!("latent_fit: lr must be positive, pull at least 0 and points at least 1 (got {f:?})"),
             ));
         }
+        if settings.max_rotation_deg.is_some_and(|d| !(d.is_finite() && d >= 0.0)) {
+            return Err(ReconError::input(&path, format!("max_rotation_deg: expected an angle of 0 degrees or more (got {:?})", settings.max_rotation_deg)));
+        }
         Ok(settings)
     }
 }
@@ -82,9 +88,10 @@ mod tests {
 
     #[test]
     fn absent_settings_fit_nothing_and_given_ones_override_the_round_defaults() {
-        assert_eq!(load(None).unwrap(), InferenceSettings { rounds: DEFAULT_ROUNDS, latent_fit: ROUND_FIT });
+        assert_eq!(load(None).unwrap(), InferenceSettings { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT });
         assert_eq!(load(Some("")).unwrap(), InferenceSettings::default());
         assert_eq!(load(Some("rounds = 3\n")).unwrap(), InferenceSettings { rounds: 3, ..Default::default() });
+        assert_eq!(load(Some("max_rotation_deg = 2.0\n")).unwrap().max_rotation_deg, Some(2.0));
         let s = load(Some("[latent_fit]\niterations = 20\npull = 0.01\n")).unwrap().latent_fit;
         assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
     }
@@ -98,6 +105,8 @@ mod tests {
             "rounds = -1\n",
             "rounds = 2.5\n",
             "[rounds]\n",
+            "max_rotation_deg = -1.0\n",
+            "max_rotation_deg = nan\n",
             "[latent_fit\n",
         ] {
             let e = load(Some(bad)).unwrap_err().to_string();

@@ -70,8 +70,8 @@ fn unit_ratio() -> f32 {
 }
 
 impl ReconConfig {
-    /// The defaults for `models`: the rounds and latent fit of the set's `inference.toml` (5
-    /// rounds and no fit without one), the latent run's strided sampler and sample count, two
+    /// The defaults for `models`: the rounds, trust region and latent fit of the set's
+    /// `inference.toml` (5 rounds, unbounded and no fit without one), the latent run's strided sampler and sample count, two
     /// pose modes (docs/history/results-2026.md, "Two pose modes").
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
@@ -80,7 +80,7 @@ impl ReconConfig {
             sampler: Sampler::Strided(s.strided_steps.max(1)),
             samples: s.samples.max(1),
             seed: 0,
-            refine: RefineConfig::default(),
+            refine: RefineConfig { max_rotation_deg: models.inference.max_rotation_deg, ..RefineConfig::default() },
             pose_modes: 2,
             mode_switch_ratio: 1.0,
             latent_fit: models.inference.latent_fit,

@@ -27,9 +27,10 @@ pub struct ReconArgs {
     /// objective (`kinediff reconstruct --mode-switch-ratio`).
     #[arg(long, default_value_t = 1.0, value_parser = crate::reconstruct_cmd::parse_mode_switch_ratio)]
     mode_switch_ratio: f32,
-    /// Trust region of the refinement in degrees (`kinediff reconstruct --max-rotation-deg`).
+    /// Trust region of the refinement in degrees, or `none` (`kinediff reconstruct
+    /// --max-rotation-deg`) [default: the model set's inference.toml, else none].
     #[arg(long, value_parser = crate::reconstruct_cmd::parse_max_rotation_deg)]
-    max_rotation_deg: Option<f32>,
+    max_rotation_deg: Option<crate::reconstruct_cmd::RotationBound>,
     /// Evaluate at most this many views (spread evenly).
     #[arg(long)]
     views: Option<usize>,
@@ -63,7 +64,9 @@ pub fn run(a: ReconArgs) -> Result<()> {
     recon.seed = a.seed;
     recon.pose_modes = a.pose_modes.max(1);
     recon.mode_switch_ratio = a.mode_switch_ratio;
-    recon.refine.max_rotation_deg = a.max_rotation_deg;
+    if let Some(crate::reconstruct_cmd::RotationBound(d)) = a.max_rotation_deg {
+        recon.refine.max_rotation_deg = d;
+    }
     recon.latent_fit = a.fit.over(recon.latent_fit)?;
     let opts = EvalReconOptions { data: a.data.clone(), max_views: a.views, recon, mesh_samples: a.mesh_samples };
     let bar = Bar::new(&format!("reconstructing {} test views", models.category()));

@@ -42,6 +42,12 @@ pub struct LatentTrainConfig {
     pub pose_noise_deg: f32,
     /// Standard deviation of the translation noise of the canonicalising pose (metres).
     pub pose_noise_m: f32,
+    /// Scale each view by one of [`SCALE_LEVELS`] factors log-evenly spaced in `[lo, hi]`, its
+    /// target the KA-VAE's Z of the complete cloud scaled alike (`None`: no scaling). For a
+    /// size-normalised KA-VAE trained with `train.scale_augmentation`, so that the latent model
+    /// sees the sizes the decoder covers, not only the training instances' own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale_augmentation: Option<[f32; 2]>,
     /// Views with fewer points are left out.
     pub min_points: usize,
     /// A checkpoint every this many steps (and at the end).
@@ -52,6 +58,15 @@ pub struct LatentTrainConfig {
     pub seed: u64,
     /// Compute device.
     pub device: DeviceChoice,
+}
+
+/// The scales of `latent.train.scale_augmentation`: each (instance, state) is encoded once per
+/// level, so the targets are exact and the KA-VAE runs only while the data loads.
+pub const SCALE_LEVELS: usize = 7;
+
+/// The [`SCALE_LEVELS`] factors log-evenly spaced from `lo` to `hi`.
+pub fn scale_levels([lo, hi]: [f32; 2]) -> Vec<f32> {
+    (0..SCALE_LEVELS).map(|i| (lo.ln() + (hi.ln() - lo.ln()) * i as f32 / (SCALE_LEVELS - 1) as f32).exp()).collect()
 }
 
 /// Sampling settings (not part of the identity hash).
@@ -132,6 +147,11 @@ impl LatentConfig {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(format!("{name} = {v} must be a non-negative number"));
             }
+        }
+        if let Some([lo, hi]) = t.scale_augmentation
+            && !(lo > 0.0 && lo <= hi && hi.is_finite())
+        {
+            return Err(format!("latent.train.scale_augmentation = [{lo}, {hi}] must be 0 < lo <= hi"));
         }
         Ok(())
     }

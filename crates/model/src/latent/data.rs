@@ -69,6 +69,10 @@ pub struct LatentDataset {
     pub views: PoseDataset,
     /// The KA-VAE's Z0 per (instance, state), raw (not standardised).
     pub targets: BTreeMap<(usize, usize), Vec<f32>>,
+    /// The scales a training view is drawn at (`latent.train.scale_augmentation`; empty: none).
+    pub scales: Vec<f32>,
+    /// Z0 of each (instance, state)'s complete cloud scaled by each of `scales`, in that order.
+    pub scaled_targets: BTreeMap<(usize, usize), Vec<Vec<f32>>>,
 }
 
 /// A batch on the host.
@@ -101,39 +105,80 @@ impl LatentDataset {
                 vae.scale()
             )));
         }
-        let manifest = Manifest::load(dir)?;
         let mut targets = BTreeMap::new();
-        for s in &views.samples {
-            if targets.contains_key(&(s.instance, s.state)) {
-                continue;
-            }
-            let st = manifest
-                .state(s.instance, s.state)
-                .ok_or_else(|| ModelError::Invalid(format!("{}: view {} has no state entry", dir.display(), s.id)))?;
-            let truth = read_truth(dir, st)?;
-            let z = vae.encode(&truth.points, derive_seed(0x2E0, &[s.instance as u64, s.state as u64]))?;
-            targets.insert((s.instance, s.state), z);
-        }
-        Ok(Self { views, targets })
+        for_each_truth(dir, &views, |key, points| {
+            targets.insert(key, vae.encode(points, target_seed(key))?);
+            Ok(())
+        })?;
+        Ok(Self { views, targets, scales: Vec::new(), scaled_targets: BTreeMap::new() })
     }
 
-    /// The standardisation of this dataset's targets.
+    /// The dataset with every view drawn at one of `scales`: each (instance, state)'s complete
+    /// cloud is scaled about the canonical origin and encoded once per scale (exact targets, as
+    /// the KA-VAE's own scale augmentation keeps its SDF targets exact).
+    pub fn with_scales(mut self, dir: &Path, scales: Vec<f32>, vae: &TrainedVae) -> Result<Self> {
+        let mut scaled = BTreeMap::new();
+        for_each_truth(dir, &self.views, |key, points| {
+            let zs = scales
+                .iter()
+                .map(|&f| vae.encode(&points.iter().map(|p| *p * f).collect::<Vec<_>>(), target_seed(key)))
+                .collect::<Result<Vec<_>>>()?;
+            scaled.insert(key, zs);
+            Ok(())
+        })?;
+        self.scales = scales;
+        self.scaled_targets = scaled;
+        Ok(self)
+    }
+
+    /// The standardisation of this dataset's targets (the scaled ones included).
     pub fn stats(&self) -> ZStats {
-        ZStats::of(&self.targets.values().collect::<Vec<_>>())
+        let all: Vec<&Vec<f32>> = self.targets.values().chain(self.scaled_targets.values().flatten()).collect();
+        ZStats::of(&all)
     }
 
     /// Batch `step`: `batch` views drawn with replacement, canonicalised with a perturbed pose.
     pub fn batch(&self, seed: u64, step: u64, batch: usize, points: usize, noise: (f32, f32), stats: &ZStats) -> LatentBatch {
         let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x1A7, step]));
+        let mut srng = ChaCha8Rng::seed_from_u64(derive_seed(seed, &[0x5CA, step]));
         let mut clouds = Vec::with_capacity(batch);
         let mut target = Vec::new();
         for _ in 0..batch {
             let s = &self.views.samples[rng.random_range(0..self.views.samples.len())];
             let pose = perturb_pose(&s.truth.base, noise.0, noise.1, &mut rng);
-            let c = canonicalise(&s.points, &pose, self.views.scale);
+            let mut c = canonicalise(&s.points, &pose, self.views.scale);
+            let mut z = &self.targets[&(s.instance, s.state)];
+            if !self.scales.is_empty() {
+                // Its own stream, so that the views and poses are those of an unscaled run.
+                let k = srng.random_range(0..self.scales.len());
+                c.iter_mut().for_each(|p| *p *= self.scales[k]);
+                z = &self.scaled_targets[&(s.instance, s.state)][k];
+            }
             clouds.push(subsample(&c, points, &mut rng));
-            target.extend(stats.normalise(&self.targets[&(s.instance, s.state)]));
+            target.extend(stats.normalise(z));
         }
         LatentBatch { clouds, target }
     }
+}
+
+/// The encoder's seed of the target of `(instance, state)`.
+fn target_seed((instance, state): (usize, usize)) -> u64 {
+    derive_seed(0x2E0, &[instance as u64, state as u64])
+}
+
+/// Calls `f` once per (instance, state) that `views` show, with its complete surface cloud
+/// (canonical metres).
+fn for_each_truth(dir: &Path, views: &PoseDataset, mut f: impl FnMut((usize, usize), &[Vec3]) -> Result<()>) -> Result<()> {
+    let manifest = Manifest::load(dir)?;
+    let mut seen = std::collections::BTreeSet::new();
+    for s in &views.samples {
+        if !seen.insert((s.instance, s.state)) {
+            continue;
+        }
+        let st = manifest
+            .state(s.instance, s.state)
+            .ok_or_else(|| ModelError::Invalid(format!("{}: view {} has no state entry", dir.display(), s.id)))?;
+        f((s.instance, s.state), &read_truth(dir, st)?.points)?;
+    }
+    Ok(())
 }

@@ -6,7 +6,7 @@
 
 use crate::baselines::latent_regression::{LatentRegressionNet, regression_loss};
 use crate::error::{ModelError, Result};
-use crate::latent::config::LatentConfig;
+use crate::latent::config::{LatentConfig, scale_levels};
 use crate::latent::data::{LatentDataset, ZStats};
 use crate::latent::loss::{LatentTerms, diffusion_loss};
 use crate::latent::model::LatentDiffusionNet;
@@ -106,11 +106,16 @@ pub fn latent_section(config: &RunConfig) -> Result<&LatentConfig> {
 
 /// Trains (or resumes) a latent model. Inputs, output folder and checkpoint are checked first.
 pub fn train_latent(opts: &LatentTrainOptions) -> Result<LatentTrainSummary> {
-    let cfg = &opts.config;
-    cfg.validate().map_err(|what| ModelError::config("<config>", what))?;
-    let l = latent_section(cfg)?;
+    opts.config.validate().map_err(|what| ModelError::config("<config>", what))?;
     let vae = TrainedVae::load(&opts.vae)?;
+    // The category's `[category.C.latent_train]` applied, as the KA-VAE's own tables are.
+    let cfg = &opts.config.for_category(vae.category())?;
+    let l = latent_section(cfg)?;
     let data = LatentDataset::load(&opts.data, PoseSelection::Training, l.train.min_points, &vae)?;
+    let data = match l.train.scale_augmentation {
+        Some(range) => data.with_scales(&opts.data, scale_levels(range), &vae)?,
+        None => data,
+    };
     let stats = data.stats();
     let kind = opts.method.kind();
     let identity = RunIdentity {

@@ -43,7 +43,8 @@ pub struct RunConfig {
     /// The A-SDF-style baseline (optional section; its own identity hash).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub asdf: Option<AsdfConfig>,
-    /// Per-category changes to `[model]` and `[train]` (`[category.box.model]`, `[category.box.train]`), applied by
+    /// Per-category changes to `[model]`, `[train]` and `[latent.train]` (`[category.box.model]`,
+    /// `[category.box.train]`, `[category.box.latent_train]`), applied by
     /// [`RunConfig::for_category`] when a KA-VAE of that category is trained; empty by default.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub category: BTreeMap<String, CategoryOverride>,
@@ -59,6 +60,10 @@ pub struct CategoryOverride {
     /// `[train]` keys and their values for this category (the KA-VAE's training only).
     #[serde(default, skip_serializing_if = "toml::Table::is_empty")]
     pub train: toml::Table,
+    /// `[latent.train]` keys and their values for this category (`[category.drawer.latent_train]`;
+    /// the latent model's training only).
+    #[serde(default, skip_serializing_if = "toml::Table::is_empty")]
+    pub latent_train: toml::Table,
 }
 
 impl RunConfig {
@@ -102,6 +107,14 @@ impl RunConfig {
             let mut train = toml::Table::try_from(&self.train).map_err(|e| format!("{at}: {e}"))?;
             train.extend(over.train.clone());
             out.train = train.try_into().map_err(|e| format!("{at}: {e}"))?;
+            out.validate().map_err(|what| format!("{at}: {what}"))?;
+        }
+        if !over.latent_train.is_empty() {
+            let at = format!("category.{category}.latent_train");
+            let latent = out.latent.as_mut().ok_or_else(|| format!("{at}: the config has no [latent] section"))?;
+            let mut train = toml::Table::try_from(&latent.train).map_err(|e| format!("{at}: {e}"))?;
+            train.extend(over.latent_train.clone());
+            latent.train = train.try_into().map_err(|e| format!("{at}: {e}"))?;
             out.validate().map_err(|what| format!("{at}: {what}"))?;
         }
         Ok(out)
