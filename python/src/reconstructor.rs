@@ -26,7 +26,8 @@ use std::time::Instant;
 ///     from, else models/<category> under the working directory (kinediff.default_models_dir()).
 /// rounds: joint-centric refinement rounds after the first estimate (0: the modules' first answer).
 ///     Default: the model set's inference.toml, as the CLI (5 without one). The rounds' trust
-///     region is the set's too (inference.toml max_rotation_deg; none without one).
+///     region is the set's too (inference.toml max_rotation_deg; none without one), and so is its
+///     meshing (inference.toml [mesh], e.g. closed part meshes; the KA-VAE's own without one).
 /// pose_modes: how many of the pose hypotheses' densest rotation modes are each completed and
 ///     refined, the best fit kept (1: the densest only; 2 also tries a nearly symmetric object's flip).
 /// seed: seed of every random choice; the same seed on the same input gives the same result.

@@ -1,9 +1,10 @@
-//! Command-line overrides of the meshing settings, shared by `generate`, `eval vae`, `eval latent`, `eval floor` and
-//! `reconstruct-canonical`.
+//! Command-line overrides of the meshing settings, shared by `generate`, `reconstruct`,
+//! `reconstruct-canonical` and `eval vae`, `latent`, `recon` and `floor`. Each default below is the
+//! KA-VAE run config's, under a model set's own `[mesh]` (its inference.toml) where one is loaded.
 
 use kinediff_geom::isosurface::Extractor;
 
-/// Overrides of the run's meshing settings.
+/// Overrides of the meshing settings.
 #[derive(clap::Args, Clone, Copy, Debug, serde::Serialize)]
 pub struct MeshArgs {
     /// Cells per side of the coarsest meshing grid (default: the run config's `mesh.coarse`).
@@ -26,9 +27,10 @@ pub struct MeshArgs {
     pub mesh_extractor: Option<ExtractorArg>,
     /// Mesh every part from its own SDF into its own closed, watertight mesh (by marching
     /// tetrahedra unless --mesh-extractor says otherwise) instead of meshing the object once
-    /// and splitting its faces by part.
-    #[arg(long)]
-    pub mesh_closed_parts: bool,
+    /// and splitting its faces by part; `--mesh-closed-parts false` splits the object (by surface
+    /// nets) where the model set's inference.toml closes the parts.
+    #[arg(long, value_name = "BOOL", num_args = 0..=1, default_missing_value = "true")]
+    pub mesh_closed_parts: Option<bool>,
 }
 
 /// `--mesh-extractor` values.
@@ -48,29 +50,17 @@ impl MeshArgs {
 
     /// `base` with the overrides applied.
     pub fn over(&self, base: &kinediff_model::MeshConfig) -> kinediff_model::MeshConfig {
-        let mut cfg = base.clone();
-        if let Some(c) = self.mesh_coarse {
-            cfg.coarse = c;
-        }
-        if let Some(l) = self.mesh_levels {
-            cfg.levels = l;
-        }
-        if let Some(m) = self.mesh_min_component {
-            cfg.min_component = m;
-        }
-        if let Some(l) = self.mesh_lipschitz {
-            cfg.lipschitz = l;
-        }
-        if self.mesh_closed_parts {
-            cfg.closed_parts = true;
-            cfg.extractor = Extractor::MarchingTetrahedra;
-        }
-        if let Some(e) = self.mesh_extractor {
-            cfg.extractor = match e {
+        kinediff_model::MeshOverrides {
+            coarse: self.mesh_coarse,
+            levels: self.mesh_levels,
+            min_component: self.mesh_min_component,
+            lipschitz: self.mesh_lipschitz,
+            extractor: self.mesh_extractor.map(|e| match e {
                 ExtractorArg::SurfaceNets => Extractor::SurfaceNets,
                 ExtractorArg::MarchingTetrahedra => Extractor::MarchingTetrahedra,
-            };
+            }),
+            closed_parts: self.mesh_closed_parts,
         }
-        cfg
+        .over(base)
     }
 }

@@ -190,19 +190,26 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     assert!(fitted_by_set.len() == 1 && fitted_by_set[0]["fitted"].is_number(), "{fitted_by_set:?}");
     let by_flags = rounds_of(&["--rounds", "2", "--fit-latent", "0"]);
     assert!(!by_flags.is_empty() && by_flags.len() <= 2 && by_flags.iter().all(|r| r["fitted"].is_null()), "{by_flags:?}");
-    // The set's trust region reaches the refinement; `--max-rotation-deg none` lifts it.
-    std::fs::write(&settings, "rounds = 1\nmax_rotation_deg = 0.5\n").unwrap();
-    let bound_of = |extra: &[&str]| -> serde_json::Value {
-        let o = tmp.path().join("rec-bound");
+    // The config.json of a reconstruction with the set's settings and `extra` flags.
+    let config_of = |extra: &[&str]| -> serde_json::Value {
+        let o = tmp.path().join("rec-config");
         let mut args = vec!["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--force", "--out", o.to_str().unwrap()];
         args.extend_from_slice(extra);
         ok(&kinediff(&args));
-        let c: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(o.join("config.json")).unwrap()).unwrap();
-        c["recon"]["refine"]["max_rotation_deg"].clone()
+        serde_json::from_str(&std::fs::read_to_string(o.join("config.json")).unwrap()).unwrap()
     };
+    // The set's trust region reaches the refinement; `--max-rotation-deg none` lifts it.
+    std::fs::write(&settings, "rounds = 1\nmax_rotation_deg = 0.5\n").unwrap();
+    let bound_of = |extra: &[&str]| config_of(extra)["recon"]["refine"]["max_rotation_deg"].clone();
     assert_eq!(bound_of(&[]).as_f64(), Some(0.5));
     assert!(bound_of(&["--max-rotation-deg", "none"]).is_null());
     assert_eq!(bound_of(&["--max-rotation-deg", "3"]).as_f64(), Some(3.0));
+    // The set's [mesh] reaches the mesher (closed parts, marching tetrahedra); the flag splits again.
+    std::fs::write(&settings, "rounds = 0\n[mesh]\nclosed_parts = true\n").unwrap();
+    let closed = config_of(&[])["mesh"].clone();
+    assert!(closed["closed_parts"] == true && closed["extractor"] == "marching_tetrahedra", "{closed}");
+    let split = config_of(&["--mesh-closed-parts", "false"])["mesh"].clone();
+    assert!(split["closed_parts"] == false && split["extractor"] == "surface_nets", "{split}");
     std::fs::write(&settings, "rounds = -1\n").unwrap();
     let e = err(&kinediff(&["reconstruct", "--category", "laptop", "--models", &m, "--input", view.to_str().unwrap(), "--out", tmp.path().join("rec-bad").to_str().unwrap()]));
     assert!(e.contains("inference.toml"), "{e}");
@@ -268,6 +275,14 @@ fn demo_reconstructs_an_unseen_laptop_with_the_committed_models() {
     assert!(rot < 1.8, "base rotation error {rot} deg: {line}");
     assert!(trans_mm < 25.0, "translation error {trans_mm} mm: {line}");
     assert!((lid - lid_true).abs() < 0.9, "lid angle {lid} vs {lid_true}: {line}");
+    // The committed laptop set closes its parts (models/laptop/inference.toml [mesh]): each part
+    // is one watertight body, as trimesh counts it.
+    let parts: Vec<_> = std::fs::read_dir(out.join("reconstruction/parts")).unwrap().map(|e| e.unwrap().path()).collect();
+    assert_eq!(parts.len(), 2, "{parts:?}");
+    for p in &parts {
+        let t = kinediff_geom::mesh_topology::Topology::of(&kinediff_geom::mesh_io::read_ply(p).unwrap());
+        assert!(t.faces > 0 && t.open_edges == 0 && t.non_manifold_edges == 0 && t.inconsistent_edges == 0 && t.bodies == 1, "{}: {t:?}", p.display());
+    }
     // Run again: the earlier demo is replaced (it carries kinediff's marker).
     ok(&kinediff(&["demo", "--out", out.to_str().unwrap()]));
     assert!(out.join(".kinediff-output.json").is_file() && out.join("reconstruction/result.json").is_file());

@@ -28,7 +28,7 @@ pub mod training;
 pub use burn;
 pub use error::{ModelError, Result};
 pub use nn::kinematics::Kinematics;
-pub use shape_prior::config::{MeshConfig, ModelConfig, TrainConfig};
+pub use shape_prior::config::{MeshConfig, MeshOverrides, ModelConfig, TrainConfig};
 pub use shape_prior::inference::TrainedVae;
 pub use shape_prior::ka_vae::{KaVae, VaeOutput};
 pub use shape_prior::train::{TrainOptions, TrainSummary, train_vae};

@@ -1,10 +1,11 @@
 //! A model set's own inference settings, `DIR/inference.toml`: what was measured to work best
 //! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
 //! package start from (their flags override them). Absent, every setting takes its default:
-//! 5 refinement rounds, an unbounded refinement, no latent fit.
+//! 5 refinement rounds, an unbounded refinement, no latent fit, the KA-VAE's own meshing.
 
 use crate::error::{ReconError, Result};
 use kinediff_model::shape_prior::inference::LatentFit;
+use kinediff_model::{MeshConfig, MeshOverrides};
 use serde::{Deserialize, Deserializer, Serialize, de::Error as _};
 use std::path::Path;
 
@@ -34,11 +35,13 @@ pub struct InferenceSettings {
     /// [`ROUND_FIT`]'s values.
     #[serde(deserialize_with = "over_round_fit")]
     pub latent_fit: LatentFit,
+    /// Meshing settings over the KA-VAE run config's `[mesh]` (e.g. `closed_parts = true`).
+    pub mesh: MeshOverrides,
 }
 
 impl Default for InferenceSettings {
     fn default() -> Self {
-        Self { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT }
+        Self { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT, mesh: MeshOverrides::default() }
     }
 }
 
@@ -70,6 +73,7 @@ impl InferenceSettings {
         if settings.max_rotation_deg.is_some_and(|d| !(d.is_finite() && d >= 0.0)) {
             return Err(ReconError::input(&path, format!("max_rotation_deg: expected an angle of 0 degrees or more (got {:?})", settings.max_rotation_deg)));
         }
+        settings.mesh.over(&MeshConfig::default()).validate().map_err(|what| ReconError::input(&path, what))?;
         Ok(settings)
     }
 }
@@ -88,12 +92,17 @@ mod tests {
 
     #[test]
     fn absent_settings_fit_nothing_and_given_ones_override_the_round_defaults() {
-        assert_eq!(load(None).unwrap(), InferenceSettings { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT });
+        assert_eq!(
+            load(None).unwrap(),
+            InferenceSettings { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT, mesh: MeshOverrides::default() }
+        );
         assert_eq!(load(Some("")).unwrap(), InferenceSettings::default());
         assert_eq!(load(Some("rounds = 3\n")).unwrap(), InferenceSettings { rounds: 3, ..Default::default() });
         assert_eq!(load(Some("max_rotation_deg = 2.0\n")).unwrap().max_rotation_deg, Some(2.0));
         let s = load(Some("[latent_fit]\niterations = 20\npull = 0.01\n")).unwrap().latent_fit;
         assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
+        let m = load(Some("[mesh]\nclosed_parts = true\n")).unwrap().mesh;
+        assert_eq!(m, MeshOverrides { closed_parts: Some(true), ..Default::default() });
     }
 
     #[test]
@@ -108,6 +117,9 @@ mod tests {
             "max_rotation_deg = -1.0\n",
             "max_rotation_deg = nan\n",
             "[latent_fit\n",
+            "[mesh]\nclosed = true\n",
+            "[mesh]\nlevels = 9\n",
+            "[mesh]\nmin_component = 2.0\n",
         ] {
             let e = load(Some(bad)).unwrap_err().to_string();
             assert!(e.contains(INFERENCE_FILE), "{bad:?}: {e}");

@@ -50,8 +50,15 @@ impl ModelSet {
         };
         let mut set = Self::from_dirs(&sub(POSE_DIR)?, &sub(VAE_DIR)?, &sub(LATENT_DIR)?)?;
         set.dir = dir.to_path_buf();
-        set.inference = InferenceSettings::load(dir)?;
+        set.set_inference(InferenceSettings::load(dir)?)?;
         Ok(set)
+    }
+
+    /// Takes `settings` as the set's own, their `[mesh]` over the KA-VAE's meshing.
+    pub fn set_inference(&mut self, settings: InferenceSettings) -> Result<()> {
+        self.vae.set_mesh_config(settings.mesh.over(self.vae.mesh_config()))?;
+        self.inference = settings;
+        Ok(())
     }
 
     /// Loads the three modules from their own run or checkpoint folders (e.g. a baseline in place

@@ -298,7 +298,7 @@ impl Category<'_> {
         let recon = |pose: PoseMethod, latent: LatentMethod, file: &str| -> Result<EvalReconReport> {
             report(cat, &eval_dir.join(file), resume, || {
                 let mut set = ModelSet::from_dirs(&self.pose_dir(pose), &ours.vae, &self.latent_dir(latent))?;
-                set.inference = ours.inference;
+                set.set_inference(ours.inference)?;
                 let opts = EvalReconOptions { data: data.clone(), max_views: Some(views), recon: ReconConfig::for_models(&set), mesh_samples: 30_000 };
                 Ok(eval_recon(&set, &opts, &Bar::new(&format!("  {cat}: eval recon ({file})")))?)
             })

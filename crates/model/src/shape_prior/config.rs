@@ -198,6 +198,43 @@ impl MeshConfig {
     }
 }
 
+/// Some meshing settings over a base (a model set's `[mesh]` in its inference.toml, or the
+/// `--mesh-*` flags); a key not given keeps the base's value.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeshOverrides {
+    /// [`MeshConfig::coarse`].
+    pub coarse: Option<u32>,
+    /// [`MeshConfig::levels`].
+    pub levels: Option<u32>,
+    /// [`MeshConfig::min_component`].
+    pub min_component: Option<f32>,
+    /// [`MeshConfig::lipschitz`].
+    pub lipschitz: Option<f32>,
+    /// [`MeshConfig::extractor`].
+    pub extractor: Option<Extractor>,
+    /// [`MeshConfig::closed_parts`]; given without `extractor`, it takes the extractor it is
+    /// measured with: marching tetrahedra for closed parts, surface nets for the split object.
+    pub closed_parts: Option<bool>,
+}
+
+impl MeshOverrides {
+    /// `base` with the given keys replaced.
+    pub fn over(&self, base: &MeshConfig) -> MeshConfig {
+        let mut cfg = base.clone();
+        cfg.coarse = self.coarse.unwrap_or(cfg.coarse);
+        cfg.levels = self.levels.unwrap_or(cfg.levels);
+        cfg.min_component = self.min_component.unwrap_or(cfg.min_component);
+        cfg.lipschitz = self.lipschitz.unwrap_or(cfg.lipschitz);
+        if let Some(closed) = self.closed_parts {
+            cfg.closed_parts = closed;
+            cfg.extractor = if closed { Extractor::MarchingTetrahedra } else { Extractor::SurfaceNets };
+        }
+        cfg.extractor = self.extractor.unwrap_or(cfg.extractor);
+        cfg
+    }
+}
+
 impl MeshConfig {
     /// Nodes per side of the fine lattice.
     pub fn fine_nodes(&self) -> u64 {
@@ -323,5 +360,26 @@ impl TrainConfig {
             return Err(format!("train.scale_augmentation = [{lo}, {hi}] must be 0 < lo <= hi"));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overrides_replace_only_their_keys_and_closed_parts_brings_its_extractor() {
+        let base = MeshConfig { coarse: 24, ..MeshConfig::default() };
+        assert_eq!(MeshOverrides::default().over(&base), base);
+        let closed = MeshOverrides { closed_parts: Some(true), ..Default::default() }.over(&base);
+        assert_eq!(closed, MeshConfig { coarse: 24, ..MeshConfig::closed() });
+        let split = MeshOverrides { closed_parts: Some(false), levels: Some(3), ..Default::default() }.over(&closed);
+        assert_eq!(split, MeshConfig { coarse: 24, levels: 3, ..MeshConfig::default() });
+        let named = MeshOverrides { closed_parts: Some(true), extractor: Some(Extractor::SurfaceNets), ..Default::default() };
+        let named = named.over(&base);
+        assert!(named.closed_parts && named.extractor == Extractor::SurfaceNets);
+        let parsed: MeshOverrides = toml::from_str("closed_parts = true\nmin_component = 0.1\n").unwrap();
+        assert_eq!(parsed, MeshOverrides { closed_parts: Some(true), min_component: Some(0.1), ..Default::default() });
+        assert!(toml::from_str::<MeshOverrides>("bound = 2.0\n").is_err(), "keys outside the overridable ones are refused");
     }
 }

@@ -9,8 +9,8 @@ const DENSITIES: &[(&str, f32)] = &[
     ("dishwasher", 400.0),
     ("scissors", 1200.0),
     ("drawer", 160.0),
-    ("box", 150.0),
-    ("stapler", 2000.0),
+    ("box", 550.0),
+    ("stapler", 1600.0),
     ("cutter", 1500.0),
 ];
 
