@@ -84,8 +84,9 @@ impl RunConfig {
         Ok(cfg)
     }
 
-    /// The config a KA-VAE of `category` trains with: `[category.<category>.model]` applied
-    /// over `[model]`, and the per-category tables dropped (so the fingerprint is that of the
+    /// The config a model of `category` trains with: `[category.<category>.model]`, `.train`
+    /// and `.latent_train` applied over `[model]`, `[train]` and `[latent.train]`, and the
+    /// per-category tables dropped (so the fingerprint is that of the
     /// resolved config alone; a category without an override keeps the config's own).
     pub fn for_category(&self, category: &str) -> Result<Self> {
         self.apply_category(category).map_err(|what| ModelError::config("<config>", what))
@@ -96,25 +97,19 @@ impl RunConfig {
         let mut out = self.clone();
         out.category.clear();
         let Some(over) = self.category.get(category) else { return Ok(out) };
+        // An unknown key is refused by each section's own deny_unknown_fields, with its name.
         let at = format!("category.{category}.model");
-        let mut model = toml::Table::try_from(&self.model).map_err(|e| format!("{at}: {e}"))?;
-        // An unknown key is refused by [model]'s and [train]'s own deny_unknown_fields, with its name.
-        model.extend(over.model.clone());
-        out.model = model.try_into().map_err(|e| format!("{at}: {e}"))?;
+        out.model = merged(&self.model, &over.model, &at)?;
         out.validate().map_err(|what| format!("{at}: {what}"))?;
         if !over.train.is_empty() {
             let at = format!("category.{category}.train");
-            let mut train = toml::Table::try_from(&self.train).map_err(|e| format!("{at}: {e}"))?;
-            train.extend(over.train.clone());
-            out.train = train.try_into().map_err(|e| format!("{at}: {e}"))?;
+            out.train = merged(&self.train, &over.train, &at)?;
             out.validate().map_err(|what| format!("{at}: {what}"))?;
         }
         if !over.latent_train.is_empty() {
             let at = format!("category.{category}.latent_train");
             let latent = out.latent.as_mut().ok_or_else(|| format!("{at}: the config has no [latent] section"))?;
-            let mut train = toml::Table::try_from(&latent.train).map_err(|e| format!("{at}: {e}"))?;
-            train.extend(over.latent_train.clone());
-            latent.train = train.try_into().map_err(|e| format!("{at}: {e}"))?;
+            latent.train = merged(&latent.train, &over.latent_train, &at)?;
             out.validate().map_err(|what| format!("{at}: {what}"))?;
         }
         Ok(out)
@@ -187,4 +182,11 @@ pub fn config_hash_for(kind: &str, config: &RunConfig) -> String {
         },
         _ => config.identity_hash(),
     }
+}
+
+/// `base` with the keys of `keys` replaced, as the section `at` names them in messages.
+fn merged<T: Serialize + serde::de::DeserializeOwned>(base: &T, keys: &toml::Table, at: &str) -> std::result::Result<T, String> {
+    let mut table = toml::Table::try_from(base).map_err(|e| format!("{at}: {e}"))?;
+    table.extend(keys.clone());
+    table.try_into().map_err(|e| format!("{at}: {e}"))
 }
