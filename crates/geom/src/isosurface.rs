@@ -14,7 +14,7 @@ use crate::mesh::TriMesh;
 use fast_surface_nets::ndshape::RuntimeShape;
 use fast_surface_nets::{SurfaceNetsBuffer, surface_nets};
 use glam::Vec3;
-use std::collections::HashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 /// A signed distance field sampled on a regular grid (negative inside).
 #[derive(Clone, Debug, PartialEq)]
@@ -186,7 +186,7 @@ pub fn extract_isosurface_adaptive_with(
     let fine_dims = fine_cells.map(|c| c + 1);
     let hf = h0 / factor as f32;
 
-    let mut lattice = SparseLattice { values: HashMap::new(), evaluated: 0, bounds_min, hf };
+    let mut lattice = SparseLattice { values: FxHashMap::default(), evaluated: 0, bounds_min, hf };
 
     // Level 0: the dense coarse grid, kept as an array for the background interpolation.
     let coarse_dims = cells0.map(|c| c + 1);
@@ -219,7 +219,7 @@ pub fn extract_isosurface_adaptive_with(
         let step = factor >> l;
         let half = step / 2;
         let mut new_nodes = Vec::new();
-        let mut pending = std::collections::HashSet::new();
+        let mut pending = FxHashSet::default();
         for c in &active {
             for dz in 0..3 {
                 for dy in 0..3 {
@@ -244,7 +244,7 @@ pub fn extract_isosurface_adaptive_with(
 
     // Bucket the refined cells by the chunks they touch; chunks touched by none lie wholly in
     // unrefined coarse cells, which share one sign, so they hold no surface.
-    let mut buckets: HashMap<[u32; 3], Vec<(u32, [u32; 3])>> = HashMap::new();
+    let mut buckets: FxHashMap<[u32; 3], Vec<(u32, [u32; 3])>> = FxHashMap::default();
     let n_chunks = fine_dims.map(chunks_along);
     for (li, cells) in known.iter().enumerate() {
         let level = li as u32 + 1;
@@ -327,7 +327,7 @@ pub fn extract_isosurface_adaptive_with(
 
 /// Evaluated nodes of the fine lattice, keyed by their packed fine index.
 struct SparseLattice {
-    values: HashMap<u64, f32>,
+    values: FxHashMap<u64, f32>,
     evaluated: usize,
     bounds_min: Vec3,
     hf: f32,
@@ -485,7 +485,7 @@ fn extract_chunks(
     let mut mesh = TriMesh::default();
     // Global cube (padded coordinates) -> vertex of the output: chunks overlap by one cube layer
     // and must share the vertices of those cubes.
-    let mut cube_to_vertex: HashMap<u64, u32> = HashMap::new();
+    let mut cube_to_vertex: FxHashMap<u64, u32> = FxHashMap::default();
     let mut local_to_global: Vec<u32> = Vec::new();
     for &chunk in chunks {
         arr.fill(PAD * spacing);
@@ -667,6 +667,16 @@ mod tests {
         v
     }
 
+    /// The largest distance between the i-th vertices of two meshes, each sorted by position.
+    fn vertex_gap(a: &TriMesh, b: &TriMesh) -> f32 {
+        let to_vec = |p: &[u32; 3]| Vec3::from_array(p.map(f32::from_bits));
+        sorted_vertices(a)
+            .iter()
+            .zip(&sorted_vertices(b))
+            .map(|(p, q)| to_vec(p).distance(to_vec(q)))
+            .fold(0.0f32, f32::max)
+    }
+
     #[test]
     fn adaptive_matches_dense_with_far_fewer_evaluations() {
         let (c, r) = (Vec3::new(0.03, -0.05, 0.02), 0.55);
@@ -685,15 +695,41 @@ mod tests {
         let dense = extract_isosurface(&grid).unwrap();
         assert_eq!(mesh.faces.len(), dense.faces.len());
         assert_eq!(mesh.vertices.len(), dense.vertices.len());
-        let (a, b) = (sorted_vertices(&mesh), sorted_vertices(&dense));
-        let max_diff = a
-            .iter()
-            .zip(&b)
-            .map(|(p, q)| Vec3::from_array(p.map(f32::from_bits)).distance(Vec3::from_array(q.map(f32::from_bits))))
-            .fold(0.0f32, f32::max);
-        assert!(max_diff < 1e-5, "vertices differ by {max_diff}");
+        let gap = vertex_gap(&mesh, &dense);
+        assert!(gap < 1e-5, "vertices differ by {gap}");
         let (l1, l2) = chamfer_to_sphere(&mesh, c, r);
         assert!(l1 < 0.05 * h as f64 && l2 < 1e-6, "chamfer {l1} {l2}");
+    }
+
+    /// The model sets' lattice (16 coarse cells refined 3 times) against the KA-VAE's (32
+    /// refined twice): the same 129-node fine lattice, so for a distance field the same mesh, and
+    /// fewer evaluations, as the coarse nodes far from a hollow carcass's walls are skipped.
+    #[test]
+    fn a_coarser_start_refined_once_more_gives_the_same_mesh_from_fewer_evaluations() {
+        let cuboid = |p: Vec3, half: Vec3| {
+            let q = p.abs() - half;
+            q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
+        };
+        // A closed carcass with walls of 1.3 fine cells (0.02 units).
+        let field = move |p: Vec3| cuboid(p, Vec3::new(0.5, 0.4, 0.45)).max(-cuboid(p, Vec3::new(0.48, 0.38, 0.43)));
+        let batched = |pts: &[Vec3]| pts.iter().map(|p| field(*p)).collect::<Vec<f32>>();
+        let b = Vec3::splat(1.05);
+        let (fine, fine_stats) =
+            extract_isosurface_adaptive_with(Extractor::MarchingTetrahedra, &batched, -b, b, 32, 2).unwrap();
+        let (start16, stats16) =
+            extract_isosurface_adaptive_with(Extractor::MarchingTetrahedra, &batched, -b, b, 16, 3).unwrap();
+        assert_eq!(fine_stats.fine_dims, stats16.fine_dims);
+        assert!(
+            stats16.evaluated * 10 < fine_stats.evaluated * 9,
+            "16 x 3 evaluated {}, 32 x 2 {}",
+            stats16.evaluated,
+            fine_stats.evaluated
+        );
+        assert!(!fine.is_empty() && crate::mesh_topology::Topology::of(&fine).is_watertight());
+        assert_eq!(fine.faces.len(), start16.faces.len());
+        assert_eq!(fine.vertices.len(), start16.vertices.len());
+        let gap = vertex_gap(&fine, &start16);
+        assert!(gap < 1e-5, "vertices differ by {gap}");
     }
 
     #[test]

@@ -7,7 +7,7 @@
 
 use crate::mesh::TriMesh;
 use glam::Vec3;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// Corner `o` of a cube (bit 0 = +x, bit 1 = +y, bit 2 = +z) as an offset.
 fn corner(o: usize) -> [i64; 3] {
@@ -32,7 +32,7 @@ const T_MIN: f32 = 1e-3;
 pub struct TetMesher {
     /// The mesh so far, in world coordinates.
     pub mesh: TriMesh,
-    edge_vertex: HashMap<(u64, u64), u32>,
+    edge_vertex: FxHashMap<(u64, u64), u32>,
     origin: Vec3,
     spacing: f32,
 }
@@ -40,7 +40,7 @@ pub struct TetMesher {
 impl TetMesher {
     /// An empty mesher for a lattice at `origin` with node spacing `spacing`.
     pub fn new(origin: Vec3, spacing: f32) -> Self {
-        Self { mesh: TriMesh::default(), edge_vertex: HashMap::new(), origin, spacing }
+        Self { mesh: TriMesh::default(), edge_vertex: FxHashMap::default(), origin, spacing }
     }
 
     /// Meshes the cubes `[0, owned)^3` of a chunk array of `side^3` values (x fastest) whose
@@ -73,21 +73,33 @@ impl TetMesher {
 
     /// The surface of one tetrahedron of (global node, value) corners.
     fn tet(&mut self, c: [([i64; 3], f32); 4], key: &dyn Fn([i64; 3]) -> u64) {
-        let (ins, outs): (Vec<usize>, Vec<usize>) = (0..4).partition(|&i| c[i].1 < 0.0);
-        let tris: Vec<[(usize, usize); 3]> = match (ins.len(), outs.len()) {
-            (1, 3) => vec![[(ins[0], outs[0]), (ins[0], outs[1]), (ins[0], outs[2])]],
-            (3, 1) => vec![[(ins[0], outs[0]), (ins[1], outs[0]), (ins[2], outs[0])]],
+        // Corners split into inside (negative) and outside, each in corner order; fixed arrays,
+        // as this runs for every tetrahedron the surface crosses.
+        let (mut ins, mut outs) = ([0usize; 4], [0usize; 4]);
+        let (mut ni, mut no) = (0, 0);
+        for i in 0..4 {
+            if c[i].1 < 0.0 {
+                ins[ni] = i;
+                ni += 1;
+            } else {
+                outs[no] = i;
+                no += 1;
+            }
+        }
+        let (tris, n_tris): ([[(usize, usize); 3]; 2], usize) = match (ni, no) {
+            (1, 3) => ([[(ins[0], outs[0]), (ins[0], outs[1]), (ins[0], outs[2])]; 2], 1),
+            (3, 1) => ([[(ins[0], outs[0]), (ins[1], outs[0]), (ins[2], outs[0])]; 2], 1),
             (2, 2) => {
                 let (a, b, p, q) = (ins[0], ins[1], outs[0], outs[1]);
-                vec![[(a, p), (a, q), (b, q)], [(a, p), (b, q), (b, p)]]
+                ([[(a, p), (a, q), (b, q)], [(a, p), (b, q), (b, p)]], 2)
             }
             _ => return,
         };
         // Outward: from the inside corners' centroid towards the outside corners'.
         let pos = |i: usize| self.origin + self.spacing * Vec3::new(c[i].0[0] as f32, c[i].0[1] as f32, c[i].0[2] as f32);
         let centroid = |idx: &[usize]| idx.iter().map(|&i| pos(i)).sum::<Vec3>() / idx.len() as f32;
-        let outward = centroid(&outs) - centroid(&ins);
-        for t in tris {
+        let outward = centroid(&outs[..no]) - centroid(&ins[..ni]);
+        for t in &tris[..n_tris] {
             let ids = t.map(|(i, o)| self.vertex(c[i], c[o], key));
             let p = ids.map(|v| self.mesh.vertices[v as usize]);
             let face = if (p[1] - p[0]).cross(p[2] - p[0]).dot(outward) >= 0.0 { ids } else { [ids[0], ids[2], ids[1]] };

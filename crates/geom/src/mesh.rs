@@ -99,7 +99,7 @@ impl TriMesh {
 
     /// True when every undirected edge is shared by exactly two faces (a closed surface).
     pub fn is_closed(&self) -> bool {
-        let mut count: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+        let mut count: rustc_hash::FxHashMap<(u32, u32), u32> = Default::default();
         for f in &self.faces {
             for k in 0..3 {
                 let (a, b) = (f[k], f[(k + 1) % 3]);
@@ -158,17 +158,22 @@ impl TriMesh {
                 }
             }
         }
-        let mut ids = std::collections::HashMap::new();
+        // Component number by root vertex, in order of first appearance.
+        let mut ids = vec![u32::MAX; self.vertices.len()];
+        let mut n = 0u32;
         let comp = self
             .faces
             .iter()
             .map(|f| {
-                let r = find(&mut parent, f[0]);
-                let n = ids.len() as u32;
-                *ids.entry(r).or_insert(n)
+                let r = find(&mut parent, f[0]) as usize;
+                if ids[r] == u32::MAX {
+                    ids[r] = n;
+                    n += 1;
+                }
+                ids[r]
             })
             .collect();
-        (comp, ids.len())
+        (comp, n as usize)
     }
 
     /// Which faces belong to a component whose area is at least `min_fraction` of the largest
@@ -177,7 +182,7 @@ impl TriMesh {
     /// faces to compare every piece with the largest.
     pub fn large_component_faces(&self, min_fraction: f32, face_groups: &[u32]) -> Vec<bool> {
         let (comp, n) = self.face_components();
-        let mut area: Vec<std::collections::HashMap<u32, f64>> = vec![Default::default(); n];
+        let mut area: Vec<rustc_hash::FxHashMap<u32, f64>> = vec![Default::default(); n];
         for (i, &c) in comp.iter().enumerate() {
             let g = face_groups.get(i).copied().unwrap_or(0);
             *area[c as usize].entry(g).or_default() += self.face_area(i) as f64;
@@ -193,7 +198,7 @@ impl TriMesh {
                 (group, m.values().sum())
             })
             .collect();
-        let mut largest: std::collections::HashMap<u32, f64> = Default::default();
+        let mut largest: rustc_hash::FxHashMap<u32, f64> = Default::default();
         for &(g, a) in &summary {
             let e = largest.entry(g).or_default();
             *e = e.max(a);

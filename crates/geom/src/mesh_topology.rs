@@ -4,8 +4,8 @@
 //! Vertices at the same position count as one, as trimesh merges them on load.
 
 use crate::mesh::TriMesh;
+use rustc_hash::FxHashMap;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
 
 /// Topology counts of one mesh.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -26,7 +26,7 @@ impl Topology {
     /// Counts the topology of `mesh`.
     pub fn of(mesh: &TriMesh) -> Self {
         // Weld by exact position.
-        let mut ids: HashMap<[u32; 3], u32> = HashMap::new();
+        let mut ids: FxHashMap<[u32; 3], u32> = FxHashMap::default();
         let weld: Vec<u32> = mesh
             .vertices
             .iter()
@@ -41,26 +41,26 @@ impl Topology {
             .map(|f| f.map(|v| weld[v as usize]))
             .filter(|[a, b, c]| a != b && b != c && a != c)
             .collect();
-        // Per undirected edge: the faces using it and how many traverse it low -> high.
-        let mut edges: HashMap<(u32, u32), (Vec<u32>, usize)> = HashMap::new();
+        // Every face's three edges as (low, high, face, traversed low -> high), sorted so that
+        // the faces sharing an undirected edge are adjacent: one sort, no allocation per edge.
+        let mut edges: Vec<(u32, u32, u32, bool)> = Vec::with_capacity(faces.len() * 3);
         for (i, f) in faces.iter().enumerate() {
             for k in 0..3 {
                 let (a, b) = (f[k], f[(k + 1) % 3]);
-                let e = edges.entry((a.min(b), a.max(b))).or_default();
-                e.0.push(i as u32);
-                e.1 += usize::from(a < b);
+                edges.push((a.min(b), a.max(b), i as u32, a < b));
             }
         }
+        edges.sort_unstable();
         let mut t = Topology { faces: faces.len(), ..Default::default() };
         let mut parent: Vec<u32> = (0..faces.len() as u32).collect();
-        for (users, forward) in edges.values() {
+        for users in edges.chunk_by(|x, y| (x.0, x.1) == (y.0, y.1)) {
             match users.len() {
                 1 => t.open_edges += 1,
-                2 => t.inconsistent_edges += usize::from(*forward != 1),
+                2 => t.inconsistent_edges += usize::from(users.iter().filter(|e| e.3).count() != 1),
                 _ => t.non_manifold_edges += 1,
             }
             for w in users.windows(2) {
-                union(&mut parent, w[0], w[1]);
+                union(&mut parent, w[0].2, w[1].2);
             }
         }
         t.bodies = (0..faces.len() as u32).filter(|&i| find(&mut parent, i) == i).count();

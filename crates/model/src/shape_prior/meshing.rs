@@ -11,8 +11,8 @@ use glam::Vec3;
 use kinediff_geom::TriMesh;
 use kinediff_geom::isosurface::extract_isosurface_adaptive_with;
 use rayon::prelude::*;
+use rustc_hash::FxHashMap;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
 /// A field of per-part signed distances in the normalised canonical frame.
@@ -78,9 +78,11 @@ impl CoarseBounds {
 /// What meshing one shape cost.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct MeshStats {
-    /// Seconds spent in the field (decoder) for the lattice and the vertex labels.
+    /// Seconds spent in the field (decoder) for the lattice and the vertex labels (summed over
+    /// parts where they are meshed at once, so with `extract_s` it may exceed the wall time).
     pub decode_s: f64,
-    /// Seconds spent iso-surfacing, labelling and splitting (everything but the decoder).
+    /// Seconds spent iso-surfacing, labelling and splitting (everything but the decoder; summed
+    /// over parts likewise).
     pub extract_s: f64,
     /// Field evaluations (lattice nodes + vertices).
     pub evaluated: usize,
@@ -153,77 +155,20 @@ fn decode_dense(field: &dyn PartField, cfg: &MeshConfig, pts: &[Vec3], one: Opti
 fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
     let k = field.n_parts();
     let start = Instant::now();
-    let decode_time = RefCell::new(Duration::ZERO);
-    let failure: RefCell<Option<ModelError>> = RefCell::new(None);
-    let evaluations = RefCell::new(0usize);
-    let b = Vec3::splat(cfg.bound);
-    let mut parts = Vec::with_capacity(k);
-    let mut evaluated = 0;
-    let mut fine_nodes = 0;
     let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
-    let mut dilations = Vec::with_capacity(k);
-    for part in 0..k {
-        // Decoded values by position, so that meshing the part again at another level decodes
-        // only the nodes it did not decode before.
-        let cache: RefCell<HashMap<[u32; 3], f32>> = RefCell::new(HashMap::new());
-        let clipped = |pts: &[Vec3]| -> Vec<f32> {
-            let todo: Vec<Vec3> = {
-                let c = cache.borrow();
-                pts.iter().filter(|p| !c.contains_key(&p.to_array().map(f32::to_bits))).copied().collect()
-            };
-            let t = Instant::now();
-            *evaluations.borrow_mut() += todo.len();
-            let v = decode_dense(field, cfg, &todo, Some(part)).unwrap_or_else(|e| {
-                failure.borrow_mut().get_or_insert(e);
-                vec![1.0; todo.len()]
-            });
-            *decode_time.borrow_mut() += t.elapsed();
-            let mut c = cache.borrow_mut();
-            for (p, s) in todo.iter().zip(v) {
-                c.insert(p.to_array().map(f32::to_bits), s.max(p.length() - cfg.clip_radius));
-            }
-            pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
-        };
-        // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
-        // (half a cell, then a cell) until one body holds most of its surface; a part that no
-        // dilation joins (pieces far apart) is kept undilated. Either way every body above
-        // `min_component` of the largest is kept, as the split object keeps its pieces:
-        // dropping them would lose real surface.
-        let mut undilated = None;
-        let mut chosen = None;
-        for dilation in DILATIONS {
-            let tau = dilation * cell;
-            let f = |pts: &[Vec3]| clipped(pts).into_iter().map(|v| v - tau).collect::<Vec<f32>>();
-            let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &f, -b, b, cfg.coarse, cfg.levels)
-                .map_err(|e| ModelError::Invalid(format!("meshing part {part}: {e}")))?;
-            if let Some(e) = failure.borrow_mut().take() {
-                return Err(e);
-            }
-            evaluated += iso.evaluated;
-            fine_nodes = iso.fine_dims[0];
-            if largest_body_share(&mesh) >= ONE_BODY_SHARE {
-                chosen = Some((mesh, dilation));
-                break;
-            }
-            undilated.get_or_insert(mesh);
-        }
-        // The pieces left beside the main body (under a tenth of the area) are kept when they
-        // are sizeable: small rims and lenses are surface the metrics and a user need.
-        let (mesh, dilation) = chosen.unwrap_or_else(|| (undilated.unwrap_or_default(), 0.0));
-        let mut body = large_bodies(&mesh, cfg.min_component);
-        // The dilation joined the pieces; its offset would fatten the whole part by `tau` (a
-        // cell is most of a thin frame's thickness). Each vertex goes back along its normal, so
-        // the topology of the dilated level stays and the surface returns near the part's own.
-        if dilation > 0.0 {
-            let tau = dilation * cell;
-            let normals = body.vertex_normals();
-            for (v, n) in body.vertices.iter_mut().zip(normals) {
-                *v -= n * tau;
-            }
-        }
-        parts.push(body);
-        dilations.push(dilation);
-    }
+    // The parts are meshed at once: iso-surfacing runs on one core, and the decoder calls of
+    // one part fill the cores another part's surfacing leaves idle.
+    let meshed: Vec<ClosedPart> =
+        (0..k).into_par_iter().map(|part| mesh_closed_part(field, cfg, part, cell)).collect::<Result<_>>()?;
+    let mut decode_s: f64 = meshed.iter().map(|m| m.decode_s).sum();
+    let mut extract_s: f64 = meshed.iter().map(|m| m.extract_s).sum();
+    let mut part_evaluations: usize = meshed.iter().map(|m| m.evaluations).sum();
+    let evaluated = meshed.iter().map(|m| m.evaluated).sum();
+    let fine_nodes = meshed.last().map_or(0, |m| m.fine_nodes);
+    let dilations = meshed.iter().map(|m| m.dilation).collect();
+    let mut parts: Vec<TriMesh> = meshed.into_iter().map(|m| m.mesh).collect();
+    let t_rest = Instant::now();
+    let mut decode_rest = Duration::ZERO;
     // The faces of each part that lie inside another part are internal: left out of the
     // object mesh (which the metrics and previews sample), kept in the closed part meshes. Only
     // vertices within another part's bounding box are decoded for it.
@@ -232,13 +177,14 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
         let Some((lo, hi)) = parts[j].bounds() else { continue };
         let (lo, hi) = (lo - Vec3::splat(cell), hi + Vec3::splat(cell));
         for (label, m) in parts.iter().enumerate().filter(|(l, _)| *l != j) {
-            let near: Vec<usize> =
-                (0..m.vertices.len()).filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all()).collect();
+            let near: Vec<usize> = (0..m.vertices.len())
+                .filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all())
+                .collect();
             let pts: Vec<Vec3> = near.iter().map(|&v| m.vertices[v]).collect();
             let t = Instant::now();
             let sdf = decode_dense(field, cfg, &pts, Some(j))?;
-            *decode_time.borrow_mut() += t.elapsed();
-            *evaluations.borrow_mut() += pts.len();
+            decode_rest += t.elapsed();
+            part_evaluations += pts.len();
             for (&v, s) in near.iter().zip(sdf) {
                 inside_other[label][v] |= s < -0.25 * cell;
             }
@@ -256,17 +202,109 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
     for v in object.vertices.iter_mut().chain(parts.iter_mut().flat_map(|p| p.vertices.iter_mut())) {
         *v *= scale;
     }
+    decode_s += decode_rest.as_secs_f64();
+    extract_s += (t_rest.elapsed() - decode_rest).as_secs_f64();
+    // Parts meshed at once may sum to more than the wall time; never less than it.
+    let wall = start.elapsed().as_secs_f64();
+    if decode_s + extract_s < wall {
+        extract_s = wall - decode_s;
+    }
+    let stats = MeshStats { decode_s, extract_s, evaluated, part_evaluations, fine_nodes, dilation_cells: dilations };
+    Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
+}
+
+/// One part's closed mesh and what it cost.
+struct ClosedPart {
+    mesh: TriMesh,
+    /// The dilation (fine cells) it was taken at.
+    dilation: f32,
+    /// Points given to the iso-surfacer, over every dilation tried.
+    evaluated: usize,
+    /// Points decoded (each node once, whatever the dilations).
+    evaluations: usize,
+    fine_nodes: u32,
+    decode_s: f64,
+    extract_s: f64,
+}
+
+/// Part `part` meshed alone from its own SDF (clipped to the ball), at the first dilation that
+/// joins it into one body (see [`DILATIONS`]), its vertices moved back by that dilation.
+fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: f32) -> Result<ClosedPart> {
+    let start = Instant::now();
+    let decode_time = RefCell::new(Duration::ZERO);
+    let failure: RefCell<Option<ModelError>> = RefCell::new(None);
+    let evaluations = RefCell::new(0usize);
+    let b = Vec3::splat(cfg.bound);
+    let mut evaluated = 0;
+    let mut fine_nodes = 0;
+    // Decoded values by position, so that meshing the part again at another level decodes
+    // only the nodes it did not decode before.
+    let cache: RefCell<FxHashMap<[u32; 3], f32>> = RefCell::new(FxHashMap::default());
+    let clipped = |pts: &[Vec3]| -> Vec<f32> {
+        let todo: Vec<Vec3> = {
+            let c = cache.borrow();
+            pts.iter().filter(|p| !c.contains_key(&p.to_array().map(f32::to_bits))).copied().collect()
+        };
+        let t = Instant::now();
+        *evaluations.borrow_mut() += todo.len();
+        let v = decode_dense(field, cfg, &todo, Some(part)).unwrap_or_else(|e| {
+            failure.borrow_mut().get_or_insert(e);
+            vec![1.0; todo.len()]
+        });
+        *decode_time.borrow_mut() += t.elapsed();
+        let mut c = cache.borrow_mut();
+        for (p, s) in todo.iter().zip(v) {
+            c.insert(p.to_array().map(f32::to_bits), s.max(p.length() - cfg.clip_radius));
+        }
+        pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
+    };
+    // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
+    // (half a cell, then a cell) until one body holds most of its surface; a part that no
+    // dilation joins (pieces far apart) is kept undilated. Either way every body above
+    // `min_component` of the largest is kept, as the split object keeps its pieces:
+    // dropping them would lose real surface.
+    let mut undilated = None;
+    let mut chosen = None;
+    for dilation in DILATIONS {
+        let tau = dilation * cell;
+        let f = |pts: &[Vec3]| clipped(pts).into_iter().map(|v| v - tau).collect::<Vec<f32>>();
+        let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &f, -b, b, cfg.coarse, cfg.levels)
+            .map_err(|e| ModelError::Invalid(format!("meshing part {part}: {e}")))?;
+        if let Some(e) = failure.borrow_mut().take() {
+            return Err(e);
+        }
+        evaluated += iso.evaluated;
+        fine_nodes = iso.fine_dims[0];
+        if largest_body_share(&mesh) >= ONE_BODY_SHARE {
+            chosen = Some((mesh, dilation));
+            break;
+        }
+        undilated.get_or_insert(mesh);
+    }
+    // The pieces left beside the main body (under a tenth of the area) are kept when they
+    // are sizeable: small rims and lenses are surface the metrics and a user need.
+    let (mesh, dilation) = chosen.unwrap_or_else(|| (undilated.unwrap_or_default(), 0.0));
+    let mut body = large_bodies(&mesh, cfg.min_component);
+    // The dilation joined the pieces; its offset would fatten the whole part by `tau` (a
+    // cell is most of a thin frame's thickness). Each vertex goes back along its normal, so
+    // the topology of the dilated level stays and the surface returns near the part's own.
+    if dilation > 0.0 {
+        let tau = dilation * cell;
+        let normals = body.vertex_normals();
+        for (v, n) in body.vertices.iter_mut().zip(normals) {
+            *v -= n * tau;
+        }
+    }
     let decode_s = decode_time.into_inner().as_secs_f64();
-    let part_evaluations = evaluations.into_inner();
-    let stats = MeshStats {
+    Ok(ClosedPart {
+        mesh: body,
+        dilation,
+        evaluated,
+        evaluations: evaluations.into_inner(),
+        fine_nodes,
         decode_s,
         extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
-        evaluated,
-        part_evaluations,
-        fine_nodes,
-        dilation_cells: dilations,
-    };
-    Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
+    })
 }
 
 /// Dilations (in fine cells) a part is meshed at, in turn, until one body holds most of it.
