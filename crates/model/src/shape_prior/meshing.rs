@@ -154,7 +154,6 @@ fn decode_dense(field: &dyn PartField, cfg: &MeshConfig, pts: &[Vec3], one: Opti
 /// kept; the object mesh holds the part faces that lie outside every other part.
 fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
     let k = field.n_parts();
-    let start = Instant::now();
     let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
     // The parts are meshed at once: iso-surfacing runs on one core, and the decoder calls of
     // one part fill the cores another part's surfacing leaves idle.
@@ -204,11 +203,6 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
     }
     decode_s += decode_rest.as_secs_f64();
     extract_s += (t_rest.elapsed() - decode_rest).as_secs_f64();
-    // Parts meshed at once may sum to more than the wall time; never less than it.
-    let wall = start.elapsed().as_secs_f64();
-    if decode_s + extract_s < wall {
-        extract_s = wall - decode_s;
-    }
     let stats = MeshStats { decode_s, extract_s, evaluated, part_evaluations, fine_nodes, dilation_cells: dilations };
     Ok(PartMeshes { object, vertex_labels, face_labels, parts, stats })
 }
@@ -241,22 +235,32 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
     // only the nodes it did not decode before.
     let cache: RefCell<FxHashMap<[u32; 3], f32>> = RefCell::new(FxHashMap::default());
     let clipped = |pts: &[Vec3]| -> Vec<f32> {
-        let todo: Vec<Vec3> = {
+        // One lookup a point: cached values are taken at once, the others decoded together.
+        let mut out = vec![0.0f32; pts.len()];
+        let mut todo: Vec<usize> = Vec::new();
+        {
             let c = cache.borrow();
-            pts.iter().filter(|p| !c.contains_key(&p.to_array().map(f32::to_bits))).copied().collect()
-        };
+            for (i, p) in pts.iter().enumerate() {
+                match c.get(&p.to_array().map(f32::to_bits)) {
+                    Some(&v) => out[i] = v,
+                    None => todo.push(i),
+                }
+            }
+        }
+        let todo_pts: Vec<Vec3> = todo.iter().map(|&i| pts[i]).collect();
         let t = Instant::now();
         *evaluations.borrow_mut() += todo.len();
-        let v = decode_dense(field, cfg, &todo, Some(part)).unwrap_or_else(|e| {
+        let v = decode_dense(field, cfg, &todo_pts, Some(part)).unwrap_or_else(|e| {
             failure.borrow_mut().get_or_insert(e);
             vec![1.0; todo.len()]
         });
         *decode_time.borrow_mut() += t.elapsed();
         let mut c = cache.borrow_mut();
-        for (p, s) in todo.iter().zip(v) {
-            c.insert(p.to_array().map(f32::to_bits), s.max(p.length() - cfg.clip_radius));
+        for ((&i, p), s) in todo.iter().zip(&todo_pts).zip(v) {
+            out[i] = s.max(p.length() - cfg.clip_radius);
+            c.insert(p.to_array().map(f32::to_bits), out[i]);
         }
-        pts.iter().map(|p| c[&p.to_array().map(f32::to_bits)]).collect()
+        out
     };
     // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
     // (half a cell, then a cell) until one body holds most of its surface; a part that no
