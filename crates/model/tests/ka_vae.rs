@@ -691,6 +691,18 @@ fn fitting_the_latent_brings_the_decoded_surface_to_the_cloud() {
     let fitted = vae.fit_latent(&z, &cloud, &st.q, &joints, &fit, 0).unwrap();
     let [before, after] = fitted.mean_abs_sdf_m;
     assert!(after < 0.9 * before, "mean |SDF| at the cloud {before} -> {after}");
+    // The fit decodes its points in two halves; its mean |SDF| before any step is the mean over
+    // all of them, each half weighed by its share (5 points: halves of 3 and 2).
+    let five = LatentFit { iterations: 1, points: 5, ..fit };
+    let [before, _] = vae.fit_latent(&z, &cloud, &st.q, &joints, &five, 7).unwrap().mean_abs_sdf_m;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(kinediff_data::dataset::derive_seed(7, &[0xF17]));
+    let drawn: Vec<Vec3> = (0..5).map(|_| cloud[rng.random_range(0..cloud.len())]).collect();
+    let (sdf, _) = vae.field(&z, &st.q, &joints).unwrap().sdf_and_labels(&drawn).unwrap();
+    let direct = sdf.iter().map(|v| v.abs()).sum::<f32>() / 5.0;
+    assert!(
+        (before - direct).abs() <= 1e-4 * direct.max(1e-6),
+        "the fit's mean |SDF| {before} against {direct} decoded at once"
+    );
     // Far too large a step throws Z about; the best iterate, at worst the start, comes back.
     let wild = LatentFit { iterations: 8, lr: 5.0, pull: 0.0, ..LatentFit::default() };
     let [before, after] = vae.fit_latent(&z, &cloud, &st.q, &joints, &wild, 0).unwrap().mean_abs_sdf_m;

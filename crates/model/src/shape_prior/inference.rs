@@ -231,16 +231,28 @@ impl TrainedVae {
         let s = self.scale();
         let n = fit.points.max(1);
         let v: Vec<f32> = (0..n).flat_map(|_| (cloud[rng.random_range(0..cloud.len())] / s).to_array()).collect();
-        let x = Tensor::<3>::from_data(TensorData::new(v, [1, n, 3]), dev);
-        let start = Tensor::<2>::from_data(TensorData::new(z.to_vec(), [1, z.len()]), dev);
-        let mean_abs = |z: &Tensor<2>| {
+        // The points in two halves, decoded on two threads at once: one small batch leaves the
+        // backend's own threads half idle (docs/RESULTS.md "Times and memory").
+        let halves: Vec<Tensor<3>> = v
+            .chunks(3 * n.div_ceil(2))
+            .map(|h| Tensor::<3>::from_data(TensorData::new(h.to_vec(), [1, h.len() / 3, 3]), dev))
+            .collect();
+        // Mean |SDF| (normalised units) of one half at `cur`, and its gradient unless `last`.
+        let half_fit = |x: &Tensor<3>, cur: &[f32], last: bool| -> Result<(f32, Vec<f32>)> {
+            let zt = Tensor::<2>::from_data(TensorData::new(cur.to_vec(), [1, cur.len()]), dev).require_grad();
             let omega = self.fit_model.omega();
-            let size = omega.predict_size(z.clone());
-            omega
-                .decode_sdf(self.fit_model.fuse(z.clone(), a.clone()), x.clone(), &params, size.as_ref())
+            let size = omega.predict_size(zt.clone());
+            let m = omega
+                .decode_sdf(self.fit_model.fuse(zt.clone(), a.clone()), x.clone(), &params, size.as_ref())
                 .sdf
                 .abs()
-                .mean()
+                .mean();
+            let value = host(m.clone().detach())?[0];
+            if last {
+                return Ok((value, Vec::new()));
+            }
+            let g = zt.grad(&m.backward()).map(host).transpose()?.unwrap_or_else(|| vec![0.0; cur.len()]);
+            Ok((value, g))
         };
         let mut cur = z.to_vec();
         // Adam can step uphill; the iterate with the lowest objective is returned, so the fit
@@ -250,22 +262,35 @@ impl TrainedVae {
             (cur.clone(), f32::INFINITY, f32::NAN, f32::NAN);
         let mut adam = HostAdam::new(cur.len(), fit.lr);
         for i in 0..=fit.iterations {
-            let zt = Tensor::<2>::from_data(TensorData::new(cur.clone(), [1, cur.len()]), dev).require_grad();
-            let fit_term = mean_abs(&zt);
-            let loss = fit_term.clone() + (zt.clone() - start.clone()).powi_scalar(2).sum().mul_scalar(fit.pull);
-            let values = host(Tensor::cat(vec![fit_term.detach(), loss.clone().detach()], 0))?;
-            let (mean_abs_now, value) = (values[0] * s, values[1]);
+            let last = i == fit.iterations;
+            let parts: Vec<Result<(f32, Vec<f32>)>> = match halves.as_slice() {
+                [one] => vec![half_fit(one, &cur, last)],
+                [h0, h1] => {
+                    let (r0, r1) = rayon::join(|| half_fit(h0, &cur, last), || half_fit(h1, &cur, last));
+                    vec![r0, r1]
+                }
+                _ => unreachable!("the points are split in at most two halves"),
+            };
+            // Each half's mean weighs by its share of the points; the pull is taken on the host.
+            let (mut mean_abs, mut g) = (0f32, vec![0f32; cur.len()]);
+            for (part, x) in parts.into_iter().zip(&halves) {
+                let (m, gh) = part?;
+                let w = x.dims()[1] as f32 / n as f32;
+                mean_abs += w * m;
+                g.iter_mut().zip(&gh).for_each(|(g, gh)| *g += w * gh);
+            }
+            let pull: f32 = cur.iter().zip(z).map(|(c, z0)| (c - z0) * (c - z0)).sum::<f32>() * fit.pull;
+            let (mean_abs_now, value) = (mean_abs * s, mean_abs + pull);
             if i == 0 {
                 before = mean_abs_now;
             }
             if value < best_objective {
                 (best, best_objective, best_mean_abs) = (cur.clone(), value, mean_abs_now);
             }
-            if i == fit.iterations {
+            if last {
                 break;
             }
-            let grads = loss.backward();
-            let g = zt.grad(&grads).map(host).transpose()?.unwrap_or_else(|| vec![0.0; cur.len()]);
+            g.iter_mut().zip(cur.iter().zip(z)).for_each(|(g, (c, z0))| *g += 2.0 * fit.pull * (c - z0));
             adam.step(&mut cur, &g);
             if cur.iter().any(|v| !v.is_finite()) {
                 return Err(ModelError::Invalid(format!(
