@@ -22,6 +22,7 @@ use kinediff_data::dataset::derive_seed;
 use kinediff_geom::{Joint, KinematicTree};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -263,18 +264,11 @@ impl TrainedVae {
         let mut adam = HostAdam::new(cur.len(), fit.lr);
         for i in 0..=fit.iterations {
             let last = i == fit.iterations;
-            let parts: Vec<Result<(f32, Vec<f32>)>> = match halves.as_slice() {
-                [one] => vec![half_fit(one, &cur, last)],
-                [h0, h1] => {
-                    let (r0, r1) = rayon::join(|| half_fit(h0, &cur, last), || half_fit(h1, &cur, last));
-                    vec![r0, r1]
-                }
-                _ => unreachable!("the points are split in at most two halves"),
-            };
+            let parts: Vec<(f32, Vec<f32>)> =
+                halves.par_iter().map(|x| half_fit(x, &cur, last)).collect::<Result<_>>()?;
             // Each half's mean weighs by its share of the points; the pull is taken on the host.
             let (mut mean_abs, mut g) = (0f32, vec![0f32; cur.len()]);
-            for (part, x) in parts.into_iter().zip(&halves) {
-                let (m, gh) = part?;
+            for ((m, gh), x) in parts.into_iter().zip(&halves) {
                 let w = x.dims()[1] as f32 / n as f32;
                 mean_abs += w * m;
                 g.iter_mut().zip(&gh).for_each(|(g, gh)| *g += w * gh);
