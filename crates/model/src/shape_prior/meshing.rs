@@ -264,9 +264,9 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
     };
     // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
     // (half a cell, then a cell) until one body holds most of its surface; a part that no
-    // dilation joins (pieces far apart) is kept undilated. Either way every body above
-    // `min_component` of the largest is kept, as the split object keeps its pieces:
-    // dropping them would lose real surface.
+    // dilation joins (pieces apart) is kept undilated. Either way every body above
+    // `min_component` of the largest and near it is kept, as the split object keeps its
+    // pieces: dropping them would lose real surface.
     let mut undilated = None;
     let mut chosen = None;
     for dilation in DILATIONS {
@@ -286,9 +286,10 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
         undilated.get_or_insert(mesh);
     }
     // The pieces left beside the main body (under a tenth of the area) are kept when they
-    // are sizeable: small rims and lenses are surface the metrics and a user need.
+    // are sizeable and near it: small rims and lenses are surface the metrics and a user
+    // need; a blob far from the part is the decoder's, where no sample is near.
     let (mesh, dilation) = chosen.unwrap_or_else(|| (undilated.unwrap_or_default(), 0.0));
-    let mut body = large_bodies(&mesh, cfg.min_component);
+    let mut body = large_bodies(&mesh, cfg.min_component, DETACHED_GAP);
     // The dilation joined the pieces; its offset would fatten the whole part by `tau` (a
     // cell is most of a thin frame's thickness). Each vertex goes back along its normal, so
     // the topology of the dilated level stays and the surface returns near the part's own.
@@ -334,11 +335,33 @@ fn largest_body_share(mesh: &TriMesh) -> f64 {
     if total > 0.0 { area.iter().copied().fold(0.0, f64::max) / total } else { 0.0 }
 }
 
-/// The pieces of `mesh` whose area is at least `min_share` of its largest piece's.
-fn large_bodies(mesh: &TriMesh, min_share: f32) -> TriMesh {
+/// How far (normalised units, between bounding boxes) a side body of a closed part may lie
+/// from the part's largest body and be kept. A part is one rigid piece, so a body this far
+/// off is a stray of the decoder: on the drawer a blob 0.4 below the cabinet, which tripled
+/// CD-w on three views of 24 (docs/RESULTS.md "drawer"). About six fine cells.
+const DETACHED_GAP: f32 = 0.1;
+
+/// The pieces of `mesh` whose area is at least `min_share` of its largest piece's and whose
+/// bounding box comes within `max_gap` of the largest piece's.
+fn large_bodies(mesh: &TriMesh, min_share: f32, max_gap: f32) -> TriMesh {
     let (comp, area) = body_areas(mesh);
-    let largest = area.iter().copied().fold(0.0f64, f64::max);
-    mesh.select_faces(|i| area[comp[i] as usize] >= min_share as f64 * largest)
+    let Some(main) = (0..area.len()).max_by(|&a, &b| area[a].total_cmp(&area[b])) else { return TriMesh::default() };
+    let mut boxes = vec![(Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)); area.len()];
+    for (f, &c) in mesh.faces.iter().zip(&comp) {
+        let (lo, hi) = &mut boxes[c as usize];
+        for &v in f {
+            *lo = lo.min(mesh.vertices[v as usize]);
+            *hi = hi.max(mesh.vertices[v as usize]);
+        }
+    }
+    let (main_lo, main_hi) = boxes[main];
+    // The gap between two boxes: the length of the per-axis separation.
+    let near: Vec<bool> =
+        boxes.iter().map(|(lo, hi)| ((main_lo - *hi).max(*lo - main_hi).max(Vec3::ZERO)).length() <= max_gap).collect();
+    mesh.select_faces(|i| {
+        let c = comp[i] as usize;
+        area[c] >= min_share as f64 * area[main] && near[c]
+    })
 }
 
 /// The object's SDF meshed once, its vertices labelled by the nearest part and its faces split
@@ -597,23 +620,25 @@ mod tests {
         assert!(!inner.is_empty() && mean < 0.45 * cell, "mean distance from the mid-plane {mean} (cell {cell})");
     }
 
-    /// Two balls far apart in one part: no dilation joins them.
-    struct TwoBalls;
+    /// Two balls in one part, `gap` apart (surface to surface, along x): no dilation joins them.
+    struct TwoBalls {
+        gap: f32,
+    }
 
     impl PartField for TwoBalls {
         fn n_parts(&self) -> usize {
             1
         }
         fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
-            let (a, b) = (Vec3::new(-0.5, 0.0, 0.0), Vec3::new(0.5, 0.0, 0.0));
+            let (a, b) = (Vec3::new(-0.3, 0.0, 0.0), Vec3::new(-0.1 + self.gap + 0.15, 0.0, 0.0));
             Ok(points.iter().map(|p| ((*p - a).length() - 0.2).min((*p - b).length() - 0.15)).collect())
         }
     }
 
     #[test]
-    fn a_part_in_pieces_no_dilation_joins_keeps_every_sizeable_piece_undilated() {
+    fn a_part_in_pieces_no_dilation_joins_keeps_every_sizeable_near_piece_undilated() {
         use kinediff_geom::mesh_topology::Topology;
-        let m = mesh_parts(&TwoBalls, &MeshConfig::closed(), 1.0).unwrap();
+        let m = mesh_parts(&TwoBalls { gap: 0.06 }, &MeshConfig::closed(), 1.0).unwrap();
         let t = Topology::of(&m.parts[0]);
         assert!(t.is_watertight() && t.bodies == 2, "{t:?}");
         assert_eq!(m.stats.dilation_cells, [0.0]);
@@ -621,7 +646,18 @@ mod tests {
         assert!((m.parts[0].area() - want).abs() < 0.03 * want, "area {} against {want}", m.parts[0].area());
         // Pieces below min_component of the largest are still dropped.
         let cfg = MeshConfig { min_component: 0.9, ..MeshConfig::closed() };
-        assert_eq!(Topology::of(&mesh_parts(&TwoBalls, &cfg, 1.0).unwrap().parts[0]).bodies, 1);
+        assert_eq!(Topology::of(&mesh_parts(&TwoBalls { gap: 0.06 }, &cfg, 1.0).unwrap().parts[0]).bodies, 1);
+    }
+
+    #[test]
+    fn a_sizeable_piece_far_from_its_part_is_dropped() {
+        use kinediff_geom::mesh_topology::Topology;
+        let m = mesh_parts(&TwoBalls { gap: 0.4 }, &MeshConfig::closed(), 1.0).unwrap();
+        let t = Topology::of(&m.parts[0]);
+        assert!(t.is_watertight() && t.bodies == 1, "{t:?}");
+        // The larger ball stays.
+        let want = 4.0 * std::f32::consts::PI * 0.2f32.powi(2);
+        assert!((m.parts[0].area() - want).abs() < 0.03 * want, "area {} against {want}", m.parts[0].area());
     }
 
     struct Failing;
