@@ -338,7 +338,8 @@ fn largest_body_share(mesh: &TriMesh) -> f64 {
 /// How far (normalised units, between bounding boxes) a side body of a closed part may lie
 /// from the part's largest body and be kept. A part is one rigid piece, so a body this far
 /// off is a stray of the decoder: on the drawer a blob 0.4 below the cabinet, which tripled
-/// CD-w on three views of 24 (docs/RESULTS.md "drawer"). About six fine cells.
+/// CD-w on three views of 24 (docs/history/shape-prior-2026-12.md, section 12). About six fine
+/// cells.
 const DETACHED_GAP: f32 = 0.1;
 
 /// The pieces of `mesh` whose area is at least `min_share` of its largest piece's and whose
