@@ -99,12 +99,15 @@ fn node_count(dims: [u32; 3]) -> Result<usize, GeomError> {
 }
 
 /// What the coarse-to-fine extraction cost.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IsoStats {
     /// Number of points given to the evaluator.
     pub evaluated: usize,
     /// Nodes per axis of the fine lattice the surface was extracted on.
     pub fine_dims: [u32; 3],
+    /// Distance between neighbouring fine nodes: fine node `n` is evaluated at
+    /// `bounds_min + fine_spacing * n`.
+    pub fine_spacing: f32,
 }
 
 /// Meshes the zero level set of a dense grid by surface nets.
@@ -135,11 +138,11 @@ pub fn extract_isosurface_with(extractor: Extractor, grid: &SdfGrid) -> Result<T
 ///
 /// The box is split into cubic cells of edge `longest extent / coarse` (the grid may overhang
 /// `bounds_max` on the shorter axes). Each of `levels` rounds halves the cells that lie in the
-/// narrow band (every corner with `|f|` below the cell diagonal, or corners of both signs) and
-/// evaluates only their new nodes. Every other node of the final lattice takes the trilinear
-/// interpolation of the finest cell around it whose corners were evaluated: that cell was left
-/// unrefined, so for a distance field all its corners share a sign and one of them lies at least
-/// its diagonal from the surface, which therefore misses the cell. For a distance field the mesh
+/// narrow band (corners of both signs, or a part of the cell that no corner's `|f|` rules out, see
+/// [`in_band`]) and evaluates only their new nodes. Every other node of the final lattice takes the
+/// trilinear interpolation of the finest cell around it whose corners were evaluated: that cell
+/// was left unrefined, so for a distance field all its corners share a sign and the balls of
+/// radius `|f|` around them cover it, so the surface misses the cell. For a distance field the mesh
 /// is then identical to dense extraction on the fine lattice, at a fraction of the evaluations
 /// (see [`IsoStats`]).
 pub fn extract_isosurface_adaptive(
@@ -201,13 +204,12 @@ pub fn extract_isosurface_adaptive_with(
     lattice.evaluate(f, &nodes)?;
     let coarse_values: Vec<f32> = nodes.iter().map(|n| lattice.values[&key(*n)]).collect();
 
-    let sqrt3 = 3f32.sqrt();
     let mut active: Vec<[u32; 3]> = Vec::new();
     for z in 0..cells0[2] {
         for y in 0..cells0[1] {
             for x in 0..cells0[0] {
                 let c = [x, y, z];
-                if in_band(&lattice.corners(c, factor), h0 * sqrt3) {
+                if in_band(&lattice.corners(c, factor), h0) {
                     active.push(c);
                 }
             }
@@ -237,8 +239,8 @@ pub fn extract_isosurface_adaptive_with(
             .iter()
             .flat_map(|c| (0..8u32).map(move |o| [c[0] * 2 + (o & 1), c[1] * 2 + ((o >> 1) & 1), c[2] * 2 + (o >> 2)]))
             .collect();
-        let diag = h0 / (1u32 << (l + 1)) as f32 * sqrt3;
-        active = children.iter().copied().filter(|c| in_band(&lattice.corners(*c, half), diag)).collect();
+        let side = h0 / (1u32 << (l + 1)) as f32;
+        active = children.iter().copied().filter(|c| in_band(&lattice.corners(*c, half), side)).collect();
         known.push(children);
     }
 
@@ -322,7 +324,7 @@ pub fn extract_isosurface_adaptive_with(
             }
         }
     });
-    Ok((mesh, IsoStats { evaluated: lattice.evaluated, fine_dims }))
+    Ok((mesh, IsoStats { evaluated: lattice.evaluated, fine_dims, fine_spacing: hf }))
 }
 
 /// Evaluated nodes of the fine lattice, keyed by their packed fine index.
@@ -371,15 +373,26 @@ impl SparseLattice {
     }
 }
 
-/// Inside the narrow band, i.e. whether the surface may cross a cell of diagonal `diag` with
-/// corner values `v`: corners of both signs, or **every** corner closer to the surface than `diag`
-/// (`|v| < diag` for all eight). For a distance field one corner at `diag` or farther puts the
-/// whole cell on its side (the cell lies in the ball of that radius around it), so requiring all
-/// eight is exact and refines a band about half as thick as requiring one.
-fn in_band(v: &[f32; 8], diag: f32) -> bool {
+/// Whether the surface may cross a cell of edge `side` with corner values `v` (bit 0 = +x, bit 1
+/// = +y, bit 2 = +z): corners of both signs, or a point of the cell that no corner rules out.
+/// For a field that is 1-Lipschitz (a distance field, or a bound below one) a corner of value
+/// `v_i` rules out the ball of radius `|v_i|` around it; the cell is checked an eighth at a time,
+/// each octant ruled out when one corner's ball holds the octant's farthest point from it. Against
+/// requiring one corner a diagonal away, this keeps the exactness and refines a band less than half
+/// as thick beside a flat wall (an axis-aligned wall's cells are skipped from 0.23 of a cell off,
+/// not 0.73).
+fn in_band(v: &[f32; 8], side: f32) -> bool {
     let neg = v.iter().any(|&x| x < 0.0);
     let pos = v.iter().any(|&x| x >= 0.0);
-    (neg && pos) || v.iter().all(|x| x.abs() < diag)
+    if neg && pos {
+        return true;
+    }
+    // FARTHEST[k]: from a corner, the farthest point of an octant whose position differs from the
+    // corner's along k axes, in cell edges: sqrt(3/4 + 3k/4).
+    const FARTHEST: [f32; 4] = [0.866_025_4, 1.224_744_9, 1.5, 1.732_050_8];
+    (0..8u32).any(|octant| {
+        (0..8u32).all(|corner| v[corner as usize].abs() <= FARTHEST[(octant ^ corner).count_ones() as usize] * side)
+    })
 }
 
 fn trilinear(v: &[f32; 8], [tx, ty, tz]: [f32; 3]) -> f32 {
@@ -730,6 +743,26 @@ mod tests {
         assert_eq!(fine.vertices.len(), start16.vertices.len());
         let gap = vertex_gap(&fine, &start16);
         assert!(gap < 1e-5, "vertices differ by {gap}");
+    }
+
+    /// A flat wall below a unit cell, `d` cells under its bottom face: the bottom corners read
+    /// `d`, the top ones `d + 1`. From `d` = 0.225 on every octant has a corner whose ball holds
+    /// it, so the cell is skipped; requiring one corner a diagonal away skipped it only from 0.732.
+    #[test]
+    fn a_cell_is_skipped_once_its_corners_rule_out_every_octant() {
+        let wall = |d: f32| std::array::from_fn::<f32, 8, _>(|o| if o & 4 == 0 { d } else { d + 1.0 });
+        assert!(in_band(&wall(0.2), 1.0), "0.2 below: the wall may touch the bottom face's centre");
+        assert!(!in_band(&wall(0.25), 1.0) && !in_band(&wall(0.5), 1.0), "0.25 below: ruled out");
+        assert!(!in_band(&wall(0.5).map(|v| -v), 1.0), "inside alike");
+        assert!(!in_band(&wall(0.5).map(|v| 2.0 * v), 2.0), "a cell twice as large, twice as far");
+        let mut crossing = wall(0.5);
+        crossing[7] = -0.01;
+        assert!(in_band(&crossing, 1.0), "corners of both signs are always refined");
+        // A ball of radius 0.1 at the centre: every corner outside it, yet the cell is refined.
+        assert!(in_band(&[0.766; 8], 1.0), "a blob inside the cell is kept");
+        // A wall at 45 degrees 0.05 beyond corner 0 misses the cell: the far corner rules it out.
+        let diagonal: [f32; 8] = std::array::from_fn(|o| 0.05 + (o.count_ones() as f32) * 0.577);
+        assert!(!in_band(&diagonal, 1.0));
     }
 
     #[test]

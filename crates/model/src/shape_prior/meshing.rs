@@ -165,12 +165,15 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
     let evaluated = meshed.iter().map(|m| m.evaluated).sum();
     let fine_nodes = meshed.last().map_or(0, |m| m.fine_nodes);
     let dilations = meshed.iter().map(|m| m.dilation).collect();
-    let mut parts: Vec<TriMesh> = meshed.into_iter().map(|m| m.mesh).collect();
+    let (mut parts, lattices): (Vec<TriMesh>, Vec<DecodedLattice>) =
+        meshed.into_iter().map(|m| (m.mesh, m.lattice)).unzip();
     let t_rest = Instant::now();
     let mut decode_rest = Duration::ZERO;
     // The faces of each part that lie inside another part are internal: left out of the
     // object mesh (which the metrics and previews sample), kept in the closed part meshes. Only
-    // vertices within another part's bounding box are decoded for it.
+    // vertices within another part's bounding box are tested against it, read from the lattice
+    // that part's meshing decoded (the field its mesh was cut from), decoded only where that
+    // lattice does not reach.
     let mut inside_other: Vec<Vec<bool>> = parts.iter().map(|m| vec![false; m.vertices.len()]).collect();
     for j in 0..k {
         let Some((lo, hi)) = parts[j].bounds() else { continue };
@@ -179,12 +182,20 @@ fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
             let near: Vec<usize> = (0..m.vertices.len())
                 .filter(|&v| m.vertices[v].cmpge(lo).all() && m.vertices[v].cmple(hi).all())
                 .collect();
-            let pts: Vec<Vec3> = near.iter().map(|&v| m.vertices[v]).collect();
+            let read: Vec<Option<f32>> = near.par_iter().map(|&v| lattices[j].at(m.vertices[v])).collect();
+            let mut todo = Vec::new();
+            for (&v, s) in near.iter().zip(read) {
+                match s {
+                    Some(s) => inside_other[label][v] |= s < -0.25 * cell,
+                    None => todo.push(v),
+                }
+            }
+            let pts: Vec<Vec3> = todo.iter().map(|&v| m.vertices[v]).collect();
             let t = Instant::now();
             let sdf = decode_dense(field, cfg, &pts, Some(j))?;
             decode_rest += t.elapsed();
             part_evaluations += pts.len();
-            for (&v, s) in near.iter().zip(sdf) {
+            for (&v, s) in todo.iter().zip(sdf) {
                 inside_other[label][v] |= s < -0.25 * cell;
             }
         }
@@ -217,8 +228,49 @@ struct ClosedPart {
     /// Points decoded (each node once, whatever the dilations).
     evaluations: usize,
     fine_nodes: u32,
+    /// The part's SDF as its meshing decoded it.
+    lattice: DecodedLattice,
     decode_s: f64,
     extract_s: f64,
+}
+
+/// A part's SDF on the coarse-to-fine lattice its meshing decoded (node values by position, clipped
+/// to the ball), read at any point as the iso-surfacer sees it: the trilinear value of the finest
+/// cell around the point whose eight corners were decoded.
+struct DecodedLattice {
+    values: FxHashMap<[u32; 3], f32>,
+    lo: Vec3,
+    /// Fine node spacing.
+    spacing: f32,
+    /// Cells per axis of the coarse lattice.
+    coarse: u32,
+    levels: u32,
+}
+
+impl DecodedLattice {
+    /// The lattice's value at `p`, or `None` outside the lattice or where no cell around `p` has
+    /// all its corners decoded.
+    fn at(&self, p: Vec3) -> Option<f32> {
+        let g = (p - self.lo) / self.spacing;
+        let fine_cells = self.coarse << self.levels;
+        if !g.is_finite() || g.min_element() < 0.0 || g.max_element() > fine_cells as f32 {
+            return None;
+        }
+        (0..=self.levels).rev().find_map(|level| {
+            let step = 1u32 << (self.levels - level);
+            let cell = g.to_array().map(|v| (v as u32 / step).min((self.coarse << level) - 1) * step);
+            let mut corners = [0.0f32; 8];
+            for (o, c) in corners.iter_mut().enumerate() {
+                let n = [0, 1, 2].map(|a| cell[a] + ((o as u32 >> a) & 1) * step);
+                let pos = self.lo + self.spacing * Vec3::new(n[0] as f32, n[1] as f32, n[2] as f32);
+                *c = *self.values.get(&pos.to_array().map(f32::to_bits))?;
+            }
+            let t = [0, 1, 2].map(|a| (g[a] - cell[a] as f32) / step as f32);
+            let lerp = |a: f32, b: f32, t: f32| a + (b - a) * t;
+            let x = [0, 2, 4, 6].map(|o| lerp(corners[o], corners[o + 1], t[0]));
+            Some(lerp(lerp(x[0], x[1], t[1]), lerp(x[2], x[3], t[1]), t[2]))
+        })
+    }
 }
 
 /// Part `part` meshed alone from its own SDF (clipped to the ball), at the first dilation that
@@ -231,6 +283,7 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
     let b = Vec3::splat(cfg.bound);
     let mut evaluated = 0;
     let mut fine_nodes = 0;
+    let mut spacing = 0.0;
     // Decoded values by position, so that meshing the part again at another level decodes
     // only the nodes it did not decode before.
     let cache: RefCell<FxHashMap<[u32; 3], f32>> = RefCell::new(FxHashMap::default());
@@ -279,6 +332,7 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
         }
         evaluated += iso.evaluated;
         fine_nodes = iso.fine_dims[0];
+        spacing = iso.fine_spacing;
         if largest_body_share(&mesh) >= ONE_BODY_SHARE {
             chosen = Some((mesh, dilation));
             break;
@@ -307,6 +361,7 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
         evaluated,
         evaluations: evaluations.into_inner(),
         fine_nodes,
+        lattice: DecodedLattice { values: cache.into_inner(), lo: -b, spacing, coarse: cfg.coarse, levels: cfg.levels },
         decode_s,
         extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
     })
@@ -587,6 +642,29 @@ mod tests {
         let want = 4.0 * std::f32::consts::PI * (0.6 * scale).powi(2);
         assert!((area - want).abs() < 0.03 * want, "object area {area} against the sphere's {want}");
         assert_eq!(m.stats.dilation_cells, [0.0, 0.0]);
+    }
+
+    #[test]
+    fn a_parts_decoded_lattice_reads_back_its_field() {
+        let cfg = MeshConfig::closed();
+        let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
+        let part = mesh_closed_part(&SplitSphere, &cfg, 1, cell).unwrap();
+        let truth = |p: Vec3| SplitSphere.part_sdf(&[p]).unwrap()[1];
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        use rand::Rng;
+        for _ in 0..2000 {
+            let p = Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let v = part.lattice.at(p).expect("inside the lattice");
+            let t = truth(p).max(p.length() - cfg.clip_radius);
+            // Near the part's surface the fine cells were decoded: their trilinear value is within a
+            // tenth of a cell; far off only coarse cells were, which keep the sign.
+            if t.abs() < cell {
+                assert!((v - t).abs() < 0.1 * cell, "at {p}: {v} against {t}");
+            } else {
+                assert_eq!(v > 0.0, t > 0.0, "at {p}: {v} against {t}");
+            }
+        }
+        assert_eq!(part.lattice.at(Vec3::splat(1.2)), None, "outside the lattice");
     }
 
     /// A plate 0.4 fine cells thick, between lattice nodes: at its own level it falls apart, so
