@@ -395,7 +395,9 @@ fn in_band(v: &[f32; 8], side: f32) -> bool {
     })
 }
 
-fn trilinear(v: &[f32; 8], [tx, ty, tz]: [f32; 3]) -> f32 {
+/// The trilinear value at `t` (each in [0, 1], x fastest) of a cell with corner values `v` (bit 0
+/// = +x, bit 1 = +y, bit 2 = +z): what the extraction fills a cell's unevaluated nodes with.
+pub fn trilinear(v: &[f32; 8], [tx, ty, tz]: [f32; 3]) -> f32 {
     let lerp = |a: f32, b: f32, t: f32| a + (b - a) * t;
     let x00 = lerp(v[0], v[1], tx);
     let x10 = lerp(v[2], v[3], tx);

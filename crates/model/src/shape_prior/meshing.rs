@@ -9,7 +9,7 @@ use crate::shape_prior::config::MeshConfig;
 use crate::error::{ModelError, Result};
 use glam::Vec3;
 use kinediff_geom::TriMesh;
-use kinediff_geom::isosurface::extract_isosurface_adaptive_with;
+use kinediff_geom::isosurface::{extract_isosurface_adaptive_with, trilinear};
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
 use std::cell::RefCell;
@@ -265,10 +265,7 @@ impl DecodedLattice {
                 let pos = self.lo + self.spacing * Vec3::new(n[0] as f32, n[1] as f32, n[2] as f32);
                 *c = *self.values.get(&pos.to_array().map(f32::to_bits))?;
             }
-            let t = [0, 1, 2].map(|a| (g[a] - cell[a] as f32) / step as f32);
-            let lerp = |a: f32, b: f32, t: f32| a + (b - a) * t;
-            let x = [0, 2, 4, 6].map(|o| lerp(corners[o], corners[o + 1], t[0]));
-            Some(lerp(lerp(x[0], x[1], t[1]), lerp(x[2], x[3], t[1]), t[2]))
+            Some(trilinear(&corners, [0, 1, 2].map(|a| (g[a] - cell[a] as f32) / step as f32)))
         })
     }
 }
