@@ -186,6 +186,7 @@ fn a_category_override_changes_that_category_alone_and_typos_are_refused() {
         ("model", "fourier_sigma = -1.0", "fourier_sigma"),
         ("train", "scale_augmentaton = [1.0, 1.0]", "scale_augmentaton"),
         ("train", "scale_augmentation = [1.2, 0.8]", "scale_augmentation"),
+        ("train", "hard_sample_weight = 1.0", "hard_sample_weight"),
     ] {
         let err = RunConfig::from_toml(&format!("{text}\n[category.box.{table}]\n{bad}\n"), Path::new("x.toml"))
             .unwrap_err()

@@ -122,6 +122,14 @@ pub struct TrainConfig {
     /// fingerprint).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scale_augmentation: Option<[f32; 2]>,
+    /// Curriculum DeepSDF's hard-sample weight lambda, in `[0, 1)`: each query's SDF L1 weighs
+    /// `1 + lambda * sign(gt) * sign(gt - pred)` (default 0: off; left out of the fingerprint).
+    #[serde(default, skip_serializing_if = "is_zero_f32")]
+    pub hard_sample_weight: f32,
+    /// Steps over which that lambda ramps linearly from 0 (default 0: from the first step; left
+    /// out of the fingerprint).
+    #[serde(default, skip_serializing_if = "is_zero_usize")]
+    pub hard_sample_ramp_steps: usize,
     /// A checkpoint is written every this many steps (and at the end).
     pub checkpoint_every: usize,
     /// A loss line is appended to the JSONL log every this many steps.
@@ -138,6 +146,14 @@ fn default_lambda_size() -> f32 {
 
 fn is_default_lambda_size(v: &f32) -> bool {
     *v == default_lambda_size()
+}
+
+fn is_zero_f32(v: &f32) -> bool {
+    *v == 0.0
+}
+
+fn is_zero_usize(v: &usize) -> bool {
+    *v == 0
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
@@ -358,6 +374,10 @@ impl TrainConfig {
             && !(lo > 0.0 && lo <= hi && hi.is_finite())
         {
             return Err(format!("train.scale_augmentation = [{lo}, {hi}] must be 0 < lo <= hi"));
+        }
+        // At 1 or more a query beyond its truth would weigh nothing or less.
+        if !(0.0..1.0).contains(&t.hard_sample_weight) {
+            return Err(format!("train.hard_sample_weight = {} must be in [0, 1)", t.hard_sample_weight));
         }
         Ok(())
     }

@@ -6,7 +6,7 @@
 //! - every part's own SDF is supervised against its own ground truth, both clamped to
 //!   `[-delta, delta]` (DeepSDF; or, with `sdf_clamp_mode = "one_sided"`, the prediction only
 //!   where the truth is clamped on the same side), with an optional extra weight where the
-//!   signs disagree;
+//!   signs disagree and Curriculum DeepSDF's optional hard-sample weight;
 //! - CE over the segmentation logits against the sample's part label;
 //! - L1 of the normalised joint states and of the joint parameters (origins of revolute joints
 //!   only, axes of all joints, on the head's unnormalised output);
@@ -49,6 +49,10 @@ pub struct LossSettings {
     pub sdf_clamp_mode: SdfClampMode,
     /// Weight of the size head's L1 (size-normalised models only).
     pub lambda_size: f32,
+    /// Hard-sample weight lambda after its ramp (0: off).
+    pub hard_sample_weight: f32,
+    /// Steps of its linear ramp from 0 (0: none).
+    pub hard_sample_ramp_steps: usize,
 }
 
 impl From<&TrainConfig> for LossSettings {
@@ -66,6 +70,8 @@ impl From<&TrainConfig> for LossSettings {
             sign_weight: t.sign_weight,
             sdf_clamp_mode: t.sdf_clamp_mode,
             lambda_size: t.lambda_size,
+            hard_sample_weight: t.hard_sample_weight,
+            hard_sample_ramp_steps: t.hard_sample_ramp_steps,
         }
     }
 }
@@ -77,6 +83,15 @@ impl LossSettings {
             self.beta
         } else {
             self.beta * ((step + 1) as f32 / self.kl_warmup_steps as f32).min(1.0)
+        }
+    }
+
+    /// The hard-sample lambda at `step` (linear ramp from 0 when `hard_sample_ramp_steps > 0`).
+    pub fn hard_sample_lambda_at(&self, step: usize) -> f32 {
+        if self.hard_sample_ramp_steps == 0 {
+            self.hard_sample_weight
+        } else {
+            self.hard_sample_weight * ((step + 1) as f32 / self.hard_sample_ramp_steps as f32).min(1.0)
         }
     }
 }
@@ -154,6 +169,18 @@ pub fn clamp_prediction(pred: Tensor<3>, target: &Tensor<3>, d: f32, mode: SdfCl
     }
 }
 
+/// Curriculum DeepSDF's weight of each query, `1 + lambda * sign(gt) * sign(gt - pred)`, on the
+/// clamped values: a prediction between its truth and the other sign (a sign error in the making,
+/// which thins or holes a thin wall) weighs `1 + lambda`, one beyond its truth `1 - lambda`, one
+/// on it 1.
+///
+/// # Shapes
+/// - `pred`, `gt`: `[B, K, Q]`
+/// - returns `[B, K, Q]`
+pub fn hard_sample_weight(pred: Tensor<3>, gt: Tensor<3>, lambda: f32) -> Tensor<3> {
+    (gt.clone().sign() * (gt - pred).sign()).mul_scalar(lambda).add_scalar(1.0)
+}
+
 /// Computes the loss of a forward pass at `step`; returns the differentiable total and every
 /// term read back to the host.
 pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step: usize) -> (Tensor<1>, VaeTerms) {
@@ -164,6 +191,10 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
     if s.sign_weight > 0.0 {
         let wrong_sign = (out.decoded.part_sdf.clone() * batch.part_sdf.clone()).lower_elem(0.0).float();
         l1 = l1 * wrong_sign.mul_scalar(s.sign_weight).add_scalar(1.0);
+    }
+    let lambda = s.hard_sample_lambda_at(step);
+    if lambda > 0.0 {
+        l1 = l1 * hard_sample_weight(pred.clone(), gt.clone(), lambda);
     }
     let sdf = l1.mean();
 
@@ -224,4 +255,48 @@ pub fn ka_vae_loss(out: &VaeOutput, batch: &BatchTensors, s: &LossSettings, step
         size: at(10),
     };
     (total, terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_query_toward_the_other_sign_weighs_more_than_one_beyond_its_truth() {
+        let device = Device::flex();
+        let t = |v: Vec<f32>| Tensor::<3>::from_data(TensorData::new(v, [1, 2, 3]), &device);
+        let gt = t(vec![0.05, 0.05, 0.05, -0.05, -0.05, -0.05]);
+        // Toward zero, beyond, on the truth; the same on the inside.
+        let pred = t(vec![0.01, 0.08, 0.05, -0.01, -0.08, -0.05]);
+        let w = hard_sample_weight(pred, gt, 0.5);
+        assert_eq!(w.dims(), [1, 2, 3]);
+        assert_eq!(w.try_into_vec_as::<f32>().unwrap(), vec![1.5, 0.5, 1.0, 1.5, 0.5, 1.0]);
+    }
+
+    #[test]
+    fn the_hard_sample_lambda_ramps_linearly_then_holds() {
+        let mut s = LossSettings {
+            lambda_sdf: 1.0,
+            lambda_seg: 0.1,
+            lambda_joint_state: 0.1,
+            lambda_joint_params: 0.1,
+            beta: 1e-5,
+            prior_std: 0.25,
+            kl_warmup_steps: 0,
+            free_bits: 0.0,
+            sdf_clamp: 0.1,
+            sign_weight: 1.0,
+            sdf_clamp_mode: SdfClampMode::Deepsdf,
+            lambda_size: 1.0,
+            hard_sample_weight: 0.0,
+            hard_sample_ramp_steps: 0,
+        };
+        assert_eq!(s.hard_sample_lambda_at(0), 0.0, "off");
+        s.hard_sample_weight = 0.5;
+        assert_eq!(s.hard_sample_lambda_at(7), 0.5, "no ramp: at once");
+        s.hard_sample_ramp_steps = 100;
+        assert!((s.hard_sample_lambda_at(49) - 0.25).abs() < 1e-6);
+        assert_eq!(s.hard_sample_lambda_at(99), 0.5);
+        assert_eq!(s.hard_sample_lambda_at(5000), 0.5);
+    }
 }
