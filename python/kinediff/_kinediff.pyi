@@ -21,7 +21,7 @@ class Reconstructor:
         models: Optional[_Path] = None,
         *,
         rounds: Optional[int] = None,
-        pose_modes: int = 2,
+        pose_modes: Optional[int] = None,
         seed: int = 0,
         fit_latent: Optional[int] = None,
     ) -> None: ...

@@ -30,6 +30,7 @@ use std::time::Instant;
 ///     meshing (inference.toml [mesh], e.g. closed part meshes; the KA-VAE's own without one).
 /// pose_modes: how many of the pose hypotheses' densest rotation modes are each completed and
 ///     refined, the best fit kept (1: the densest only; 2 also tries a nearly symmetric object's flip).
+///     Default: the model set's inference.toml, as the CLI (2 without one).
 /// seed: seed of every random choice; the same seed on the same input gives the same result.
 /// fit_latent: Adam steps fitting the shape code to the view in each round (0: none, the paper's
 ///     protocol). Default: the model set's inference.toml, as the CLI (0 without one).
@@ -53,18 +54,18 @@ fn setting(v: i128, name: &str, min: i128) -> PyResult<u64> {
 #[pymethods]
 impl Reconstructor {
     #[new]
-    #[pyo3(signature = (category, models=None, *, rounds=None, pose_modes=2, seed=0, fit_latent=None))]
+    #[pyo3(signature = (category, models=None, *, rounds=None, pose_modes=None, seed=0, fit_latent=None))]
     fn new(
         py: Python<'_>,
         category: &str,
         models: Option<PathBuf>,
         rounds: Option<i128>,
-        pose_modes: i128,
+        pose_modes: Option<i128>,
         seed: i128,
         fit_latent: Option<i128>,
     ) -> PyResult<Self> {
         let rounds = rounds.map(|v| setting(v, "rounds", 0)).transpose()?;
-        let pose_modes = setting(pose_modes, "pose_modes", 1)?;
+        let pose_modes = pose_modes.map(|v| setting(v, "pose_modes", 1)).transpose()?;
         let seed = setting(seed, "seed", 0)?;
         let fit_latent = fit_latent.map(|v| setting(v, "fit_latent", 0)).transpose()?;
         if models.is_none() {
@@ -82,7 +83,9 @@ impl Reconstructor {
         if let Some(n) = rounds {
             cfg.rounds = n as usize;
         }
-        cfg.pose_modes = pose_modes as usize;
+        if let Some(n) = pose_modes {
+            cfg.pose_modes = n as usize;
+        }
         cfg.seed = seed;
         if let Some(n) = fit_latent {
             cfg.latent_fit.iterations = n as usize;

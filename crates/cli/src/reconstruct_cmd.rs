@@ -52,9 +52,10 @@ pub struct ReconstructArgs {
     pub rounds: Option<usize>,
     /// Pose modes reconstructed: the pose hypotheses' densest rotation modes (each with at least
     /// 1/8 of them) are each completed and refined, and the best fit is kept (1: the densest
-    /// only; 2 also tries a nearly symmetric object's flip).
-    #[arg(long, default_value_t = 2)]
-    pub pose_modes: usize,
+    /// only; 2 also tries a nearly symmetric object's flip) [default: the model set's
+    /// inference.toml, else 2].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub pose_modes: Option<u64>,
     /// A further pose mode replaces the densest only where its fit's objective is below this
     /// share of the densest's (1: whichever fits best; 0.9 keeps the first answer unless a
     /// flip fits at least 10 % better).
@@ -139,7 +140,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
     let mut cfg = ReconConfig::for_models(&models);
     cfg.rounds = a.rounds.unwrap_or(cfg.rounds);
     cfg.seed = a.seed;
-    cfg.pose_modes = a.pose_modes.max(1);
+    cfg.pose_modes = a.pose_modes.map_or(cfg.pose_modes, |n| n as usize);
     cfg.mode_switch_ratio = a.mode_switch_ratio;
     if let Some(RotationBound(d)) = a.max_rotation_deg {
         cfg.refine.max_rotation_deg = d;

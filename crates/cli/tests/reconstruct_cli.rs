@@ -204,6 +204,13 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     assert_eq!(bound_of(&[]).as_f64(), Some(0.5));
     assert!(bound_of(&["--max-rotation-deg", "none"]).is_null());
     assert_eq!(bound_of(&["--max-rotation-deg", "3"]).as_f64(), Some(3.0));
+    // The set's pose modes likewise; the flag wins (2 without a setting, as above).
+    assert_eq!(config_of(&[])["recon"]["pose_modes"].as_u64(), Some(2));
+    std::fs::write(&settings, "rounds = 0
+pose_modes = 1
+").unwrap();
+    assert_eq!(config_of(&[])["recon"]["pose_modes"].as_u64(), Some(1));
+    assert_eq!(config_of(&["--pose-modes", "3"])["recon"]["pose_modes"].as_u64(), Some(3));
     // The set's [mesh] reaches the mesher (closed parts, marching tetrahedra); the flag splits again.
     std::fs::write(&settings, "rounds = 0\n[mesh]\nclosed_parts = true\n").unwrap();
     let closed = config_of(&[])["mesh"].clone();

@@ -139,7 +139,7 @@ fn the_cpu_config_names_every_committed_model_and_the_default_sdf_clamp_keeps_it
         checked.push(cat);
     }
     assert!(checked.iter().any(|c| c == "laptop") && checked.iter().any(|c| c == "stapler"), "{checked:?}");
-    // The stapler keeps sigma 4 through its category table; the laptop trains with [model] as is.
+    // The stapler is size-normalised through its category tables; the laptop trains with [model] as is.
     assert_ne!(cpu.for_category("stapler").unwrap().identity_hash(), cpu.identity_hash());
     assert_eq!(cpu.for_category("laptop").unwrap().identity_hash(), cpu.identity_hash());
     let text = std::fs::read_to_string(root.join("configs/cpu.toml")).unwrap();

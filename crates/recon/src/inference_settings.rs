@@ -1,7 +1,8 @@
 //! A model set's own inference settings, `DIR/inference.toml`: what was measured to work best
 //! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
 //! package start from (their flags override them). Absent, every setting takes its default:
-//! 5 refinement rounds, an unbounded refinement, no latent fit, the KA-VAE's own meshing.
+//! 5 refinement rounds, 2 pose modes, an unbounded refinement, no latent fit, the KA-VAE's own
+//! meshing.
 
 use crate::error::{ReconError, Result};
 use kinediff_model::shape_prior::inference::LatentFit;
@@ -22,12 +23,18 @@ pub const ROUND_FIT: LatentFit = LatentFit { iterations: 0, lr: 0.05, points: 51
 /// say (docs/RESULTS.md "Rounds per model set").
 pub const DEFAULT_ROUNDS: usize = 5;
 
+/// Pose modes where a set does not say: the densest and, for a nearly symmetric object seen end
+/// on, its flip (docs/history/results-2026.md, "Two pose modes").
+pub const DEFAULT_POSE_MODES: usize = 2;
+
 /// Inference settings stored beside a model set's modules.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct InferenceSettings {
     /// Refinement rounds (0: the modules' first answer).
     pub rounds: usize,
+    /// Pose modes reconstructed, the best fit kept ([`crate::ReconConfig::pose_modes`]; at least 1).
+    pub pose_modes: usize,
     /// The refinement's trust region (degrees; [`crate::refine::RefineConfig::max_rotation_deg`]):
     /// none, unbounded.
     pub max_rotation_deg: Option<f32>,
@@ -41,7 +48,13 @@ pub struct InferenceSettings {
 
 impl Default for InferenceSettings {
     fn default() -> Self {
-        Self { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT, mesh: MeshOverrides::default() }
+        Self {
+            rounds: DEFAULT_ROUNDS,
+            pose_modes: DEFAULT_POSE_MODES,
+            max_rotation_deg: None,
+            latent_fit: ROUND_FIT,
+            mesh: MeshOverrides::default(),
+        }
     }
 }
 
@@ -70,6 +83,9 @@ impl InferenceSettings {
                 format!("latent_fit: lr must be positive, pull at least 0 and points at least 1 (got {f:?})"),
             ));
         }
+        if settings.pose_modes == 0 {
+            return Err(ReconError::input(&path, "pose_modes: expected at least 1 (1: the densest mode only)"));
+        }
         if settings.max_rotation_deg.is_some_and(|d| !(d.is_finite() && d >= 0.0)) {
             return Err(ReconError::input(&path, format!("max_rotation_deg: expected an angle of 0 degrees or more (got {:?})", settings.max_rotation_deg)));
         }
@@ -94,11 +110,18 @@ mod tests {
     fn absent_settings_fit_nothing_and_given_ones_override_the_round_defaults() {
         assert_eq!(
             load(None).unwrap(),
-            InferenceSettings { rounds: DEFAULT_ROUNDS, max_rotation_deg: None, latent_fit: ROUND_FIT, mesh: MeshOverrides::default() }
+            InferenceSettings {
+                rounds: DEFAULT_ROUNDS,
+                pose_modes: DEFAULT_POSE_MODES,
+                max_rotation_deg: None,
+                latent_fit: ROUND_FIT,
+                mesh: MeshOverrides::default()
+            }
         );
         assert_eq!(load(Some("")).unwrap(), InferenceSettings::default());
         assert_eq!(load(Some("rounds = 3\n")).unwrap(), InferenceSettings { rounds: 3, ..Default::default() });
         assert_eq!(load(Some("max_rotation_deg = 2.0\n")).unwrap().max_rotation_deg, Some(2.0));
+        assert_eq!(load(Some("pose_modes = 1\n")).unwrap(), InferenceSettings { pose_modes: 1, ..Default::default() });
         let s = load(Some("[latent_fit]\niterations = 20\npull = 0.01\n")).unwrap().latent_fit;
         assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
         let m = load(Some("[mesh]\nclosed_parts = true\n")).unwrap().mesh;
@@ -113,6 +136,8 @@ mod tests {
             "[latent_fit]\npull = -1.0\n",
             "rounds = -1\n",
             "rounds = 2.5\n",
+            "pose_modes = 0\n",
+            "pose_modes = -1\n",
             "[rounds]\n",
             "max_rotation_deg = -1.0\n",
             "max_rotation_deg = nan\n",

@@ -70,9 +70,9 @@ fn unit_ratio() -> f32 {
 }
 
 impl ReconConfig {
-    /// The defaults for `models`: the rounds, trust region and latent fit of the set's
-    /// `inference.toml` (5 rounds, unbounded and no fit without one), the latent run's strided sampler and sample count, two
-    /// pose modes (docs/history/results-2026.md, "Two pose modes").
+    /// The defaults for `models`: the rounds, pose modes, trust region and latent fit of the set's
+    /// `inference.toml` (5 rounds, two pose modes, unbounded and no fit without one), the latent
+    /// run's strided sampler and sample count.
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
         Self {
@@ -81,7 +81,7 @@ impl ReconConfig {
             samples: s.samples.max(1),
             seed: 0,
             refine: RefineConfig { max_rotation_deg: models.inference.max_rotation_deg, ..RefineConfig::default() },
-            pose_modes: 2,
+            pose_modes: models.inference.pose_modes.max(1),
             mode_switch_ratio: 1.0,
             latent_fit: models.inference.latent_fit,
         }

@@ -20,9 +20,10 @@ pub struct ReconArgs {
     /// Refinement rounds, rows 0..=N reported [default: the model set's inference.toml, else 5].
     #[arg(long)]
     rounds: Option<usize>,
-    /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`).
-    #[arg(long, default_value_t = 2)]
-    pose_modes: usize,
+    /// Pose modes reconstructed per view, the best fit kept (`kinediff reconstruct --pose-modes`)
+    /// [default: the model set's inference.toml, else 2].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pose_modes: Option<u64>,
     /// A further pose mode is kept only where it fits below this share of the densest mode's
     /// objective (`kinediff reconstruct --mode-switch-ratio`).
     #[arg(long, default_value_t = 1.0, value_parser = crate::reconstruct_cmd::parse_mode_switch_ratio)]
@@ -62,7 +63,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     let mut recon = kinediff_recon::ReconConfig::for_models(&models);
     recon.rounds = a.rounds.unwrap_or(recon.rounds);
     recon.seed = a.seed;
-    recon.pose_modes = a.pose_modes.max(1);
+    recon.pose_modes = a.pose_modes.map_or(recon.pose_modes, |n| n as usize);
     recon.mode_switch_ratio = a.mode_switch_ratio;
     if let Some(crate::reconstruct_cmd::RotationBound(d)) = a.max_rotation_deg {
         recon.refine.max_rotation_deg = d;
@@ -109,7 +110,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     let rounds = report.config.rounds;
     println!("visible ratio (after {rounds} round{}):", if rounds == 1 { "" } else { "s" });
     report.by_visibility.iter().for_each(line);
-    if a.pose_modes > 1 {
+    if report.config.pose_modes > 1 {
         let tried = report.per_view.iter().filter(|v| v.modes.len() > 1).count();
         let kept = report
             .per_view
