@@ -206,9 +206,7 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     assert_eq!(bound_of(&["--max-rotation-deg", "3"]).as_f64(), Some(3.0));
     // The set's pose modes likewise; the flag wins (2 without a setting, as above).
     assert_eq!(config_of(&[])["recon"]["pose_modes"].as_u64(), Some(2));
-    std::fs::write(&settings, "rounds = 0
-pose_modes = 1
-").unwrap();
+    std::fs::write(&settings, "rounds = 0\npose_modes = 1\n").unwrap();
     assert_eq!(config_of(&[])["recon"]["pose_modes"].as_u64(), Some(1));
     assert_eq!(config_of(&["--pose-modes", "3"])["recon"]["pose_modes"].as_u64(), Some(3));
     // The set's [mesh] reaches the mesher (closed parts, marching tetrahedra); the flag splits again.

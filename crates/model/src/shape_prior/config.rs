@@ -124,11 +124,11 @@ pub struct TrainConfig {
     pub scale_augmentation: Option<[f32; 2]>,
     /// Curriculum DeepSDF's hard-sample weight lambda, in `[0, 1)`: each query's SDF L1 weighs
     /// `1 + lambda * sign(gt) * sign(gt - pred)` (default 0: off; left out of the fingerprint).
-    #[serde(default, skip_serializing_if = "is_zero_f32")]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub hard_sample_weight: f32,
     /// Steps over which that lambda ramps linearly from 0 (default 0: from the first step; left
     /// out of the fingerprint).
-    #[serde(default, skip_serializing_if = "is_zero_usize")]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub hard_sample_ramp_steps: usize,
     /// A checkpoint is written every this many steps (and at the end).
     pub checkpoint_every: usize,
@@ -148,12 +148,8 @@ fn is_default_lambda_size(v: &f32) -> bool {
     *v == default_lambda_size()
 }
 
-fn is_zero_f32(v: &f32) -> bool {
-    *v == 0.0
-}
-
-fn is_zero_usize(v: &usize) -> bool {
-    *v == 0
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
 }
 
 /// Coarse-to-fine meshing of a decoded shape: the fine lattice has `coarse * 2^levels + 1`
