@@ -31,6 +31,11 @@ pub struct MeshArgs {
     /// nets) where the model set's inference.toml closes the parts.
     #[arg(long, value_name = "BOOL", num_args = 0..=1, default_missing_value = "true")]
     pub mesh_closed_parts: Option<bool>,
+    /// Mesh every surface this many fine cells outside the decoded one, then move its vertices
+    /// back along their normals by as much, so that walls drawn thinner than that, or holed,
+    /// come out closed (default: the run config's `mesh.dilation`, 0; at most 4).
+    #[arg(long, value_name = "CELLS")]
+    pub mesh_dilation: Option<f32>,
 }
 
 /// `--mesh-extractor` values.
@@ -60,6 +65,7 @@ impl MeshArgs {
                 ExtractorArg::MarchingTetrahedra => Extractor::MarchingTetrahedra,
             }),
             closed_parts: self.mesh_closed_parts,
+            dilation: self.mesh_dilation,
         }
         .over(base)
     }

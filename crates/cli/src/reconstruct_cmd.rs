@@ -69,12 +69,14 @@ pub struct ReconstructArgs {
     /// Latent sampler.
     #[arg(long, value_enum, default_value = "strided")]
     pub sampler: SamplerArg,
-    /// Steps of the strided sampler (default: the latent run's).
-    #[arg(long)]
-    pub steps: Option<usize>,
-    /// Latent samples per completion (their mean is decoded; default: the latent run's).
-    #[arg(long)]
-    pub samples: Option<usize>,
+    /// Steps of the strided sampler [default: the model set's inference.toml, else the latent
+    /// run's].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub steps: Option<u64>,
+    /// Latent samples per completion, their mean decoded [default: the model set's
+    /// inference.toml, else the latent run's].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub samples: Option<u64>,
     /// Seed of every random choice.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -92,6 +94,18 @@ pub struct ReconstructArgs {
     pub mesh: crate::mesh_args::MeshArgs,
     #[command(flatten)]
     pub twin: crate::twin_args::TwinArgs,
+}
+
+/// `--sampler`, `--steps` and `--samples` over `cfg`'s (the model set's, else the latent run's).
+pub fn apply_sampler(cfg: &mut ReconConfig, sampler: SamplerArg, steps: Option<u64>, samples: Option<u64>) {
+    if let Some(n) = samples {
+        cfg.samples = n as usize;
+    }
+    cfg.sampler = match (sampler, cfg.sampler) {
+        (SamplerArg::Full, _) => Sampler::Full,
+        (SamplerArg::Strided, Sampler::Strided(k)) => Sampler::Strided(steps.map_or(k, |n| n as usize)),
+        (SamplerArg::Strided, other) => steps.map_or(other, |n| Sampler::Strided(n as usize)),
+    };
 }
 
 /// `--mode-switch-ratio`: a share in (0, 1].
@@ -146,13 +160,7 @@ pub fn run(a: ReconstructArgs) -> Result<()> {
         cfg.refine.max_rotation_deg = d;
     }
     cfg.latent_fit = a.fit.over(cfg.latent_fit)?;
-    if let Some(n) = a.samples {
-        cfg.samples = n.max(1);
-    }
-    cfg.sampler = match a.sampler {
-        SamplerArg::Full => Sampler::Full,
-        SamplerArg::Strided => Sampler::Strided(a.steps.unwrap_or(models.latent.config().sample.strided_steps).max(1)),
-    };
+    apply_sampler(&mut cfg, a.sampler, a.steps, a.samples);
     let out = Outputs::compute(&models, &points, &cfg).context("reconstructing")?;
     let twin = a.twin.config();
     twin.validate()?;

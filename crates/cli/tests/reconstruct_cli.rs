@@ -209,6 +209,16 @@ fn reconstruct_exports_a_urdf_that_matches_and_eval_recon_reports_rounds() {
     std::fs::write(&settings, "rounds = 0\npose_modes = 1\n").unwrap();
     assert_eq!(config_of(&[])["recon"]["pose_modes"].as_u64(), Some(1));
     assert_eq!(config_of(&["--pose-modes", "3"])["recon"]["pose_modes"].as_u64(), Some(3));
+    // The set's latent sampler likewise (the latent run's without one).
+    std::fs::write(&settings, "rounds = 0\n[latent_sample]\nsamples = 3\nstrided_steps = 5\n").unwrap();
+    let set = config_of(&[])["recon"].clone();
+    assert!(set["samples"] == 3 && set["sampler"]["strided"] == 5, "{set}");
+    let flags = config_of(&["--samples", "2", "--steps", "7"])["recon"].clone();
+    assert!(flags["samples"] == 2 && flags["sampler"]["strided"] == 7, "{flags}");
+    // The set's mesh dilation reaches the mesher; the flag wins.
+    std::fs::write(&settings, "rounds = 0\n[mesh]\nclosed_parts = true\ndilation = 0.25\n").unwrap();
+    assert_eq!(config_of(&[])["mesh"]["dilation"].as_f64(), Some(0.25));
+    assert!(config_of(&["--mesh-dilation", "0"])["mesh"].get("dilation").is_none(), "a zero dilation is left out");
     // The set's [mesh] reaches the mesher (closed parts, marching tetrahedra); the flag splits again.
     std::fs::write(&settings, "rounds = 0\n[mesh]\nclosed_parts = true\n").unwrap();
     let closed = config_of(&[])["mesh"].clone();

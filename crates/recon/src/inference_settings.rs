@@ -2,7 +2,7 @@
 //! with its three models, and the defaults `kinediff reconstruct`, `eval recon` and the Python
 //! package start from (their flags override them). Absent, every setting takes its default:
 //! 5 refinement rounds, 2 pose modes, an unbounded refinement, no latent fit, the KA-VAE's own
-//! meshing.
+//! meshing, the latent run's sampler.
 
 use crate::error::{ReconError, Result};
 use kinediff_model::shape_prior::inference::LatentFit;
@@ -44,6 +44,18 @@ pub struct InferenceSettings {
     pub latent_fit: LatentFit,
     /// Meshing settings over the KA-VAE run config's `[mesh]` (e.g. `closed_parts = true`).
     pub mesh: MeshOverrides,
+    /// The latent sampler over the latent run config's `[latent.sample]`.
+    pub latent_sample: LatentSampleOverrides,
+}
+
+/// Some of the latent sampler's settings over the latent run's; a key not given keeps the run's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LatentSampleOverrides {
+    /// Latent samples drawn per completion, their mean decoded (at least 1).
+    pub samples: Option<usize>,
+    /// Steps of the strided sampler (at least 1).
+    pub strided_steps: Option<usize>,
 }
 
 impl Default for InferenceSettings {
@@ -54,6 +66,7 @@ impl Default for InferenceSettings {
             max_rotation_deg: None,
             latent_fit: ROUND_FIT,
             mesh: MeshOverrides::default(),
+            latent_sample: LatentSampleOverrides::default(),
         }
     }
 }
@@ -90,6 +103,10 @@ impl InferenceSettings {
             return Err(ReconError::input(&path, format!("max_rotation_deg: expected an angle of 0 degrees or more (got {:?})", settings.max_rotation_deg)));
         }
         settings.mesh.over(&MeshConfig::default()).validate().map_err(|what| ReconError::input(&path, what))?;
+        let l = &settings.latent_sample;
+        if l.samples == Some(0) || l.strided_steps == Some(0) {
+            return Err(ReconError::input(&path, "latent_sample: samples and strided_steps must be at least 1"));
+        }
         Ok(settings)
     }
 }
@@ -115,7 +132,8 @@ mod tests {
                 pose_modes: DEFAULT_POSE_MODES,
                 max_rotation_deg: None,
                 latent_fit: ROUND_FIT,
-                mesh: MeshOverrides::default()
+                mesh: MeshOverrides::default(),
+                latent_sample: LatentSampleOverrides::default(),
             }
         );
         assert_eq!(load(Some("")).unwrap(), InferenceSettings::default());
@@ -126,6 +144,8 @@ mod tests {
         assert_eq!(s, LatentFit { iterations: 20, pull: 0.01, ..ROUND_FIT });
         let m = load(Some("[mesh]\nclosed_parts = true\n")).unwrap().mesh;
         assert_eq!(m, MeshOverrides { closed_parts: Some(true), ..Default::default() });
+        let l = load(Some("[latent_sample]\nsamples = 8\n")).unwrap().latent_sample;
+        assert_eq!(l, LatentSampleOverrides { samples: Some(8), strided_steps: None });
     }
 
     #[test]
@@ -145,6 +165,10 @@ mod tests {
             "[mesh]\nclosed = true\n",
             "[mesh]\nlevels = 9\n",
             "[mesh]\nmin_component = 2.0\n",
+            "[mesh]\ndilation = 9.0\n",
+            "[latent_sample]\nsamples = 0\n",
+            "[latent_sample]\nstrided_steps = 0\n",
+            "[latent_sample]\nsteps = 50\n",
         ] {
             let e = load(Some(bad)).unwrap_err().to_string();
             assert!(e.contains(INFERENCE_FILE), "{bad:?}: {e}");

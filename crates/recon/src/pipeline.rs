@@ -70,15 +70,16 @@ fn unit_ratio() -> f32 {
 }
 
 impl ReconConfig {
-    /// The defaults for `models`: the rounds, pose modes, trust region and latent fit of the set's
-    /// `inference.toml` (5 rounds, two pose modes, unbounded and no fit without one), the latent
-    /// run's strided sampler and sample count.
+    /// The defaults for `models`: the rounds, pose modes, trust region, latent fit and sampler of
+    /// the set's `inference.toml` (5 rounds, two pose modes, unbounded and no fit without one), the
+    /// latent run's strided sampler and sample count where it does not say.
     pub fn for_models(models: &ModelSet) -> Self {
         let s = &models.latent.config().sample;
+        let given = &models.inference.latent_sample;
         Self {
             rounds: models.inference.rounds,
-            sampler: Sampler::Strided(s.strided_steps.max(1)),
-            samples: s.samples.max(1),
+            sampler: Sampler::Strided(given.strided_steps.unwrap_or(s.strided_steps).max(1)),
+            samples: given.samples.unwrap_or(s.samples).max(1),
             seed: 0,
             refine: RefineConfig { max_rotation_deg: models.inference.max_rotation_deg, ..RefineConfig::default() },
             pose_modes: models.inference.pose_modes.max(1),

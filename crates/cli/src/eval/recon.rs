@@ -32,6 +32,17 @@ pub struct ReconArgs {
     /// --max-rotation-deg`) [default: the model set's inference.toml, else none].
     #[arg(long, value_parser = crate::reconstruct_cmd::parse_max_rotation_deg)]
     max_rotation_deg: Option<crate::reconstruct_cmd::RotationBound>,
+    /// Latent sampler (`kinediff reconstruct --sampler`).
+    #[arg(long, value_enum, default_value = "strided")]
+    sampler: crate::reconstruct_cmd::SamplerArg,
+    /// Steps of the strided sampler [default: the model set's inference.toml, else the latent
+    /// run's].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    steps: Option<u64>,
+    /// Latent samples per completion, their mean decoded [default: the model set's
+    /// inference.toml, else the latent run's].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    samples: Option<u64>,
     /// Evaluate at most this many views (spread evenly).
     #[arg(long)]
     views: Option<usize>,
@@ -65,6 +76,7 @@ pub fn run(a: ReconArgs) -> Result<()> {
     recon.seed = a.seed;
     recon.pose_modes = a.pose_modes.map_or(recon.pose_modes, |n| n as usize);
     recon.mode_switch_ratio = a.mode_switch_ratio;
+    crate::reconstruct_cmd::apply_sampler(&mut recon, a.sampler, a.steps, a.samples);
     if let Some(crate::reconstruct_cmd::RotationBound(d)) = a.max_rotation_deg {
         recon.refine.max_rotation_deg = d;
     }

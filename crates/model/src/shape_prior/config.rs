@@ -183,6 +183,12 @@ pub struct MeshConfig {
     /// is then the parts' faces outside every other part); `false`, the default, meshes the
     /// object's SDF once and splits its faces by part (open part meshes).
     pub closed_parts: bool,
+    /// The level (in fine cells, outside the decoded surface) every surface is meshed at before
+    /// its vertices go back along their normals by as much: walls the decoder draws thinner than
+    /// that, or holed, come out closed at about their place (default 0; closed parts still try
+    /// half a cell and a cell for a part that comes out in pieces; left out of a config when 0).
+    #[serde(skip_serializing_if = "is_default")]
+    pub dilation: f32,
 }
 
 impl Default for MeshConfig {
@@ -197,6 +203,7 @@ impl Default for MeshConfig {
             lipschitz: 2.0,
             extractor: Extractor::SurfaceNets,
             closed_parts: false,
+            dilation: 0.0,
         }
     }
 }
@@ -228,6 +235,8 @@ pub struct MeshOverrides {
     /// [`MeshConfig::closed_parts`]; given without `extractor`, it takes the extractor it is
     /// measured with: marching tetrahedra for closed parts, surface nets for the split object.
     pub closed_parts: Option<bool>,
+    /// [`MeshConfig::dilation`].
+    pub dilation: Option<f32>,
 }
 
 impl MeshOverrides {
@@ -243,9 +252,14 @@ impl MeshOverrides {
             cfg.extractor = if closed { Extractor::MarchingTetrahedra } else { Extractor::SurfaceNets };
         }
         cfg.extractor = self.extractor.unwrap_or(cfg.extractor);
+        cfg.dilation = self.dilation.unwrap_or(cfg.dilation);
         cfg
     }
 }
+
+/// The largest [`MeshConfig::dilation`]: past a few cells the moved-back surface no longer
+/// follows the decoded one.
+pub const MAX_DILATION_CELLS: f32 = 4.0;
 
 impl MeshConfig {
     /// Nodes per side of the fine lattice.
@@ -279,6 +293,9 @@ impl MeshConfig {
         }
         if !(0.0..=1.0).contains(&self.min_component) {
             return Err(format!("mesh.min_component = {} must be in [0, 1]", self.min_component));
+        }
+        if !(0.0..=MAX_DILATION_CELLS).contains(&self.dilation) {
+            return Err(format!("mesh.dilation = {} must be in [0, {MAX_DILATION_CELLS}] fine cells", self.dilation));
         }
         Ok(())
     }
@@ -394,8 +411,27 @@ mod tests {
         let named = MeshOverrides { closed_parts: Some(true), extractor: Some(Extractor::SurfaceNets), ..Default::default() };
         let named = named.over(&base);
         assert!(named.closed_parts && named.extractor == Extractor::SurfaceNets);
-        let parsed: MeshOverrides = toml::from_str("closed_parts = true\nmin_component = 0.1\n").unwrap();
-        assert_eq!(parsed, MeshOverrides { closed_parts: Some(true), min_component: Some(0.1), ..Default::default() });
+        let parsed: MeshOverrides =
+            toml::from_str("closed_parts = true\nmin_component = 0.1\ndilation = 0.25\n").unwrap();
+        let want = MeshOverrides {
+            closed_parts: Some(true),
+            min_component: Some(0.1),
+            dilation: Some(0.25),
+            ..Default::default()
+        };
+        assert_eq!(parsed, want);
+        assert_eq!(parsed.over(&base).dilation, 0.25);
         assert!(toml::from_str::<MeshOverrides>("bound = 2.0\n").is_err(), "keys outside the overridable ones are refused");
+    }
+
+    #[test]
+    fn a_dilation_outside_zero_to_four_cells_is_refused_and_zero_stays_out_of_the_config() {
+        for bad in [-0.5, 4.5, f32::NAN] {
+            let err = MeshConfig { dilation: bad, ..MeshConfig::closed() }.validate().unwrap_err();
+            assert!(err.contains("mesh.dilation"), "{err}");
+        }
+        assert!(MeshConfig { dilation: 4.0, ..MeshConfig::closed() }.validate().is_ok());
+        let toml = toml::to_string(&MeshConfig::closed()).unwrap();
+        assert!(!toml.contains("dilation"), "a zero dilation is left out, so older configs read the same: {toml}");
     }
 }

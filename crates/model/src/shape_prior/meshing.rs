@@ -314,12 +314,14 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
     };
     // A part thinner than a cell comes out in pieces: it is meshed again at a dilated level
     // (half a cell, then a cell) until one body holds most of its surface; a part that no
-    // dilation joins (pieces apart) is kept undilated. Either way every body above
+    // dilation joins (pieces apart) is kept at its first level. Either way every body above
     // `min_component` of the largest and near it is kept, as the split object keeps its
     // pieces: dropping them would lose real surface.
-    let mut undilated = None;
+    // With `mesh.dilation`, every part starts at that level (and goes on to the larger ones).
+    let levels = std::iter::once(cfg.dilation).chain(DILATIONS.into_iter().filter(|&d| d > cfg.dilation));
+    let mut first = None;
     let mut chosen = None;
-    for dilation in DILATIONS {
+    for dilation in levels {
         let tau = dilation * cell;
         let f = |pts: &[Vec3]| clipped(pts).into_iter().map(|v| v - tau).collect::<Vec<f32>>();
         let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &f, -b, b, cfg.coarse, cfg.levels)
@@ -334,22 +336,20 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
             chosen = Some((mesh, dilation));
             break;
         }
-        undilated.get_or_insert(mesh);
+        first.get_or_insert((mesh, dilation));
     }
     // The pieces left beside the main body (under a tenth of the area) are kept when they
     // are sizeable and near it: small rims and lenses are surface the metrics and a user
     // need; a blob far from the part is the decoder's, where no sample is near.
-    let (mesh, dilation) = chosen.unwrap_or_else(|| (undilated.unwrap_or_default(), 0.0));
+    let (mesh, dilation) = chosen.or(first).unwrap_or_default();
     let mut body = large_bodies(&mesh, cfg.min_component, DETACHED_GAP);
     // The dilation joined the pieces; its offset would fatten the whole part by `tau` (a
     // cell is most of a thin frame's thickness). Each vertex goes back along its normal, so
     // the topology of the dilated level stays and the surface returns near the part's own.
+    let lattice =
+        DecodedLattice { values: cache.into_inner(), lo: -b, spacing, coarse: cfg.coarse, levels: cfg.levels };
     if dilation > 0.0 {
-        let tau = dilation * cell;
-        let normals = body.vertex_normals();
-        for (v, n) in body.vertices.iter_mut().zip(normals) {
-            *v -= n * tau;
-        }
+        move_back(&mut body, &lattice, dilation * cell);
     }
     let decode_s = decode_time.into_inner().as_secs_f64();
     Ok(ClosedPart {
@@ -358,11 +358,34 @@ fn mesh_closed_part(field: &dyn PartField, cfg: &MeshConfig, part: usize, cell: 
         evaluated,
         evaluations: evaluations.into_inner(),
         fine_nodes,
-        lattice: DecodedLattice { values: cache.into_inner(), lo: -b, spacing, coarse: cfg.coarse, levels: cfg.levels },
+        lattice,
         decode_s,
         extract_s: (start.elapsed().as_secs_f64() - decode_s).max(0.0),
     })
 }
+
+/// Moves each vertex of a mesh taken `tau` outside the decoded surface back along its normal by
+/// `tau` over the decoded SDF's slope there: a learned SDF seldom rises at 1, so the level `tau`
+/// lies `tau / slope` out, not `tau`. The slope is read outward from the vertex (inward, across a
+/// wall thinner than a cell, the lattice's trilinear values flatten it). Where it is too flat to
+/// trust, or the lattice does not reach, the vertex goes back by `tau`.
+fn move_back(mesh: &mut TriMesh, lattice: &DecodedLattice, tau: f32) {
+    let normals = mesh.vertex_normals();
+    let h = 0.5 * lattice.spacing;
+    for (v, n) in mesh.vertices.iter_mut().zip(normals) {
+        let slope = match (lattice.at(*v + n * h), lattice.at(*v)) {
+            (Some(a), Some(b)) => (a - b) / h,
+            _ => 0.0,
+        };
+        let back = if slope > MIN_TRUSTED_SLOPE { (tau / slope).min(MAX_MOVE_BACK * tau) } else { tau };
+        *v -= n * back;
+    }
+}
+
+/// Slopes of the decoded SDF along a normal below this are not trusted by [`move_back`].
+const MIN_TRUSTED_SLOPE: f32 = 0.25;
+/// [`move_back`] moves a vertex at most this many times the dilation.
+const MAX_MOVE_BACK: f32 = 3.0;
 
 /// Dilations (in fine cells) a part is meshed at, in turn, until one body holds most of it.
 const DILATIONS: [f32; 3] = [0.0, 0.5, 1.0];
@@ -480,16 +503,24 @@ fn mesh_object_split(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
     };
     // Intersected with the ball of radius `clip_radius`: every training shape lies in the unit
     // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
+    // At `mesh.dilation` cells outside, the vertices then moved back (as a closed part's).
+    let tau = cfg.dilation * 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
     let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
         eval(pts)
             .chunks_exact(k)
             .zip(pts)
-            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.clip_radius))
+            .map(|(r, p)| r.iter().copied().fold(f32::INFINITY, f32::min).max(p.length() - cfg.clip_radius) - tau)
             .collect()
     };
     let b = Vec3::splat(cfg.bound);
-    let (mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &object_sdf, -b, b, cfg.coarse, cfg.levels)
+    let (mut mesh, iso) = extract_isosurface_adaptive_with(cfg.extractor, &object_sdf, -b, b, cfg.coarse, cfg.levels)
         .map_err(|e| ModelError::Invalid(format!("meshing: {e}")))?;
+    if tau > 0.0 {
+        let normals = mesh.vertex_normals();
+        for (v, n) in mesh.vertices.iter_mut().zip(normals) {
+            *v -= n * tau;
+        }
+    }
     let vertex_sdf = eval(&mesh.vertices);
     if let Some(e) = failure.into_inner() {
         return Err(e);
@@ -662,6 +693,49 @@ mod tests {
             }
         }
         assert_eq!(part.lattice.at(Vec3::splat(1.2)), None, "outside the lattice");
+    }
+
+    #[test]
+    fn a_dilated_sphere_comes_back_to_its_own_radius_closed_or_split() {
+        let cell = 2.0 * 1.05 / 128.0;
+        for base in [MeshConfig::closed(), split_config()] {
+            let mean_radius = |m: &PartMeshes| {
+                m.object.vertices.iter().map(|v| v.length()).sum::<f32>() / m.object.vertices.len() as f32
+            };
+            let plain = mesh_parts(&SplitSphere, &base, 1.0).unwrap();
+            let dilated = mesh_parts(&SplitSphere, &MeshConfig { dilation: 1.0, ..base.clone() }, 1.0).unwrap();
+            let (r0, r1) = (mean_radius(&plain), mean_radius(&dilated));
+            assert!((r0 - 0.6).abs() < 0.05 * cell, "undilated radius {r0}");
+            // Meshed a cell outside and moved back: within a tenth of a cell of the sphere.
+            assert!((r1 - 0.6).abs() < 0.1 * cell, "dilated radius {r1} (cell {cell}, closed {})", base.closed_parts);
+            if base.closed_parts {
+                assert_eq!(dilated.stats.dilation_cells, [1.0, 1.0]);
+            }
+        }
+        let bad = MeshConfig { dilation: 5.0, ..MeshConfig::closed() };
+        assert!(mesh_parts(&SplitSphere, &bad, 1.0).unwrap_err().to_string().contains("mesh.dilation"));
+    }
+
+    /// A sphere of radius 0.6 whose field rises at half the slope of a distance, as a learned SDF
+    /// often does: its level `tau` lies `2 tau` out.
+    struct HalfSlopeSphere;
+
+    impl PartField for HalfSlopeSphere {
+        fn n_parts(&self) -> usize {
+            1
+        }
+        fn part_sdf(&self, points: &[Vec3]) -> Result<Vec<f32>> {
+            Ok(points.iter().map(|p| 0.5 * (p.length() - 0.6)).collect())
+        }
+    }
+
+    #[test]
+    fn a_closed_part_dilated_on_a_field_of_half_slope_comes_back_by_the_slope_not_by_tau() {
+        let cell = 2.0 * 1.05 / 128.0;
+        let m = mesh_parts(&HalfSlopeSphere, &MeshConfig { dilation: 1.0, ..MeshConfig::closed() }, 1.0).unwrap();
+        let r = m.parts[0].vertices.iter().map(|v| v.length()).sum::<f32>() / m.parts[0].vertices.len() as f32;
+        // Back by tau alone it would sit a whole cell out.
+        assert!((r - 0.6).abs() < 0.1 * cell, "radius {r} (cell {cell})");
     }
 
     /// A plate 0.4 fine cells thick, between lattice nodes: at its own level it falls apart, so
