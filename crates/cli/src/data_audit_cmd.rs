@@ -37,7 +37,7 @@ pub struct AuditArgs {
 pub fn run(a: AuditArgs) -> Result<()> {
     let path = a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
     let config = RunConfig::load(&path).with_context(|| format!("reading {}", path.display()))?;
-    let finest_cell = 2.0 * config.mesh.bound / (config.mesh.fine_nodes() - 1) as f32;
+    let finest_cell = config.mesh.fine_cell();
     let opts = AuditOptions {
         data: a.data.clone(),
         max_states: Some(a.states),

@@ -101,10 +101,10 @@ pub fn apply_sampler(cfg: &mut ReconConfig, sampler: SamplerArg, steps: Option<u
     if let Some(n) = samples {
         cfg.samples = n as usize;
     }
-    cfg.sampler = match (sampler, cfg.sampler) {
+    cfg.sampler = match (sampler, steps) {
         (SamplerArg::Full, _) => Sampler::Full,
-        (SamplerArg::Strided, Sampler::Strided(k)) => Sampler::Strided(steps.map_or(k, |n| n as usize)),
-        (SamplerArg::Strided, other) => steps.map_or(other, |n| Sampler::Strided(n as usize)),
+        (SamplerArg::Strided, Some(n)) => Sampler::Strided(n as usize),
+        (SamplerArg::Strided, None) => cfg.sampler,
     };
 }
 

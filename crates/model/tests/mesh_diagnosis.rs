@@ -51,7 +51,7 @@ fn thickening_the_shells_moves_the_surface_outward() {
     let data = dataset();
     let exact = floor(data.path(), MeshConfig::closed(), 0.0).summary.cd_w.unwrap().l2;
     // Two fine cells of thickening: every wall stands out by that much.
-    let cell = 2.0 * MeshConfig::default().bound / (MeshConfig::default().fine_nodes() - 1) as f32;
+    let cell = MeshConfig::default().fine_cell();
     let thick = floor(data.path(), MeshConfig::closed(), 2.0 * cell).summary.cd_w.unwrap().l2;
     assert!(thick > exact * 2.0, "thickened {thick} against exact {exact}");
 }
@@ -59,7 +59,7 @@ fn thickening_the_shells_moves_the_surface_outward() {
 #[test]
 fn the_audit_finds_the_stored_signs_right_and_the_lid_thinner_than_two_cells() {
     let data = dataset();
-    let cell = 2.0 * MeshConfig::default().bound / (MeshConfig::default().fine_nodes() - 1) as f32;
+    let cell = MeshConfig::default().fine_cell();
     let opts = AuditOptions {
         data: data.path().to_path_buf(),
         max_states: None,

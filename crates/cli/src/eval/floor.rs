@@ -52,7 +52,7 @@ pub fn run(a: FloorArgs) -> Result<()> {
         a.config.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../configs/cpu.toml"));
     let config = RunConfig::load(&path).with_context(|| format!("reading {}", path.display()))?;
     let mesh = a.mesh.over(&config.mesh);
-    let finest_cell = 2.0 * mesh.bound / (mesh.fine_nodes() - 1) as f32;
+    let finest_cell = mesh.fine_cell();
     let opts = FloorOptions {
         thicken: a.thicken_cells * finest_cell,
         data: a.data.clone(),

@@ -194,7 +194,7 @@ pub fn eval_floor(opts: &FloorOptions, progress: &dyn Progress) -> Result<FloorR
         mesh: opts.mesh.clone(),
         thicken: opts.thicken,
         mesh_nodes: opts.mesh.fine_nodes(),
-        finest_cell: 2.0 * opts.mesh.bound / (opts.mesh.fine_nodes() - 1) as f32,
+        finest_cell: opts.mesh.fine_cell(),
         dense_256_evaluations: 256u64.pow(3) * k,
         summary,
         shapes,

@@ -267,6 +267,11 @@ impl MeshConfig {
         self.coarse as u64 * (1u64 << self.levels.min(16)) + 1
     }
 
+    /// Side of a fine lattice cell (normalised units).
+    pub fn fine_cell(&self) -> f32 {
+        2.0 * self.bound / (self.fine_nodes() - 1) as f32
+    }
+
     /// Checks the ranges; the message names the field at fault.
     pub fn validate(&self) -> std::result::Result<(), String> {
         if !(1..=1024).contains(&self.coarse) {

@@ -154,7 +154,7 @@ fn decode_dense(field: &dyn PartField, cfg: &MeshConfig, pts: &[Vec3], one: Opti
 /// kept; the object mesh holds the part faces that lie outside every other part.
 fn mesh_closed_parts(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Result<PartMeshes> {
     let k = field.n_parts();
-    let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
+    let cell = cfg.fine_cell();
     // The parts are meshed at once: iso-surfacing runs on one core, and the decoder calls of
     // one part fill the cores another part's surfacing leaves idle.
     let meshed: Vec<ClosedPart> =
@@ -504,7 +504,7 @@ fn mesh_object_split(field: &dyn PartField, cfg: &MeshConfig, scale: f32) -> Res
     // Intersected with the ball of radius `clip_radius`: every training shape lies in the unit
     // sphere and no sample supervises the space outside it, where a learned SDF is arbitrary.
     // At `mesh.dilation` cells outside, the vertices then moved back (as a closed part's).
-    let tau = cfg.dilation * 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
+    let tau = cfg.dilation * cfg.fine_cell();
     let object_sdf = |pts: &[Vec3]| -> Vec<f32> {
         eval(pts)
             .chunks_exact(k)
@@ -675,7 +675,7 @@ mod tests {
     #[test]
     fn a_parts_decoded_lattice_reads_back_its_field() {
         let cfg = MeshConfig::closed();
-        let cell = 2.0 * cfg.bound / (cfg.fine_nodes() - 1) as f32;
+        let cell = cfg.fine_cell();
         let part = mesh_closed_part(&SplitSphere, &cfg, 1, cell).unwrap();
         let truth = |p: Vec3| SplitSphere.part_sdf(&[p]).unwrap()[1];
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
